@@ -1,0 +1,46 @@
+# Helicopter ADRC attitude control: libraries under common/, services under services/.
+cmake_minimum_required(VERSION 3.22)
+project(heli_adrc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HELI_BUILD_SERVICES "Build the DDS services (needs Fast DDS); OFF = pure libraries and heli-sim" ON)
+option(HELI_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HELI_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(HELI_WARNINGS_AS_ERRORS "Treat warnings as errors on our own targets" ON)
+set(HELI_SANITIZER "" CACHE STRING "Sanitizers: empty, 'address;undefined' or 'thread'")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HeliWarnings)
+include(HeliSanitizers)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  # Debian's libcli11-dev ships the headers; its CMake package is optional.
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+
+# Source-tree locations the tools and tests need at run time.
+set(HELI_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
+
+add_subdirectory(common)
+add_subdirectory(services)
+
+if(HELI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,9 @@
+# Pure libraries: none of them links Fast DDS.
+add_subdirectory(math)       # heli_math: rotations, quaternions, RK4
+add_subdirectory(model)      # heli_model: helicopter parameters, forces, dynamics, trim, disturbances
+add_subdirectory(control)    # heli_control: fhan, fal, TD, ESO, NLSEF, three-channel ADRC
+add_subdirectory(sensors)    # heli_sensors: IMU / AHRS emulation with noise
+add_subdirectory(metrics)    # heli_metrics: step metrics, RMS, percentiles
+add_subdirectory(scenario)   # heli_scenario: scenario schema, reference signals
+add_subdirectory(config)     # heli_config: YAML loaders for all of the above (yaml-cpp)
+add_subdirectory(sim)        # heli_sim: the closed-loop stepper shared by heli-sim and services

@@ -1,0 +1,7 @@
+# heli_config: YAML loaders. Parses files with YamlNode, builds the libraries' parameter
+# structs and runs their validate(); the only library here that knows yaml-cpp.
+file(GLOB heli_config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(heli_config STATIC ${heli_config_sources})
+target_include_directories(heli_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(heli_config PUBLIC yaml-cpp heli_model heli_control heli_sensors heli_scenario)
+heli_target_warnings(heli_config)

@@ -1,0 +1,1 @@
+# heli_control: see the folder's headers.

@@ -1,0 +1,1 @@
+# heli_metrics: see the folder's headers.

@@ -1,0 +1,1 @@
+# heli_model: see the folder's headers.

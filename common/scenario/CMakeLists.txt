@@ -1,0 +1,1 @@
+# heli_scenario: see the folder's headers.

@@ -1,0 +1,1 @@
+# heli_sensors: see the folder's headers.

@@ -1,0 +1,1 @@
+# heli_sim: see the folder's headers.

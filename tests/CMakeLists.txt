@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# heli_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable per unit; the ctest name
+# carries its level and area, e.g. unit.control.eso or integration.sim.paper.
+function(heli_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  string(REPLACE "." "_" exe "test_${name}")
+  add_executable(${exe} ${T_SOURCES})
+  target_link_libraries(${exe} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${exe} PRIVATE HELI_DEPLOY_DIR="${HELI_DEPLOY_DIR}"
+                                            HELI_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  heli_target_warnings(${exe})
+  set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${exe} --gtest_color=no)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${name}")
+endfunction()
+
+add_subdirectory(unit/math)
+add_subdirectory(unit/model)
+add_subdirectory(unit/control)
+add_subdirectory(unit/sensors)
+add_subdirectory(unit/metrics)
+add_subdirectory(unit/scenario)
+add_subdirectory(unit/config)
+add_subdirectory(unit/sim)
+add_subdirectory(integration)
