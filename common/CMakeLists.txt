@@ -7,3 +7,4 @@ add_subdirectory(metrics)    # heli_metrics: step metrics, RMS, percentiles
 add_subdirectory(scenario)   # heli_scenario: scenario schema, reference signals
 add_subdirectory(config)     # heli_config: YAML loaders for all of the above (yaml-cpp)
 add_subdirectory(sim)        # heli_sim: the closed-loop stepper shared by heli-sim and services
+add_subdirectory(report)     # heli_report: CSV, summary.json and plots of a run

@@ -1,1 +1,15 @@
-# heli_control: see the folder's headers.
+# heli_control: Han's fhan/fal, tracking differentiator, extended state observers, NLSEF and the
+# three-channel ADRC of the reference paper (eqs 11-24). Pure library: Eigen + heli_math only;
+# the controller's nominal helicopter model is its own struct, so this does not link heli_model.
+add_library(heli_control STATIC
+  src/han.cpp
+  src/td.cpp
+  src/eso.cpp
+  src/nlsef.cpp
+  src/adrc_channel.cpp
+  src/adrc.cpp
+  src/presets.cpp
+  src/validate_util.cpp)
+target_include_directories(heli_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(heli_control PUBLIC heli_math)
+heli_target_warnings(heli_control)

@@ -1,0 +1,34 @@
+#pragma once
+// Loader for ADRC controller presets (deploy/config/controller/*.yaml).
+#include <string>
+
+#include "heli/config/yaml_reader.hpp"
+#include "heli/control/adrc.hpp"
+
+namespace heli::config {
+
+/// Builds AdrcParams for controller step h_s [s] from a parsed preset file. Layout:
+///
+///   preset: tuned            # name, copied to AdrcParams::preset_name
+///   rate_hz: 1000            # the rate the numbers are valid for; must equal 1/h_s (1e-9 rel.)
+///   rule: paper              # optional: derive everything from h (paper section 4.1) and list
+///                            # no channels; otherwise roll, pitch and yaw are all required:
+///   roll:
+///     td: {r: 10, h_s: 0.001}                  # h_s optional (fhan filter step, default h)
+///     eso: {type: linear, omega0: 60, b0: 1}   # or beta1/beta2/beta3 instead of omega0
+///     eso: {type: nonlinear, beta1: .., beta2: .., beta3: .., delta: .., b0: 1}
+///     nlsef: {type: linear, wc: 8}             # or kp/kd instead of wc (kp = wc^2, kd = 2 wc)
+///     nlsef: {type: fal, kp: .., kd: .., alpha1: .., alpha2: .., delta: ..}
+///     nlsef: {type: fhan, r1: .., h1_s: .., c: 1}   # c optional (1)
+///     u_limit: 200                             # |U| clamp [rad/s^2]
+///     reference_feedforward: true              # optional (false = eq 23)
+///   (every nlsef also accepts literal_paper_sign: true, which diverges: defect 1.)
+///
+/// Unknown keys are refused. The result is validated with heli::control::validate. Throws
+/// ConfigError "file: field: got X, accepted: Y".
+control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s);
+
+/// Loads and parses `file` (see parse_adrc_preset).
+control::AdrcParams load_adrc_preset(const std::string& file, double h_s);
+
+}  // namespace heli::config

@@ -1,0 +1,142 @@
+#include "heli/config/control_yaml.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "heli/control/presets.hpp"
+
+namespace heli::config {
+namespace {
+
+// rate_hz must describe the same step as the caller's h_s to this relative precision: the
+// numbers in a preset (fhan's h, the ESO pole radius) are only right at their own rate.
+constexpr double kRateRelTolerance = 1e-9;
+
+control::TdParams parse_td(const YamlNode& n, double h_s) {
+  n.expect_only({"r", "h_s"});
+  control::TdParams td;
+  td.r = n.number("r");
+  td.h_s = n.number_or("h_s", h_s);
+  return td;
+}
+
+control::EsoParams parse_eso(const YamlNode& n) {
+  const std::string type = n.choice("type", {"linear", "nonlinear"});
+  control::EsoParams eso;
+  if (type == "linear") {
+    n.expect_only({"type", "omega0", "beta1", "beta2", "beta3", "b0"});
+    const double b0 = n.number_or("b0", 1.0);
+    if (n.has("omega0")) {
+      if (n.has("beta1") || n.has("beta2") || n.has("beta3")) {
+        n.fail("omega0", "give either omega0 or beta1/beta2/beta3, not both");
+      }
+      eso = control::linear_eso_from_bandwidth(n.number("omega0"), b0);
+    } else {
+      eso.type = control::EsoType::kLinear;
+      eso.beta1 = n.number("beta1");
+      eso.beta2 = n.number("beta2");
+      eso.beta3 = n.number("beta3");
+      eso.b0 = b0;
+    }
+    return eso;
+  }
+  n.expect_only({"type", "beta1", "beta2", "beta3", "delta", "b0"});
+  eso.type = control::EsoType::kNonlinear;
+  eso.beta1 = n.number("beta1");
+  eso.beta2 = n.number("beta2");
+  eso.beta3 = n.number("beta3");
+  eso.delta = n.number("delta");
+  eso.b0 = n.number_or("b0", 1.0);
+  return eso;
+}
+
+control::NlsefParams parse_nlsef(const YamlNode& n) {
+  const std::string type = n.choice("type", {"linear", "fal", "fhan"});
+  control::NlsefParams p;
+  p.literal_paper_sign = n.boolean_or("literal_paper_sign", false);
+  if (type == "linear") {
+    n.expect_only({"type", "wc", "kp", "kd", "literal_paper_sign"});
+    p.type = control::NlsefType::kLinear;
+    if (n.has("wc")) {
+      if (n.has("kp") || n.has("kd")) n.fail("wc", "give either wc or kp/kd, not both");
+      const double wc = n.number("wc");
+      p.kp = wc * wc;  // Gao 2003 bandwidth parameterisation
+      p.kd = 2.0 * wc;
+    } else {
+      p.kp = n.number("kp");
+      p.kd = n.number("kd");
+    }
+  } else if (type == "fal") {
+    n.expect_only({"type", "kp", "kd", "alpha1", "alpha2", "delta", "literal_paper_sign"});
+    p.type = control::NlsefType::kFal;
+    p.kp = n.number("kp");
+    p.kd = n.number("kd");
+    p.alpha1 = n.number("alpha1");
+    p.alpha2 = n.number("alpha2");
+    p.delta = n.number("delta");
+  } else {
+    n.expect_only({"type", "r1", "h1_s", "c", "literal_paper_sign"});
+    p.type = control::NlsefType::kFhan;
+    p.r1 = n.number("r1");
+    p.h1_s = n.number("h1_s");
+    p.c = n.number_or("c", 1.0);
+  }
+  return p;
+}
+
+control::ChannelParams parse_channel(const YamlNode& n, double h_s) {
+  n.expect_only({"td", "eso", "nlsef", "u_limit", "reference_feedforward"});
+  control::ChannelParams c;
+  c.td = parse_td(n.child("td"), h_s);
+  c.eso = parse_eso(n.child("eso"));
+  c.nlsef = parse_nlsef(n.child("nlsef"));
+  c.u_limit = n.number("u_limit");
+  c.reference_feedforward = n.boolean_or("reference_feedforward", false);
+  return c;
+}
+
+}  // namespace
+
+control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
+  if (!std::isfinite(h_s) || h_s <= 0.0) {
+    std::ostringstream msg;
+    msg << "controller step h_s: got " << h_s << ", accepted: finite and > 0";
+    root.fail("", msg.str());
+  }
+  const double rate_expected_hz = 1.0 / h_s;
+  const double rate_hz = root.number("rate_hz");
+  if (!(std::fabs(rate_hz - rate_expected_hz) <= kRateRelTolerance * rate_expected_hz)) {
+    std::ostringstream msg;
+    msg.precision(12);
+    msg << "got " << rate_hz << ", accepted: " << rate_expected_hz
+        << " (1/h_s of the run; a preset is only valid at its own rate)";
+    root.fail("rate_hz", msg.str());
+  }
+  const std::string name = root.string("preset");
+
+  control::AdrcParams p;
+  if (root.has("rule")) {
+    root.choice("rule", {"paper"});
+    root.expect_only({"preset", "rate_hz", "rule"});
+    p = control::paper_preset(h_s);
+  } else {
+    root.expect_only({"preset", "rate_hz", "roll", "pitch", "yaw"});
+    p.h_s = h_s;
+    p.roll = parse_channel(root.child("roll"), h_s);
+    p.pitch = parse_channel(root.child("pitch"), h_s);
+    p.yaw = parse_channel(root.child("yaw"), h_s);
+  }
+  p.preset_name = name;
+  try {
+    control::validate(p);
+  } catch (const std::invalid_argument& e) {
+    rethrow_with_file(root.file(), e);
+  }
+  return p;
+}
+
+control::AdrcParams load_adrc_preset(const std::string& file, double h_s) {
+  return parse_adrc_preset(YamlNode::load_file(file), h_s);
+}
+
+}  // namespace heli::config

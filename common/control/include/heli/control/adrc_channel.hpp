@@ -1,0 +1,75 @@
+#pragma once
+// One SISO ADRC channel (paper eq 23): TD on the reference, ESO on the measurement, NLSEF on
+// the estimated error, and disturbance cancellation U = (U0 - z3) / b0.
+//
+// Step order (eq 23 with forward Euler): at step k the control U(k) is computed from the
+// observer state z(k) and the TD state v(k); then the ESO advances to z(k+1) from y(k) and
+// the U(k) that was *actually applied* (after the caller's saturation), and the TD advances to
+// v(k+1) from v0(k). This implementation performs the ESO advance lazily at the start of the
+// next update(), using the measurement stored at step k and the applied U reported through
+// observe_applied() (or, if none was reported, the channel's own clamped U): the arithmetic is
+// exactly eq 23, and the ESO never sees a control that was not applied, so z3 cannot wind up
+// when the actuators saturate (Gao 2003 / MATLAB ADRC practice).
+#include <string>
+
+#include "heli/control/eso.hpp"
+#include "heli/control/nlsef.hpp"
+#include "heli/control/td.hpp"
+
+namespace heli::control {
+
+struct ChannelParams {
+  TdParams td{};
+  EsoParams eso{};
+  NlsefParams nlsef{};
+  double u_limit{1.0};  ///< |U| clamp [rad/s^2] (the channel's acceleration authority)
+  /// Adds the TD's acceleration (its estimate of v1'') to U0: U = (U0 + v1'' - z3) / b0. Not in
+  /// the paper (false reproduces eq 23); it is the usual tracking extension of linear ADRC.
+  /// Without it the PD part lags the TD's bang-bang profile and a step overshoots by about
+  /// r / wc^2 [rad] (measured ~10 % of a 0.2 rad step for r = 2..20, wc = 6..10 rad/s).
+  bool reference_feedforward{false};
+};
+
+/// Validates every member, naming `<path>.td.r`, `<path>.eso.delta`, `<path>.u_limit`, ...
+/// h_s [s] is the controller step the ESO stability check uses.
+void validate(const ChannelParams& p, double h_s, const std::string& path = "channel");
+
+struct ChannelTelemetry {
+  double v1{0.0};  ///< TD reference [rad]
+  double v2{0.0};  ///< TD reference rate [rad/s]
+  double z1{0.0};  ///< ESO angle estimate [rad]
+  double z2{0.0};  ///< ESO rate estimate [rad/s]
+  double z3{0.0};  ///< ESO total-disturbance estimate [rad/s^2]
+  double u0{0.0};  ///< NLSEF output, plus the TD acceleration if reference_feedforward [rad/s^2]
+  double u{0.0};   ///< channel command after the u_limit clamp [rad/s^2]
+};
+
+class AdrcChannel {
+ public:
+  /// Validates (may throw std::invalid_argument) and stores the parameters; resets to y0 = 0.
+  void configure(const ChannelParams& p, double h_s);
+  /// TD and ESO start at the measured value y0 [rad] at rest; no pending ESO step.
+  void reset(double y0) noexcept;
+  /// One controller step: returns U(k) [rad/s^2], clamped to +-u_limit.
+  double update(double reference, double measured, double h_s) noexcept;
+  /// Reports the U actually applied at this step (after actuator saturation) [rad/s^2]; the
+  /// ESO's next advance uses it instead of the commanded U.
+  void observe_applied(double u_applied) noexcept { pending_u_ = u_applied; }
+
+  ChannelTelemetry telemetry() const noexcept { return telemetry_; }
+  const ChannelParams& params() const noexcept { return params_; }
+  const ExtendedStateObserver& eso() const noexcept { return eso_; }
+  const TrackingDifferentiator& td() const noexcept { return td_; }
+
+ private:
+  ChannelParams params_{};
+  TrackingDifferentiator td_{};
+  ExtendedStateObserver eso_{};
+  ChannelTelemetry telemetry_{};
+  bool has_pending_{false};   // an ESO step for the previous sample is still to be taken
+  double pending_y_{0.0};     // y(k-1) [rad]
+  double pending_u_{0.0};     // U applied at k-1 [rad/s^2]
+  double pending_h_s_{0.0};   // step that followed k-1 [s]
+};
+
+}  // namespace heli::control

@@ -1,0 +1,164 @@
+#include "heli/control/adrc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "validate_util.hpp"
+
+namespace heli::control {
+namespace {
+
+// G is treated as singular when |det G| <= kMinRelDet * (max |G_ij|)^3. det W = 1/cos(pitch)
+// while max |W_ij| grows like 1/cos(pitch), so for a well-conditioned B this rejects only
+// attitudes within ~1e-4 rad of pitch = +-90 deg, where eq 24 has no solution anyway.
+constexpr double kMinRelDet = 1e-9;
+
+bool finite(const Euler& e) {
+  return std::isfinite(e.roll_rad) && std::isfinite(e.pitch_rad) && std::isfinite(e.yaw_rad);
+}
+
+bool invert(const Mat3& g, Mat3& g_inv) noexcept {
+  if (!g.allFinite()) return false;
+  const double scale = g.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return false;
+  bool ok = false;
+  double det = 0.0;
+  g.computeInverseAndDetWithCheck(g_inv, det, ok, kMinRelDet * scale * scale * scale);
+  return ok && g_inv.allFinite();
+}
+
+}  // namespace
+
+void validate(const AdrcParams& p) {
+  detail::require_positive("h_s", p.h_s);
+  validate(p.roll, p.h_s, "roll");
+  validate(p.pitch, p.h_s, "pitch");
+  validate(p.yaw, p.h_s, "yaw");
+}
+
+void validate(const NominalModel& m) {
+  for (int i = 0; i < 3; ++i) {
+    const std::string idx = "[" + std::to_string(i) + "]";
+    detail::require_positive("nominal.inertia_kgm2" + idx, m.inertia_kgm2(i));
+    detail::require_finite("nominal.trim_input_rad" + idx, m.trim_input_rad(i));
+    for (int j = 0; j < 3; ++j) {
+      detail::require_finite(
+          "nominal.control_moment_nm_per_rad(" + std::to_string(i) + "," + std::to_string(j) + ")",
+          m.control_moment_nm_per_rad(i, j));
+    }
+  }
+  detail::require_finite("nominal.trim_collective_rad", m.trim_collective_rad);
+  Mat3 inv;
+  if (!invert(m.control_moment_nm_per_rad, inv)) {
+    detail::fail("nominal.control_moment_nm_per_rad", m.control_moment_nm_per_rad.determinant(),
+                 "an invertible matrix (the value shown is its determinant); eq 24 needs G^-1");
+  }
+}
+
+void validate(const InputLimits& l) {
+  for (int i = 0; i < 3; ++i) {
+    const std::string idx = "[" + std::to_string(i) + "]";
+    detail::require_finite("limits.min_rad" + idx, l.min_rad(i));
+    detail::require_finite("limits.max_rad" + idx, l.max_rad(i));
+    if (!(l.max_rad(i) > l.min_rad(i))) {
+      detail::fail("limits.max_rad" + idx, l.max_rad(i),
+                   "> limits.min_rad" + idx + " = " + detail::show(l.min_rad(i)));
+    }
+  }
+}
+
+Mat3 decoupling_matrix(const NominalModel& m, double roll_rad, double pitch_rad) noexcept {
+  const Mat3 w = heli::math::euler_rate_matrix(roll_rad, pitch_rad);
+  return w * m.inertia_kgm2.cwiseInverse().asDiagonal() * m.control_moment_nm_per_rad;
+}
+
+void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, const InputLimits& l) {
+  validate(p);
+  validate(m);
+  validate(l);
+  for (int i = 0; i < 3; ++i) {
+    if (m.trim_input_rad(i) < l.min_rad(i) || m.trim_input_rad(i) > l.max_rad(i)) {
+      const std::string idx = "[" + std::to_string(i) + "]";
+      detail::fail("nominal.trim_input_rad" + idx, m.trim_input_rad(i),
+                   "inside limits [" + detail::show(l.min_rad(i)) + ", " +
+                       detail::show(l.max_rad(i)) + "]");
+    }
+  }
+  params_ = p;
+  model_ = m;
+  limits_ = l;
+  channels_[0].configure(p.roll, p.h_s);
+  channels_[1].configure(p.pitch, p.h_s);
+  channels_[2].configure(p.yaw, p.h_s);
+  rejected_ = 0;
+  reset(Euler{});
+}
+
+void ThreeChannelAdrc::reset(const Euler& measured) noexcept {
+  channels_[0].reset(measured.roll_rad);
+  channels_[1].reset(measured.pitch_rad);
+  channels_[2].reset(measured.yaw_rad);
+  yaw_prev_measured_rad_ = measured.yaw_rad;
+  yaw_unwrapped_rad_ = measured.yaw_rad;
+  last_output_ = AdrcOutput{};
+  last_output_.u_rad = model_.trim_input_rad;
+  last_output_.collective_rad = model_.trim_collective_rad;
+  for (std::size_t i = 0; i < 3; ++i) last_output_.channel[i] = channels_[i].telemetry();
+  last_output_.input_valid = false;
+  last_output_.saturated = false;
+}
+
+AdrcOutput ThreeChannelAdrc::reject() noexcept {
+  ++rejected_;
+  AdrcOutput out = last_output_;
+  out.input_valid = false;
+  return out;
+}
+
+AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
+  const double h = params_.h_s;
+  if (!finite(in.reference) || !finite(in.measured) || !std::isfinite(in.dt_s) || in.dt_s <= 0.0 ||
+      std::fabs(in.dt_s - h) > kDtRelTolerance * h) {
+    return reject();
+  }
+  const Mat3 g = decoupling_matrix(model_, in.measured.roll_rad, in.measured.pitch_rad);
+  Mat3 g_inv;
+  if (!invert(g, g_inv)) return reject();
+
+  // Continuous yaw: accumulate the shortest-angle change of the measurement, and express the
+  // reference as the shortest angle from the measurement, so a crossing of +-pi by either
+  // signal is a small step for the TD and the ESO.
+  yaw_unwrapped_rad_ += heli::math::wrap_pi(in.measured.yaw_rad - yaw_prev_measured_rad_);
+  yaw_prev_measured_rad_ = in.measured.yaw_rad;
+  const double yaw_ref_rad =
+      yaw_unwrapped_rad_ + heli::math::wrap_pi(in.reference.yaw_rad - in.measured.yaw_rad);
+
+  const Vec3 u_channels(channels_[0].update(in.reference.roll_rad, in.measured.roll_rad, in.dt_s),
+                        channels_[1].update(in.reference.pitch_rad, in.measured.pitch_rad, in.dt_s),
+                        channels_[2].update(yaw_ref_rad, yaw_unwrapped_rad_, in.dt_s));
+
+  // Eq 24 about trim, then the actuator limits.
+  const Vec3 du = g_inv * u_channels;
+  const Vec3 u_cmd = model_.trim_input_rad + du;
+  const Vec3 u_sat = u_cmd.cwiseMax(limits_.min_rad).cwiseMin(limits_.max_rad);
+  const Vec3 u_applied = g * (u_sat - model_.trim_input_rad);
+
+  AdrcOutput out;
+  out.saturated = (u_sat.array() != u_cmd.array()).any();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int ii = static_cast<int>(i);
+    channels_[i].observe_applied(u_applied(ii));
+    out.channel[i] = channels_[i].telemetry();
+    if (std::fabs(out.channel[i].u0 - out.channel[i].z3) / channels_[i].params().eso.b0 >
+        channels_[i].params().u_limit) {
+      out.saturated = true;
+    }
+  }
+  out.u_rad = u_sat;
+  out.collective_rad = model_.trim_collective_rad;
+  out.input_valid = true;
+  last_output_ = out;
+  return out;
+}
+
+}  // namespace heli::control

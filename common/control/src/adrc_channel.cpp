@@ -1,0 +1,59 @@
+#include "heli/control/adrc_channel.hpp"
+
+#include <algorithm>
+
+#include "validate_util.hpp"
+
+namespace heli::control {
+
+void validate(const ChannelParams& p, double h_s, const std::string& path) {
+  using detail::join;
+  validate(p.td, join(path, "td"));
+  validate(p.eso, h_s, join(path, "eso"));
+  validate(p.nlsef, join(path, "nlsef"));
+  detail::require_positive(join(path, "u_limit"), p.u_limit);
+}
+
+void AdrcChannel::configure(const ChannelParams& p, double h_s) {
+  validate(p, h_s);
+  params_ = p;
+  td_.configure(p.td);
+  eso_.configure(p.eso);
+  reset(0.0);
+}
+
+void AdrcChannel::reset(double y0) noexcept {
+  td_.reset(y0, 0.0);
+  eso_.reset(y0, 0.0, 0.0);
+  has_pending_ = false;
+  pending_y_ = y0;
+  pending_u_ = 0.0;
+  pending_h_s_ = 0.0;
+  telemetry_ = ChannelTelemetry{y0, 0.0, y0, 0.0, 0.0, 0.0, 0.0};
+}
+
+double AdrcChannel::update(double reference, double measured, double h_s) noexcept {
+  // Finish eq 23 for the previous sample: z(k) from z(k-1), y(k-1) and the applied U(k-1).
+  if (has_pending_) eso_.update(pending_y_, pending_u_, pending_h_s_);
+
+  // U(k) from z(k) and v(k) (eq 23, corrected sign of eq 18; see nlsef.hpp).
+  const double e1 = td_.v1() - eso_.z1();
+  const double e2 = td_.v2() - eso_.z2();
+  const double u_ff = params_.reference_feedforward ? td_.acceleration(reference) : 0.0;
+  const double u0 = nlsef(params_.nlsef, e1, e2) + u_ff;
+  const double u_raw = (u0 - eso_.z3()) / params_.eso.b0;
+  const double u = std::clamp(u_raw, -params_.u_limit, params_.u_limit);
+
+  telemetry_ = ChannelTelemetry{td_.v1(), td_.v2(), eso_.z1(), eso_.z2(), eso_.z3(), u0, u};
+
+  // v(k+1) from v0(k) (eq 11).
+  td_.update(reference, h_s);
+
+  has_pending_ = true;
+  pending_y_ = measured;
+  pending_u_ = u;  // replaced by observe_applied() when the caller saturates further
+  pending_h_s_ = h_s;
+  return u;
+}
+
+}  // namespace heli::control

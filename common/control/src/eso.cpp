@@ -1,0 +1,85 @@
+#include "heli/control/eso.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "heli/control/han.hpp"
+#include "validate_util.hpp"
+
+namespace heli::control {
+namespace {
+
+// Exponents of the paper's NLESO, eq 15/23.
+constexpr double kNlesoAlpha2 = 0.5;
+constexpr double kNlesoAlpha3 = 0.25;
+
+}  // namespace
+
+EsoParams linear_eso_from_bandwidth(double omega0_radps, double b0) {
+  EsoParams p;
+  p.type = EsoType::kLinear;
+  p.beta1 = 3.0 * omega0_radps;
+  p.beta2 = 3.0 * omega0_radps * omega0_radps;
+  p.beta3 = omega0_radps * omega0_radps * omega0_radps;
+  p.delta = 0.0;
+  p.b0 = b0;
+  return p;
+}
+
+double linear_eso_pole_radius(double beta1, double beta2, double beta3, double h_s) {
+  // Estimation error e = z - x of the forward-Euler observer evolves as e(k+1) = A e(k),
+  // A = I + h [[-b1, 1, 0], [-b2, 0, 1], [-b3, 0, 0]]. Written in the scaled error
+  // (e1, h e2, h^2 e3) the entries are dimensionless (h b1, h^2 b2, h^3 b3), which keeps the
+  // eigen solver accurate for the triple pole of bandwidth gains.
+  Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
+  a(0, 0) -= h_s * beta1;
+  a(0, 1) += 1.0;
+  a(1, 0) -= h_s * h_s * beta2;
+  a(1, 2) += 1.0;
+  a(2, 0) -= h_s * h_s * h_s * beta3;
+  const Eigen::EigenSolver<Eigen::Matrix3d> solver(a, false);
+  return solver.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+void validate(const EsoParams& p, double h_s, const std::string& path) {
+  using detail::join;
+  detail::require_positive("h_s", h_s);
+  detail::require_positive(join(path, "beta1"), p.beta1);
+  detail::require_positive(join(path, "beta2"), p.beta2);
+  detail::require_positive(join(path, "beta3"), p.beta3);
+  detail::require_positive(join(path, "b0"), p.b0);
+  if (p.type == EsoType::kNonlinear) {
+    detail::require_positive(join(path, "delta"), p.delta);
+    return;
+  }
+  const double radius = linear_eso_pole_radius(p.beta1, p.beta2, p.beta3, h_s);
+  if (!(radius < 1.0)) {
+    // Report the equivalent bandwidth (beta1 = 3 omega0 for Gao's parameterisation).
+    const double omega0_h = p.beta1 / 3.0 * h_s;
+    throw std::invalid_argument(
+        join(path, "omega0") + ": got omega0*h = " + detail::show(omega0_h) +
+        " (omega0 = beta1/3 = " + detail::show(p.beta1 / 3.0) + " rad/s, h = " +
+        detail::show(h_s) + " s), forward-Euler ESO pole radius " + detail::show(radius) +
+        ", accepted: pole radius < 1 (omega0*h < 2 for bandwidth gains); practical rule: keep "
+        "omega0*h <= ~" + detail::show(kPracticalMaxOmega0H));
+  }
+}
+
+void ExtendedStateObserver::update(double y, double u_applied, double h_s) noexcept {
+  const double e = z1_ - y;
+  double g2 = e;
+  double g3 = e;
+  if (params_.type == EsoType::kNonlinear) {
+    g2 = fal(e, kNlesoAlpha2, params_.delta);
+    g3 = fal(e, kNlesoAlpha3, params_.delta);
+  }
+  // Eq 23: every right-hand side uses z(k); b0 = 1 reproduces the paper (b absorbed into U).
+  const double z1_next = z1_ + h_s * (z2_ - params_.beta1 * e);
+  const double z2_next = z2_ + h_s * (z3_ - params_.beta2 * g2 + params_.b0 * u_applied);
+  const double z3_next = z3_ - h_s * params_.beta3 * g3;
+  z1_ = z1_next;
+  z2_ = z2_next;
+  z3_ = z3_next;
+}
+
+}  // namespace heli::control

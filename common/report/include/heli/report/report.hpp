@@ -1,0 +1,27 @@
+#pragma once
+// The files of a run: timeseries.csv, summary.json and PNG plots, all in one folder.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "heli/sim/closed_loop.hpp"
+#include "heli/sim/summary.hpp"
+
+namespace heli::report {
+
+/// The CSV header: SI units in every column name (angles [rad], rates [rad/s], U [rad/s^2]).
+std::vector<std::string> csv_columns();
+
+/// Writes rows as CSV. Throws std::runtime_error naming the file if it cannot be written.
+void write_csv(const std::string& path, const std::vector<sim::Row>& rows);
+
+/// summary.json content: per channel roll/pitch/yaw metrics and the top-level run figures.
+nlohmann::json summary_to_json(const sim::RunSummary& s);
+void write_json(const std::string& path, const nlohmann::json& j);
+
+/// Runs the plot script (/usr/bin/python3 with matplotlib) on a run folder. Returns the
+/// script's exit code; a missing python or matplotlib gives a non-zero code and a message in
+/// `error`, and leaves the CSV and summary untouched.
+int write_plots(const std::string& run_dir, std::string& error);
+
+}  // namespace heli::report

@@ -1,0 +1,90 @@
+#include "heli/scenario/scenario.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace heli::scenario {
+
+const char* to_string(DisturbanceKind kind) noexcept {
+  switch (kind) {
+    case DisturbanceKind::kTorque: return "torque";
+    case DisturbanceKind::kForce: return "force";
+    case DisturbanceKind::kGust1Cos: return "gust_1cos";
+    case DisturbanceKind::kDryden: return "dryden";
+  }
+  return "?";
+}
+
+namespace {
+
+[[noreturn]] void reject(const std::string& field, double value, const std::string& accepted) {
+  throw std::invalid_argument(field + ": got " + std::to_string(value) + ", accepted: " + accepted);
+}
+
+bool divides(double base_hz, double rate_hz) {
+  const double ratio = base_hz / rate_hz;
+  return std::abs(ratio - std::round(ratio)) < 1e-9 * ratio;
+}
+
+}  // namespace
+
+void validate(const Scenario& s) {
+  // A day of simulated flight is far more than any scenario needs and bounds the recording.
+  constexpr double kMaxDurationS = 86400.0;
+  constexpr double kMaxRateHz = 100000.0;
+  if (!(s.duration_s > 0.0 && s.duration_s <= kMaxDurationS)) {
+    reject("duration_s", s.duration_s, "0 < duration_s <= 86400");
+  }
+  if (!(s.plant_rate_hz >= 10.0 && s.plant_rate_hz <= kMaxRateHz)) {
+    reject("rates.plant_hz", s.plant_rate_hz, "10 to 100000");
+  }
+  if (!(s.controller_rate_hz > 0.0 && s.controller_rate_hz <= s.plant_rate_hz) ||
+      !divides(s.plant_rate_hz, s.controller_rate_hz)) {
+    reject("rates.controller_hz", s.controller_rate_hz,
+           "a whole divisor of rates.plant_hz (" + std::to_string(s.plant_rate_hz) + ")");
+  }
+  if (!(s.record_rate_hz > 0.0 && s.record_rate_hz <= s.plant_rate_hz) ||
+      !divides(s.plant_rate_hz, s.record_rate_hz)) {
+    reject("rates.record_hz", s.record_rate_hz,
+           "a whole divisor of rates.plant_hz (" + std::to_string(s.plant_rate_hz) + ")");
+  }
+  if (!(s.sensor_noise_scale >= 0.0 && s.sensor_noise_scale <= 100.0)) {
+    reject("sensor_noise_scale", s.sensor_noise_scale, "0 to 100");
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double k = s.mismatch.inertia_scale[i];
+    if (!(k >= 0.1 && k <= 10.0)) reject("mismatch.inertia_scale", k, "0.1 to 10 per axis");
+  }
+  if (!(s.mismatch.mass_scale >= 0.1 && s.mismatch.mass_scale <= 10.0)) {
+    reject("mismatch.mass_scale", s.mismatch.mass_scale, "0.1 to 10");
+  }
+  if (!(s.mismatch.control_effectiveness_scale >= 0.1 &&
+        s.mismatch.control_effectiveness_scale <= 10.0)) {
+    reject("mismatch.control_effectiveness_scale", s.mismatch.control_effectiveness_scale,
+           "0.1 to 10");
+  }
+  for (int c = 0; c < kChannelCount; ++c) {
+    const auto& segs = s.references[static_cast<std::size_t>(c)].segments;
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      validate(segs[i], kChannelNames[static_cast<std::size_t>(c)], i);
+    }
+  }
+  for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
+    const auto& d = s.disturbances[i];
+    const std::string where = "disturbances[" + std::to_string(i) + "].";
+    if (!(std::isfinite(d.t_start_s) && d.t_start_s >= 0.0)) {
+      reject(where + "t_start_s", d.t_start_s, "a finite time >= 0");
+    }
+    if (!(d.duration_s > 0.0)) reject(where + "duration_s", d.duration_s, "> 0 (or omitted)");
+    if (!d.vector.allFinite()) reject(where + "vector", d.vector.norm(), "finite components");
+    if ((d.kind == DisturbanceKind::kGust1Cos || d.kind == DisturbanceKind::kDryden) &&
+        !std::isfinite(d.duration_s)) {
+      reject(where + "duration_s", d.duration_s, "a finite duration for gusts and turbulence");
+    }
+  }
+  if (!(s.recovery_tolerance_rad > 0.0)) {
+    reject("recovery_tolerance_deg", s.recovery_tolerance_rad * math::kDegPerRad, "> 0");
+  }
+}
+
+}  // namespace heli::scenario

@@ -1,0 +1,117 @@
+#pragma once
+// The closed loop of one run, advanced one plant step at a time:
+//   sensors sample the true state -> (at the controller rate) ADRC computes the command ->
+//   the plant integrates one RK4 step under the scenario's disturbances -> a row is recorded.
+// configure() allocates everything (recording included); step() allocates nothing.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "heli/control/adrc.hpp"
+#include "heli/model/disturbance.hpp"
+#include "heli/model/params.hpp"
+#include "heli/model/plant.hpp"
+#include "heli/model/trim.hpp"
+#include "heli/scenario/reference.hpp"
+#include "heli/scenario/scenario.hpp"
+#include "heli/sensors/sensor_suite.hpp"
+
+namespace heli::sim {
+
+using Vec3a = std::array<double, 3>;  ///< roll, pitch, yaw (or x, y, z)
+
+/// Everything a run needs, already loaded and validated.
+struct RunInputs {
+  scenario::Scenario scenario;
+  model::HelicopterParams plant;    ///< the "true" helicopter
+  model::HelicopterParams nominal;  ///< the controller's own belief, before mismatch scaling
+  sensors::SensorConfig sensors;
+  control::AdrcParams controller;
+};
+
+/// One recorded sample. Angles [rad], rates [rad/s], blade pitch [rad], torque [N·m].
+struct Row {
+  double t_s{0.0};
+  Vec3a reference{};     ///< commanded attitude (trim + scenario)
+  Vec3a td_v1{}, td_v2{};  ///< TD outputs [rad], [rad/s]
+  Vec3a angle{};         ///< true Euler angles
+  Vec3a euler_rate{};    ///< true Euler-angle rates W(phi, theta) * omega [rad/s]
+  Vec3a body_rate{};     ///< true body rates p, q, r [rad/s]
+  Vec3a measured{};      ///< AHRS attitude fed to the controller
+  Vec3a z1{}, z2{}, z3{};  ///< ESO states [rad], [rad/s], [rad/s^2]
+  Vec3a u0{}, u{};       ///< NLSEF output U0 and U = U0 - z3 [rad/s^2]
+  std::array<double, 4> command{};  ///< collective, lon, lat, pedal commanded [rad]
+  std::array<double, 4> servo{};    ///< the same, actual servo positions [rad]
+  Vec3a disturbance_torque{};       ///< external body torque applied [N·m]
+};
+
+enum class RunStatus { kNotStarted, kRunning, kCompleted, kDiverged };
+const char* to_string(RunStatus s) noexcept;
+
+class ClosedLoop {
+ public:
+  /// Trims the plant, builds the controller's nominal model (with the scenario's mismatch),
+  /// configures every component and reserves the recording. May throw.
+  void configure(const RunInputs& inputs);
+
+  /// One plant step. Returns false once the run has completed or diverged. noexcept, no alloc.
+  bool step() noexcept;
+
+  /// Number of plant steps of the whole run.
+  std::uint64_t total_steps() const { return total_steps_; }
+  std::uint64_t steps_done() const { return step_; }
+  RunStatus status() const { return status_; }
+  const std::string& divergence_reason() const { return divergence_reason_; }
+  double divergence_time_s() const { return divergence_time_s_; }
+
+  const std::vector<Row>& rows() const { return rows_; }
+  const model::TrimResult& plant_trim() const { return plant_trim_; }
+  const control::NominalModel& nominal_model() const { return nominal_; }
+  const scenario::ReferenceGenerator& references() const { return references_; }
+  const RunInputs& inputs() const { return inputs_; }
+  std::uint64_t rejected_controller_inputs() const { return adrc_.rejected_inputs(); }
+  std::uint64_t sensor_dropouts() const { return sensor_suite_.dropped_count(); }
+
+ private:
+  void record(const model::Environment& env) noexcept;
+  void diverge(const char* reason) noexcept;
+
+  RunInputs inputs_;
+  model::Plant plant_;
+  model::TrimResult plant_trim_;
+  model::DisturbanceSet disturbances_;
+  sensors::SensorSuite sensor_suite_;
+  control::ThreeChannelAdrc adrc_;
+  control::NominalModel nominal_;
+  scenario::ReferenceGenerator references_;
+  control::AdrcOutput last_output_{};
+  math::Euler last_measured_{};
+  model::ActuatorCommand command_{};
+  double dt_s_{0.001};
+  std::uint64_t controller_every_{1};
+  std::uint64_t record_every_{1};
+  std::uint64_t step_{0};
+  std::uint64_t total_steps_{0};
+  RunStatus status_{RunStatus::kNotStarted};
+  std::string divergence_reason_;
+  double divergence_time_s_{0.0};
+  std::vector<Row> rows_;
+};
+
+/// Builds the controller's nominal model from a helicopter parameter set and a mismatch:
+/// inertia and mass scaled, trimmed at hover, control moments linearised there (eq 24's G).
+control::NominalModel make_nominal_model(const model::HelicopterParams& nominal,
+                                         const scenario::NominalMismatch& mismatch);
+
+/// The actuator travel the controller saturates to, in the paper's input order
+/// [pedal, lon_cyclic, lat_cyclic] [rad], from the controller's own helicopter file.
+control::InputLimits input_limits(const model::HelicopterParams& p);
+
+/// The scenario's disturbances as the model's disturbance set.
+model::DisturbanceSet make_disturbances(const std::vector<scenario::DisturbanceSpec>& specs);
+
+/// The sensor configuration with every noise standard deviation scaled.
+sensors::SensorConfig scale_noise(sensors::SensorConfig cfg, double scale);
+
+}  // namespace heli::sim

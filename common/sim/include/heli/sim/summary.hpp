@@ -1,0 +1,74 @@
+#pragma once
+// What a run achieved, computed from its recording by heli_metrics (never typed in): the
+// per-channel figures of summary.json and the scenario's pass criteria.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "heli/scenario/scenario.hpp"
+#include "heli/sim/closed_loop.hpp"
+
+namespace heli::sim {
+
+/// One reference step of one channel, measured until the next reference change or disturbance.
+struct StepResult {
+  double t_step_s{0.0};
+  double amplitude_deg{0.0};
+  double overshoot_pct{0.0};
+  double rise_time_s{0.0};           ///< 10-90 %
+  double settling_time_s{0.0};       ///< into +-2 % of the step and staying
+  double steady_state_error_deg{0.0};  ///< mean |error| over the window's last 0.5 s
+  bool settled{false};
+};
+
+/// One body-torque disturbance about this channel's axis.
+struct DisturbanceResult {
+  double t_start_s{0.0};
+  double torque_nm{0.0};
+  double peak_deviation_deg{0.0};
+  double recovery_time_s{0.0};  ///< until back within the scenario's tolerance, and staying
+  double iae_deg_s{0.0};        ///< integrated |error| over the window [deg·s]
+  bool recovered{false};
+};
+
+struct ChannelSummary {
+  double rms_error_deg{0.0};      ///< true angle vs reference, whole run
+  double max_error_deg{0.0};
+  double td_rms_error_deg{0.0};   ///< true angle vs TD output v1 (what the loop is asked to follow)
+  double eso_rms_error_deg{0.0};  ///< ESO z1 vs true angle, whole run
+  bool has_step{false};           ///< the figures below are the channel's first step
+  StepResult first_step;
+  std::vector<StepResult> steps;
+  std::vector<DisturbanceResult> disturbances;
+};
+
+struct CriterionResult {
+  scenario::PassCriterion criterion;
+  double value{0.0};
+  bool pass{false};
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::string preset;
+  std::string status;              ///< completed | diverged
+  std::string divergence_reason;
+  double divergence_time_s{0.0};
+  double sim_time_s{0.0};
+  double wall_time_s{0.0};
+  std::uint64_t steps{0};          ///< plant steps simulated
+  double plant_rate_hz{0.0}, controller_rate_hz{0.0};
+  std::uint64_t rejected_controller_inputs{0};
+  std::uint64_t sensor_dropouts{0};
+  std::array<ChannelSummary, scenario::kChannelCount> channels{};
+  std::vector<CriterionResult> criteria;
+  bool pass{true};                 ///< completed and every criterion met
+};
+
+/// Computes the summary from the run's recording.
+RunSummary summarise(const ClosedLoop& loop, double wall_time_s);
+
+/// The value of a per-channel metric by its summary.json name; NaN if not applicable.
+double channel_metric(const ChannelSummary& c, const std::string& metric);
+
+}  // namespace heli::sim

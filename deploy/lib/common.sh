@@ -1,0 +1,52 @@
+# Shared by deploy/run.sh and tests/run.sh: install what is missing, configure, build.
+# Sourced, not run. Everything lands in build/ (incremental).
+
+HELI_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+
+# Debian 12 packages the build and the plots need (no downloads at build time, nothing vendored).
+HELI_PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib python3-numpy
+)
+
+heli_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+heli_ensure_packages() {
+  local missing=()
+  local p
+  for p in "${HELI_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  local cmd="apt-get install -y --no-install-recommends ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "Missing Debian packages. Run as root:" >&2
+    echo "  apt-get update && $cmd" >&2
+    exit 1
+  fi
+  heli_log "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# heli_build BUILD_DIR [extra cmake args...]
+heli_build() {
+  local dir="$1"
+  shift
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    heli_log "configuring $dir"
+    cmake -S "$HELI_ROOT" -B "$dir" -G Ninja "$@" >/dev/null
+  elif [ $# -gt 0 ]; then
+    cmake -S "$HELI_ROOT" -B "$dir" "$@" >/dev/null
+  fi
+  heli_log "building $dir"
+  cmake --build "$dir" -j "$(nproc)"
+}

@@ -1,0 +1,7 @@
+# heli-microbench: Google Benchmark timings of the compute parts (targets in issue 2:
+# ADRC three-channel step <= 200 ns, plant RK4 step <= 5 us, paper scenario >= 200x real time).
+find_package(benchmark REQUIRED)
+add_executable(heli-microbench micro_compute.cpp)
+target_link_libraries(heli-microbench PRIVATE heli_config heli_sim benchmark::benchmark)
+target_compile_definitions(heli-microbench PRIVATE HELI_DEPLOY_DIR="${HELI_DEPLOY_DIR}")
+heli_target_warnings(heli-microbench)

@@ -1,0 +1,97 @@
+// Microbenchmarks of one step of each compute part, on the shipped configuration.
+// Run: build/bin/heli-microbench   (add --benchmark_repetitions=5 for spread)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "heli/config/run_yaml.hpp"
+#include "heli/model/dynamics.hpp"
+#include "heli/sim/closed_loop.hpp"
+
+namespace {
+
+heli::sim::RunInputs paper_inputs() {
+  return heli::config::load_run_inputs(std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml");
+}
+
+void BM_AdrcThreeChannelStep(benchmark::State& state) {
+  const heli::sim::RunInputs in = paper_inputs();
+  const heli::control::NominalModel nominal =
+      heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch);
+  heli::control::ThreeChannelAdrc adrc;
+  adrc.configure(in.controller, nominal, heli::sim::input_limits(in.nominal));
+  adrc.reset(heli::math::Euler{});
+  heli::control::AdrcInput input;
+  input.dt_s = in.controller.h_s;
+  double t = 0.0;
+  for (auto _ : state) {
+    // A slowly varying measurement keeps every branch of fhan/fal honest.
+    input.measured.roll_rad = 0.01 * std::sin(t);
+    input.measured.pitch_rad = 0.01 * std::cos(t);
+    input.reference.roll_rad = 0.1;
+    t += 1e-3;
+    benchmark::DoNotOptimize(adrc.update(input));
+  }
+}
+BENCHMARK(BM_AdrcThreeChannelStep);
+
+void BM_PlantRk4Step(benchmark::State& state) {
+  const heli::sim::RunInputs in = paper_inputs();
+  const heli::model::TrimResult trim = heli::model::trim_hover(in.plant);
+  heli::model::Plant plant;
+  plant.configure(in.plant);
+  plant.reset(trim.state);
+  heli::model::ActuatorCommand cmd = trim.command;
+  const heli::model::Environment env{};
+  for (auto _ : state) {
+    cmd.lat_cyclic_rad = trim.command.lat_cyclic_rad + 1e-4;
+    plant.step(cmd, env, 1e-3);
+    benchmark::DoNotOptimize(plant.state());
+  }
+}
+BENCHMARK(BM_PlantRk4Step);
+
+void BM_PlantDerivative(benchmark::State& state) {
+  const heli::sim::RunInputs in = paper_inputs();
+  const heli::model::TrimResult trim = heli::model::trim_hover(in.plant);
+  const heli::model::Environment env{};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(heli::model::derivative(in.plant, trim.state, trim.command, env));
+  }
+}
+BENCHMARK(BM_PlantDerivative);
+
+void BM_SensorSuiteStep(benchmark::State& state) {
+  const heli::sim::RunInputs in = paper_inputs();
+  heli::sensors::SensorSuite suite;
+  suite.configure(in.sensors, in.scenario.plant_rate_hz);
+  suite.reset();
+  heli::sensors::SensorTruth truth{};
+  for (auto _ : state) {
+    truth.t_s += 1e-3;
+    benchmark::DoNotOptimize(suite.update(truth));
+  }
+}
+BENCHMARK(BM_SensorSuiteStep);
+
+// The whole paper scenario in-process; reports the real-time factor (target >= 200x).
+void BM_PaperScenario(benchmark::State& state) {
+  const heli::sim::RunInputs in = paper_inputs();
+  heli::sim::ClosedLoop loop;
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    loop.configure(in);
+    state.ResumeTiming();
+    while (loop.step()) {
+    }
+    sim_s += in.scenario.duration_s;
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperScenario)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,155 @@
+// heli-sim: runs one scenario in one process and writes timeseries.csv, summary.json and plots.
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+
+#include "heli/config/run_yaml.hpp"
+#include "heli/config/yaml_reader.hpp"
+#include "heli/report/report.hpp"
+#include "heli/sim/closed_loop.hpp"
+#include "heli/sim/summary.hpp"
+#include "progress.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitConfig = 1;        // bad input: a file, a field, a value
+constexpr int kExitCriteria = 3;      // the run diverged or missed the scenario's pass criteria
+constexpr int kExitOutput = 4;        // results could not be written
+
+std::shared_ptr<spdlog::logger> make_logger(const std::string& log_file, bool quiet) {
+  std::vector<spdlog::sink_ptr> sinks;
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  console->set_level(quiet ? spdlog::level::warn : spdlog::level::info);
+  sinks.push_back(console);
+  if (!log_file.empty()) {
+    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, true));
+  }
+  auto log = std::make_shared<spdlog::logger>("heli-sim", sinks.begin(), sinks.end());
+  log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  log->set_level(spdlog::level::info);
+  return log;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "heli-sim: closed-loop attitude simulation of a small unmanned helicopter with the\n"
+      "three-channel ADRC (plant + sensors + controller in one process, deterministic).\n"
+      "Writes OUT/timeseries.csv (SI units in every column name), OUT/summary.json\n"
+      "(per-channel tracking metrics in degrees and seconds), OUT/*.png and OUT/heli-sim.log."};
+  std::string scenario_file;
+  std::string out_dir;
+  std::string preset;
+  bool no_plots = false;
+  bool quiet = false;
+  app.add_option("--scenario", scenario_file, "scenario YAML, e.g. deploy/scenarios/paper.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder (created if missing)")->required();
+  app.add_option("--preset", preset,
+                 "controller preset replacing the scenario's: a name (paper, tuned) or a file");
+  app.add_flag("--no-plots", no_plots, "skip the PNG plots");
+  app.add_flag("-q,--quiet", quiet, "only warnings and errors on the terminal");
+  app.footer(
+      "Exit codes: 0 run completed and met the scenario's criteria; 1 bad input (the message\n"
+      "names file, field, value and what is accepted); 3 diverged or missed a criterion;\n"
+      "4 results could not be written.");
+  CLI11_PARSE(app, argc, argv);
+
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "heli-sim: --out %s: cannot create folder: %s\n", out_dir.c_str(),
+                 ec.message().c_str());
+    return kExitOutput;
+  }
+  auto log = make_logger((std::filesystem::path(out_dir) / "heli-sim.log").string(), quiet);
+
+  heli::sim::ClosedLoop loop;
+  try {
+    const heli::sim::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
+    log->info("scenario '{}' ({}): {:.1f} s, plant {:.0f} Hz, controller {:.0f} Hz",
+              inputs.scenario.name, scenario_file, inputs.scenario.duration_s,
+              inputs.scenario.plant_rate_hz, inputs.scenario.controller_rate_hz);
+    log->info("plant: {}; controller's model: {}; sensors: {}", inputs.scenario.helicopter_file,
+              inputs.scenario.nominal_helicopter_file, inputs.scenario.sensors_file);
+    log->info("controller preset '{}' ({})", inputs.controller.preset_name,
+              inputs.scenario.controller_file);
+    loop.configure(inputs);
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitConfig;
+  }
+  const auto& trim = loop.plant_trim();
+  log->info(
+      "hover trim: collective {:.3f} deg, lon {:.3f} deg, lat {:.3f} deg, pedal {:.3f} deg, "
+      "roll {:.3f} deg, pitch {:.3f} deg (residual {:.1e}, {} iterations)",
+      heli::math::rad_to_deg(trim.command.collective_rad),
+      heli::math::rad_to_deg(trim.command.lon_cyclic_rad),
+      heli::math::rad_to_deg(trim.command.lat_cyclic_rad),
+      heli::math::rad_to_deg(trim.command.pedal_rad),
+      heli::math::rad_to_deg(trim.attitude.roll_rad),
+      heli::math::rad_to_deg(trim.attitude.pitch_rad), trim.max_residual, trim.iterations);
+
+  heli::tools::ProgressBar bar(loop.total_steps(), !quiet && heli::tools::stderr_is_terminal());
+  const double dt = 1.0 / loop.inputs().scenario.plant_rate_hz;
+  const std::uint64_t stride = std::max<std::uint64_t>(1, loop.total_steps() / 200);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (loop.step()) {
+    if (loop.steps_done() % stride == 0) {
+      bar.update(loop.steps_done(), static_cast<double>(loop.steps_done()) * dt);
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  bar.update(loop.total_steps(), static_cast<double>(loop.steps_done()) * dt);
+  bar.finish();
+
+  const heli::sim::RunSummary summary = heli::sim::summarise(loop, wall);
+  if (loop.status() == heli::sim::RunStatus::kDiverged) {
+    log->error("run diverged at t = {:.3f} s: {}", loop.divergence_time_s(),
+               loop.divergence_reason());
+  }
+  log->info("simulated {:.2f} s in {:.3f} s wall ({:.0f}x real time)", summary.sim_time_s, wall,
+            wall > 0 ? summary.sim_time_s / wall : 0.0);
+
+  const std::filesystem::path out(out_dir);
+  try {
+    heli::report::write_csv((out / "timeseries.csv").string(), loop.rows());
+    heli::report::write_json((out / "summary.json").string(),
+                             heli::report::summary_to_json(summary));
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitOutput;
+  }
+  for (std::size_t c = 0; c < heli::scenario::kChannelCount; ++c) {
+    const auto& ch = summary.channels[c];
+    log->info("{:>5}: RMS error {:.3f} deg, max {:.3f} deg, ESO RMS {:.3f} deg{}",
+              heli::scenario::kChannelNames[c], ch.rms_error_deg, ch.max_error_deg,
+              ch.eso_rms_error_deg,
+              ch.has_step ? fmt::format(", first step: overshoot {:.2f} %, settling {:.3f} s",
+                                        ch.first_step.overshoot_pct,
+                                        ch.first_step.settling_time_s)
+                          : std::string());
+  }
+  for (const auto& cr : summary.criteria) {
+    (cr.pass ? log->info("criterion {}.{} <= {}: {:.4g} pass", cr.criterion.channel,
+                         cr.criterion.metric, cr.criterion.max, cr.value)
+             : log->warn("criterion {}.{} <= {}: {:.4g} FAIL", cr.criterion.channel,
+                         cr.criterion.metric, cr.criterion.max, cr.value));
+  }
+  if (!no_plots) {
+    std::string err;
+    if (heli::report::write_plots(out.string(), err) != 0) {
+      log->warn("plots not written: {}", err);
+    }
+  }
+  log->info("results in {}/ (timeseries.csv, summary.json{})", out.string(),
+            no_plots ? "" : ", tracking.png, actuators.png, eso_*.png");
+  return summary.pass ? kExitOk : kExitCriteria;
+}

@@ -1,0 +1,153 @@
+// ADRC preset loader: the shipped presets load at 1000 Hz; bad files fail naming file and field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "heli/config/control_yaml.hpp"
+#include "heli/control/presets.hpp"
+
+namespace heli::config {
+namespace {
+
+constexpr double kH = 0.001;
+const std::string kDir = std::string(HELI_DEPLOY_DIR) + "/config/controller/";
+
+// Writes `text` to a temporary file and returns its path.
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "heli_control_yaml_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* const kValid = R"(preset: custom
+rate_hz: 1000
+roll:
+  td: {r: 10}
+  eso: {type: linear, omega0: 50}
+  nlsef: {type: linear, kp: 36, kd: 12}
+  u_limit: 200
+pitch:
+  td: {r: 10, h_s: 0.002}
+  eso: {type: nonlinear, beta1: 100, beta2: 300, beta3: 1000, delta: 0.01}
+  nlsef: {type: fal, kp: 36, kd: 12, alpha1: 0.75, alpha2: 1.25, delta: 0.01}
+  u_limit: 200
+yaw:
+  td: {r: 5}
+  eso: {type: linear, beta1: 90, beta2: 2700, beta3: 27000, b0: 2}
+  nlsef: {type: fhan, r1: 50, h1_s: 0.2, c: 0.8}
+  u_limit: 100
+  reference_feedforward: true
+)";
+
+// Expects load to throw a ConfigError whose message contains every fragment.
+void expect_config_error(const std::string& file, double h_s,
+                         std::initializer_list<std::string> fragments) {
+  try {
+    load_adrc_preset(file, h_s);
+    FAIL() << "expected ConfigError for " << file;
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    for (const std::string& f : fragments) {
+      EXPECT_NE(msg.find(f), std::string::npos) << "missing '" << f << "' in: " << msg;
+    }
+  }
+}
+
+TEST(ControlYaml, GivenShippedPaperYaml_WhenLoadedAt1kHz_ThenEqualsPaperPreset) {
+  // GIVEN deploy/config/controller/paper.yaml  WHEN loaded at 1000 Hz
+  const control::AdrcParams p = load_adrc_preset(kDir + "paper.yaml", kH);
+  const control::AdrcParams ref = control::paper_preset(kH);
+  // THEN it is the section 4.1 preset
+  EXPECT_EQ(p.preset_name, "paper");
+  EXPECT_DOUBLE_EQ(p.h_s, kH);
+  EXPECT_DOUBLE_EQ(p.roll.eso.beta3, ref.roll.eso.beta3);
+  EXPECT_DOUBLE_EQ(p.yaw.nlsef.r1, ref.yaw.nlsef.r1);
+  EXPECT_EQ(p.pitch.eso.type, control::EsoType::kNonlinear);
+}
+
+TEST(ControlYaml, GivenShippedTunedYaml_WhenLoadedAt1kHz_ThenLinearEsoConverges) {
+  // GIVEN deploy/config/controller/tuned.yaml  WHEN loaded at 1000 Hz
+  const control::AdrcParams p = load_adrc_preset(kDir + "tuned.yaml", kH);
+  EXPECT_EQ(p.preset_name, "tuned");
+  // THEN every channel's ESO converges on y'' = 3 + u (|z1 - y| < 1e-4 after 1 s, z3 -> 3)
+  for (const control::ChannelParams* c : {&p.roll, &p.pitch, &p.yaw}) {
+    EXPECT_EQ(c->eso.type, control::EsoType::kLinear);
+    control::ExtendedStateObserver eso;
+    eso.configure(c->eso);
+    eso.reset(0.0);
+    double y = 0.1;
+    double ydot = 0.0;
+    double max_err = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+      const double u = std::sin(2.0 * k * kH);
+      eso.update(y, u, kH);
+      const double a = 3.0 + c->eso.b0 * u;
+      y += kH * ydot + 0.5 * kH * kH * a;
+      ydot += kH * a;
+      if (k >= 1000) max_err = std::max(max_err, std::fabs(eso.z1() - y));
+    }
+    EXPECT_LT(max_err, 1e-4);
+    EXPECT_NEAR(eso.z3(), 3.0, 1e-3);
+  }
+}
+
+TEST(ControlYaml, GivenAllForms_WhenLoaded_ThenFieldsMapped) {
+  // GIVEN a file using every ESO / NLSEF form  WHEN loaded
+  const control::AdrcParams p = load_adrc_preset(write_temp("forms.yaml", kValid), kH);
+  // THEN each field lands where it belongs
+  EXPECT_DOUBLE_EQ(p.roll.eso.beta1, 150.0);
+  EXPECT_DOUBLE_EQ(p.roll.nlsef.kp, 36.0);
+  EXPECT_DOUBLE_EQ(p.roll.td.h_s, kH);
+  EXPECT_DOUBLE_EQ(p.pitch.td.h_s, 0.002);
+  EXPECT_EQ(p.pitch.eso.type, control::EsoType::kNonlinear);
+  EXPECT_DOUBLE_EQ(p.pitch.eso.delta, 0.01);
+  EXPECT_EQ(p.pitch.nlsef.type, control::NlsefType::kFal);
+  EXPECT_DOUBLE_EQ(p.pitch.nlsef.alpha2, 1.25);
+  EXPECT_DOUBLE_EQ(p.yaw.eso.b0, 2.0);
+  EXPECT_EQ(p.yaw.nlsef.type, control::NlsefType::kFhan);
+  EXPECT_DOUBLE_EQ(p.yaw.nlsef.c, 0.8);
+  EXPECT_TRUE(p.yaw.reference_feedforward);
+  EXPECT_FALSE(p.roll.reference_feedforward);
+}
+
+TEST(ControlYaml, GivenRateMismatch_WhenLoaded_ThenConfigErrorNamesRateHz) {
+  // GIVEN the 1000 Hz presets  WHEN loaded for a 500 Hz run  THEN rate_hz is named with the file
+  expect_config_error(kDir + "tuned.yaml", 0.002, {"tuned.yaml", "rate_hz", "got 1000", "500"});
+  expect_config_error(kDir + "paper.yaml", 0.002, {"paper.yaml", "rate_hz"});
+}
+
+TEST(ControlYaml, GivenUnknownKey_WhenLoaded_ThenConfigErrorNamesIt) {
+  // GIVEN a typo inside roll.eso  WHEN loaded  THEN the file and roll.eso.omega_0 are named
+  std::string text = kValid;
+  text.replace(text.find("omega0: 50"), 10, "omega_0: 50");
+  expect_config_error(write_temp("typo.yaml", text), kH, {"typo.yaml", "roll.eso.omega_0", "unknown"});
+  // GIVEN a channel list next to rule: paper  THEN refused as well
+  expect_config_error(write_temp("mixed.yaml", "preset: p\nrate_hz: 1000\nrule: paper\nroll: {}\n"), kH,
+                      {"mixed.yaml", "roll"});
+}
+
+TEST(ControlYaml, GivenBadType_WhenLoaded_ThenConfigErrorNamesField) {
+  // GIVEN u_limit: fast, and an unknown ESO type
+  std::string text = kValid;
+  text.replace(text.find("u_limit: 200"), 12, "u_limit: fast");
+  expect_config_error(write_temp("type.yaml", text), kH, {"type.yaml", "roll.u_limit", "'fast'"});
+  text = kValid;
+  text.replace(text.find("type: nonlinear"), 15, "type: kalman");
+  expect_config_error(write_temp("esotype.yaml", text), kH,
+                      {"esotype.yaml", "pitch.eso.type", "'kalman'", "linear, nonlinear"});
+}
+
+TEST(ControlYaml, GivenValueRejectedByValidate_WhenLoaded_ThenFileAndFieldNamed) {
+  // GIVEN delta: 0 in the NLESO, then omega0 * h = 3  WHEN loaded  THEN validate's path + file
+  std::string text = kValid;
+  text.replace(text.find("delta: 0.01}"), 12, "delta: 0}");
+  expect_config_error(write_temp("delta.yaml", text), kH, {"delta.yaml", "pitch.eso.delta: got 0"});
+  text = kValid;
+  text.replace(text.find("omega0: 50"), 10, "omega0: 3000");
+  expect_config_error(write_temp("omega.yaml", text), kH, {"omega.yaml", "roll.eso.omega0", "0.5"});
+}
+
+}  // namespace
+}  // namespace heli::config

@@ -1,0 +1,305 @@
+// Three-channel ADRC with decoupling (eq 24) on an exactly-known plant:
+// [phi'', theta'', psi''] = G(phi, theta) (u - u_trim) + d, G from the same NominalModel.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+#include "heli/control/adrc.hpp"
+#include "heli/control/presets.hpp"
+
+// Counting global allocator: every operator new in this test binary goes through here.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace heli::control {
+namespace {
+
+constexpr double kH = 0.001;
+
+NominalModel test_model() {
+  NominalModel m;
+  m.inertia_kgm2 = Vec3(0.18, 0.34, 0.28);  // X-Cell 60 (Gavrilets 2001)
+  // Rows L, M, N; columns [pedal, lon, lat]; cyclic ~ (K_beta + T h) * 4.2 rad/rad, with some
+  // cross-coupling so the decoupling is exercised.
+  m.control_moment_nm_per_rad << 2.0, 5.0, 300.0,  //
+      0.0, 280.0, -10.0,                            //
+      25.0, 0.0, 0.0;
+  m.trim_input_rad = Vec3(0.05, 0.01, -0.02);
+  m.trim_collective_rad = 0.09;
+  return m;
+}
+
+InputLimits wide_limits() {
+  InputLimits l;
+  l.min_rad = Vec3(-0.5, -0.3, -0.3);
+  l.max_rad = Vec3(0.5, 0.3, 0.3);
+  return l;
+}
+
+AdrcParams tuned_like() {
+  AdrcParams p;
+  p.preset_name = "test";
+  p.h_s = kH;
+  p.roll = linear_channel(kH, 8.0, 60.0, 10.0, 200.0);
+  p.pitch = linear_channel(kH, 8.0, 60.0, 10.0, 200.0);
+  p.yaw = linear_channel(kH, 4.0, 40.0, 5.0, 100.0);
+  return p;
+}
+
+struct Plant {
+  NominalModel model;
+  Vec3 d{Vec3(1.5, -2.0, 0.7)};  // [rad/s^2] disturbance unknown to the controller
+  Vec3 angle{Vec3::Zero()};      // continuous [phi, theta, psi] [rad]
+  Vec3 rate{Vec3::Zero()};
+  void step(const Vec3& u) {
+    const Vec3 acc = decoupling_matrix(model, angle(0), angle(1)) * (u - model.trim_input_rad) + d;
+    angle += kH * rate + 0.5 * kH * kH * acc;
+    rate += kH * acc;
+  }
+  Euler measured() const {
+    return Euler{angle(0), angle(1), heli::math::wrap_pi(angle(2))};
+  }
+};
+
+AdrcInput input(const Euler& ref, const Euler& meas) {
+  AdrcInput in;
+  in.reference = ref;
+  in.measured = meas;
+  in.dt_s = kH;
+  return in;
+}
+
+TEST(ThreeChannelAdrc, GivenKnownPlant_WhenSteppedOnAllAxes_ThenConverges) {
+  // GIVEN the exact plant with a constant disturbance on all three axes
+  ThreeChannelAdrc adrc;
+  adrc.configure(tuned_like(), test_model(), wide_limits());
+  Plant plant;
+  plant.model = test_model();
+  adrc.reset(plant.measured());
+  const Euler ref{0.2, -0.1, 0.5};
+  AdrcOutput out;
+  // WHEN stepped for 5 s
+  for (int k = 0; k < 5000; ++k) {
+    out = adrc.update(input(ref, plant.measured()));
+    ASSERT_TRUE(out.input_valid);
+    plant.step(out.u_rad);
+  }
+  // THEN all angles settle and z3 equals each axis's disturbance
+  EXPECT_NEAR(plant.angle(0), 0.2, 1e-3);
+  EXPECT_NEAR(plant.angle(1), -0.1, 1e-3);
+  EXPECT_NEAR(plant.angle(2), 0.5, 1e-3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(out.channel[static_cast<std::size_t>(i)].z3, plant.d(i), 0.05) << "axis " << i;
+  }
+  EXPECT_DOUBLE_EQ(out.collective_rad, 0.09);
+  EXPECT_FALSE(out.saturated);
+  EXPECT_EQ(adrc.rejected_inputs(), 0U);
+}
+
+TEST(ThreeChannelAdrc, GivenTightLimits_WhenSaturated_ThenEsoSeesAppliedAndNoWindUp) {
+  // GIVEN lon cyclic limited to trim +- 0.004 rad (theta'' authority ~ +-3.3 rad/s^2, 2 of which
+  //       the disturbance eats) and a fast TD so a 1 rad pitch step saturates for a while
+  AdrcParams p = tuned_like();
+  p.pitch.td.r = 1000.0;
+  InputLimits l = wide_limits();
+  l.min_rad(1) = 0.006;
+  l.max_rad(1) = 0.014;
+  ThreeChannelAdrc adrc;
+  adrc.configure(p, test_model(), l);
+  Plant plant;
+  plant.model = test_model();
+  adrc.reset(plant.measured());
+  double max_z3_err_sat = 0.0;
+  int saturated_steps = 0;
+  double pitch_max = 0.0;
+  // WHEN stepped to pitch 1 rad for 6 s
+  for (int k = 0; k < 6000; ++k) {
+    const AdrcOutput out = adrc.update(input(Euler{0.0, 1.0, 0.0}, plant.measured()));
+    if (out.saturated && k > 300) {
+      ++saturated_steps;
+      max_z3_err_sat = std::max(max_z3_err_sat, std::fabs(out.channel[1].z3 - plant.d(1)));
+    }
+    plant.step(out.u_rad);
+    pitch_max = std::max(pitch_max, plant.angle(1));
+  }
+  // THEN it did saturate; z3 kept tracking the real disturbance; no large overshoot on release
+  EXPECT_GT(saturated_steps, 500);
+  RecordProperty("saturated_steps", saturated_steps);
+  RecordProperty("pitch_overshoot_rad", std::to_string(pitch_max - 1.0));
+  EXPECT_LT(max_z3_err_sat, 1.0);
+  EXPECT_LT(pitch_max, 1.05);
+  EXPECT_NEAR(plant.angle(1), 1.0, 2e-3);
+}
+
+TEST(ThreeChannelAdrc, GivenNanMeasurement_WhenUpdated_ThenOutputHeldAndStateUntouched) {
+  // GIVEN two identical controllers after 200 identical steps
+  ThreeChannelAdrc a;
+  ThreeChannelAdrc b;
+  a.configure(tuned_like(), test_model(), wide_limits());
+  b.configure(tuned_like(), test_model(), wide_limits());
+  Plant plant;
+  plant.model = test_model();
+  const Euler ref{0.1, 0.05, -0.2};
+  AdrcOutput last;
+  for (int k = 0; k < 200; ++k) {
+    last = a.update(input(ref, plant.measured()));
+    b.update(input(ref, plant.measured()));
+    plant.step(last.u_rad);
+  }
+  // WHEN controller a gets a NaN roll measurement
+  Euler bad = plant.measured();
+  bad.roll_rad = std::nan("");
+  const AdrcOutput held = a.update(input(ref, bad));
+  // THEN it holds the last output, flags it, counts it
+  EXPECT_FALSE(held.input_valid);
+  EXPECT_EQ(held.u_rad, last.u_rad);
+  EXPECT_EQ(a.rejected_inputs(), 1U);
+  // AND the next valid input continues exactly as if the NaN had never arrived
+  const AdrcOutput next_a = a.update(input(ref, plant.measured()));
+  const AdrcOutput next_b = b.update(input(ref, plant.measured()));
+  EXPECT_TRUE(next_a.input_valid);
+  EXPECT_EQ(next_a.u_rad, next_b.u_rad);
+  EXPECT_DOUBLE_EQ(next_a.channel[0].z3, next_b.channel[0].z3);
+  // AND a NaN reference is rejected too
+  Euler bad_ref = ref;
+  bad_ref.yaw_rad = std::nan("");
+  EXPECT_FALSE(a.update(input(bad_ref, plant.measured())).input_valid);
+  EXPECT_EQ(a.rejected_inputs(), 2U);
+}
+
+TEST(ThreeChannelAdrc, GivenBadDt_WhenUpdated_ThenRejected) {
+  // GIVEN a configured controller
+  ThreeChannelAdrc adrc;
+  adrc.configure(tuned_like(), test_model(), wide_limits());
+  AdrcInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
+  // WHEN dt = 0, dt < 0, dt = 10 h, NaN
+  for (double dt : {0.0, -kH, 10.0 * kH, std::nan("")}) {
+    in.dt_s = dt;
+    EXPECT_FALSE(adrc.update(in).input_valid) << "dt " << dt;
+  }
+  // THEN each one is counted, and a good dt is accepted again
+  EXPECT_EQ(adrc.rejected_inputs(), 4U);
+  in.dt_s = 1.1 * kH;
+  EXPECT_TRUE(adrc.update(in).input_valid);
+}
+
+TEST(ThreeChannelAdrc, GivenConfigured_WhenUpdated_ThenNoHeapAllocation) {
+  // GIVEN a configured, reset controller
+  ThreeChannelAdrc adrc;
+  adrc.configure(tuned_like(), test_model(), wide_limits());
+  Plant plant;
+  plant.model = test_model();
+  adrc.reset(plant.measured());
+  const Euler ref{0.2, -0.1, 3.0};
+  Euler bad;
+  bad.pitch_rad = std::nan("");
+  // WHEN 2000 updates run (valid and rejected inputs)
+  const long before = g_allocations.load();
+  for (int k = 0; k < 2000; ++k) {
+    const AdrcOutput out = adrc.update(input(ref, k % 500 == 7 ? bad : plant.measured()));
+    plant.step(out.u_rad);
+  }
+  const long after = g_allocations.load();
+  // THEN no operator new was called (and the counter itself works)
+  EXPECT_EQ(after - before, 0);
+  auto* probe = new int(3);
+  EXPECT_GT(g_allocations.load(), after);
+  delete probe;
+}
+
+TEST(ThreeChannelAdrc, GivenYawCrossingPi_WhenTracked_ThenShortWayAndNoJumpInU) {
+  // GIVEN yaw at 3.0 rad and a reference of 3.2 rad given wrapped as 3.2 - 2 pi = -3.083
+  ThreeChannelAdrc adrc;
+  adrc.configure(tuned_like(), test_model(), wide_limits());
+  Plant plant;
+  plant.model = test_model();
+  plant.d = Vec3::Zero();
+  plant.angle(2) = 3.0;
+  adrc.reset(plant.measured());
+  const Euler ref{0.0, 0.0, heli::math::wrap_pi(3.2)};
+  ASSERT_LT(ref.yaw_rad, 0.0);
+  double yaw_min = 10.0;
+  double max_du = 0.0;
+  Vec3 u_prev = test_model().trim_input_rad;
+  bool crossed = false;
+  // WHEN tracked for 5 s (the measurement jumps from +pi to -pi on the way)
+  for (int k = 0; k < 5000; ++k) {
+    const AdrcOutput out = adrc.update(input(ref, plant.measured()));
+    if (k > 0) max_du = std::max(max_du, (out.u_rad - u_prev).cwiseAbs().maxCoeff());
+    u_prev = out.u_rad;
+    plant.step(out.u_rad);
+    yaw_min = std::min(yaw_min, plant.angle(2));
+    if (plant.measured().yaw_rad < 0.0) crossed = true;
+  }
+  // THEN the helicopter turns +0.2 rad (not -6.08), the crossing causes no kick in u
+  EXPECT_TRUE(crossed);
+  EXPECT_NEAR(plant.angle(2), 3.2, 1e-3);
+  EXPECT_GT(yaw_min, 2.99);
+  EXPECT_LT(max_du, 1e-3);
+  EXPECT_NEAR(adrc.unwrapped_yaw_rad(), plant.angle(2), 1e-9);
+}
+
+TEST(ThreeChannelAdrc, GivenBadConfiguration_WhenConfigured_ThenThrowsNamingField) {
+  ThreeChannelAdrc adrc;
+  // GIVEN a NaN delta in the roll channel of the paper preset
+  AdrcParams p = paper_preset(kH);
+  p.roll.eso.delta = std::nan("");
+  try {
+    adrc.configure(p, test_model(), wide_limits());
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("roll.eso.delta: got nan"), std::string::npos) << e.what();
+  }
+  // GIVEN h <= 0
+  p = tuned_like();
+  p.h_s = 0.0;
+  EXPECT_THROW(adrc.configure(p, test_model(), wide_limits()), std::invalid_argument);
+  // GIVEN a singular control matrix (no yaw authority)
+  NominalModel m = test_model();
+  m.control_moment_nm_per_rad.row(2).setZero();
+  try {
+    adrc.configure(tuned_like(), m, wide_limits());
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("nominal.control_moment_nm_per_rad"), std::string::npos)
+        << e.what();
+  }
+  // GIVEN a negative inertia, then a trim outside the limits
+  m = test_model();
+  m.inertia_kgm2(1) = -0.34;
+  EXPECT_THROW(adrc.configure(tuned_like(), m, wide_limits()), std::invalid_argument);
+  m = test_model();
+  m.trim_input_rad(0) = 0.9;
+  try {
+    adrc.configure(tuned_like(), m, wide_limits());
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("nominal.trim_input_rad[0]: got 0.9"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace heli::control

@@ -1,0 +1,139 @@
+// Extended state observers on a known double integrator y'' = w + u (w constant, u known).
+// Includes the test that documents defect 2 of the project notes: the paper's NLESO, run
+// exactly as eq 23, self-oscillates.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "heli/control/eso.hpp"
+#include "heli/control/presets.hpp"
+
+namespace heli::control {
+namespace {
+
+constexpr double kH = 0.001;
+constexpr double kDisturbance = 3.0;  // w [rad/s^2]
+
+struct EsoRun {
+  double max_err_z1_late{0.0};   // max |z1 - y| over [t_end - 0.5 s, t_end]
+  double max_err_z1_after1s{0.0};  // max |z1 - y| over [1 s, t_end]
+  double final_z3{0.0};
+};
+
+// Simulates y'' = w + u with u(t) = sin(2t) (known to the observer), exact zero-order hold.
+EsoRun run_eso(const EsoParams& p, double t_end_s) {
+  ExtendedStateObserver eso;
+  eso.configure(p);
+  double y = 0.1;
+  double ydot = 0.0;
+  eso.reset(0.0);  // start with a 0.1 error in z1
+  EsoRun out;
+  const int n = static_cast<int>(std::lround(t_end_s / kH));
+  for (int k = 0; k < n; ++k) {
+    const double t = k * kH;
+    const double u = std::sin(2.0 * t);
+    eso.update(y, u, kH);
+    const double a = kDisturbance + u;
+    y += kH * ydot + 0.5 * kH * kH * a;
+    ydot += kH * a;
+    const double t_next = t + kH;
+    const double err = std::fabs(eso.z1() - y);
+    if (t_next >= 1.0) out.max_err_z1_after1s = std::max(out.max_err_z1_after1s, err);
+    if (t_next >= t_end_s - 0.5) out.max_err_z1_late = std::max(out.max_err_z1_late, err);
+  }
+  out.final_z3 = eso.z3();
+  return out;
+}
+
+TEST(ExtendedStateObserver, GivenLinearEsoOmega50_WhenObservingDoubleIntegrator_ThenConverges) {
+  // GIVEN a linear ESO with omega0 = 50 rad/s, h = 1 ms (omega0 h = 0.05)
+  const EsoParams p = linear_eso_from_bandwidth(50.0);
+  validate(p, kH);
+  // WHEN it observes y'' = 3 + sin(2t) for 3 s
+  const EsoRun r = run_eso(p, 3.0);
+  // THEN |z1 - y| < 1e-4 after 1 s and z3 -> the constant disturbance
+  EXPECT_LT(r.max_err_z1_after1s, 1e-4);
+  EXPECT_NEAR(r.final_z3, kDisturbance, 1e-3);
+}
+
+TEST(ExtendedStateObserver, GivenPaperNleso_WhenObservingDoubleIntegrator_ThenLimitCycleDefect2) {
+  // GIVEN the paper's NLESO (section 4.1: beta = 1/h, 1/(3h^2), 1/(32h^3), delta = 1e-4)
+  const EsoParams p = paper_preset(kH).roll.eso;
+  ASSERT_EQ(p.type, EsoType::kNonlinear);
+  validate(p, kH);  // accepted: the paper preset is implemented exactly
+  // WHEN it observes the same plant for 5 s
+  const EsoRun r = run_eso(p, 5.0);
+  // THEN it does NOT converge: |z1 - y| keeps oscillating (defect 2; the notes measured ~0.16)
+  EXPECT_GT(r.max_err_z1_late, 0.05);
+  RecordProperty("paper_nleso_max_err_last_0_5s", std::to_string(r.max_err_z1_late));
+}
+
+TEST(ExtendedStateObserver, GivenTunedRangeLinearEso_WhenObservingDoubleIntegrator_ThenConverges) {
+  // GIVEN linear ESOs across the tuned preset's range, omega0 = 40..80 rad/s
+  //       (deploy/config/controller/tuned.yaml ships 40; unit.config.control_yaml runs the file)
+  for (double omega0 : {40.0, 60.0, 80.0}) {
+    const EsoParams p = linear_eso_from_bandwidth(omega0);
+    validate(p, kH);
+    // WHEN observing for 3 s  THEN it converges (no limit cycle)
+    const EsoRun r = run_eso(p, 3.0);
+    EXPECT_LT(r.max_err_z1_late, 1e-6) << "omega0 " << omega0;
+    EXPECT_NEAR(r.final_z3, kDisturbance, 1e-3) << "omega0 " << omega0;
+  }
+}
+
+TEST(ExtendedStateObserver, GivenBandwidthGains_WhenPoleRadiusComputed_ThenEqualsOneMinusOmegaH) {
+  // GIVEN beta = 3w, 3w^2, w^3  WHEN the forward-Euler error poles are computed
+  // THEN the radius is |1 - w h| (triple pole: the eigen solver resolves it to ~eps^(1/3))
+  for (double wh : {0.05, 0.5, 1.5}) {
+    const EsoParams p = linear_eso_from_bandwidth(wh / kH);
+    EXPECT_NEAR(linear_eso_pole_radius(p.beta1, p.beta2, p.beta3, kH), std::fabs(1.0 - wh), 1e-4);
+  }
+}
+
+TEST(ExtendedStateObserver, GivenOmega0HTooLarge_WhenValidated_ThenRejectedWithRule) {
+  // GIVEN omega0 h = 3 (pole radius 2)
+  const EsoParams p = linear_eso_from_bandwidth(3000.0);
+  // WHEN validated  THEN the message names the field and states the practical rule
+  try {
+    validate(p, kH, "roll.eso");
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("roll.eso.omega0: got omega0*h = 3"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("pole radius < 1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("omega0*h <= ~0.5"), std::string::npos) << msg;
+  }
+}
+
+TEST(ExtendedStateObserver, GivenBadFields_WhenValidated_ThenMessageNamesField) {
+  // GIVEN a nonlinear ESO with delta <= 0, a NaN beta, a bad step
+  EsoParams nl = paper_preset(kH).roll.eso;
+  nl.delta = 0.0;
+  // WHEN validated  THEN each names its field
+  try {
+    validate(nl, kH);
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("eso.delta: got 0"), std::string::npos) << e.what();
+  }
+  EsoParams lin = linear_eso_from_bandwidth(50.0);
+  lin.beta2 = std::nan("");
+  try {
+    validate(lin, kH);
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("eso.beta2: got nan"), std::string::npos) << e.what();
+  }
+  try {
+    validate(linear_eso_from_bandwidth(50.0), -0.001);
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("h_s: got -0.001"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace heli::control
