@@ -85,13 +85,14 @@ control::NlsefParams parse_nlsef(const YamlNode& n) {
 }
 
 control::ChannelParams parse_channel(const YamlNode& n, double h_s) {
-  n.expect_only({"td", "eso", "nlsef", "u_limit", "reference_feedforward"});
+  n.expect_only({"td", "eso", "nlsef", "u_limit", "reference_feedforward", "input_lag_s"});
   control::ChannelParams c;
   c.td = parse_td(n.child("td"), h_s);
   c.eso = parse_eso(n.child("eso"));
   c.nlsef = parse_nlsef(n.child("nlsef"));
   c.u_limit = n.number("u_limit");
   c.reference_feedforward = n.boolean_or("reference_feedforward", false);
+  c.input_lag_s = n.number_or("input_lag_s", 0.0);
   return c;
 }
 
@@ -120,8 +121,9 @@ control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
     root.expect_only({"preset", "rate_hz", "rule"});
     p = control::paper_preset(h_s);
   } else {
-    root.expect_only({"preset", "rate_hz", "roll", "pitch", "yaw"});
+    root.expect_only({"preset", "rate_hz", "rotor_rate_compensation", "roll", "pitch", "yaw"});
     p.h_s = h_s;
+    p.rotor_rate_compensation = root.boolean_or("rotor_rate_compensation", false);
     p.roll = parse_channel(root.child("roll"), h_s);
     p.pitch = parse_channel(root.child("pitch"), h_s);
     p.yaw = parse_channel(root.child("yaw"), h_s);

@@ -48,6 +48,14 @@ void validate(const NominalModel& m) {
     }
   }
   detail::require_finite("nominal.trim_collective_rad", m.trim_collective_rad);
+  detail::require_non_negative("nominal.rate_lead_s", m.rate_lead_s);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      detail::require_finite("nominal.rate_to_input_rad_per_radps(" + std::to_string(i) + "," +
+                                 std::to_string(j) + ")",
+                             m.rate_to_input_rad_per_radps(i, j));
+    }
+  }
   Mat3 inv;
   if (!invert(m.control_moment_nm_per_rad, inv)) {
     detail::fail("nominal.control_moment_nm_per_rad", m.control_moment_nm_per_rad.determinant(),
@@ -118,7 +126,8 @@ AdrcOutput ThreeChannelAdrc::reject() noexcept {
 AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
   const double h = params_.h_s;
   if (!finite(in.reference) || !finite(in.measured) || !std::isfinite(in.dt_s) || in.dt_s <= 0.0 ||
-      std::fabs(in.dt_s - h) > kDtRelTolerance * h) {
+      std::fabs(in.dt_s - h) > kDtRelTolerance * h ||
+      (params_.rotor_rate_compensation && !in.measured_rates_radps.allFinite())) {
     return reject();
   }
   const Mat3 g = decoupling_matrix(model_, in.measured.roll_rad, in.measured.pitch_rad);
@@ -137,11 +146,24 @@ AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
                         channels_[1].update(in.reference.pitch_rad, in.measured.pitch_rad, in.dt_s),
                         channels_[2].update(yaw_ref_rad, yaw_unwrapped_rad_, in.dt_s));
 
-  // Eq 24 about trim, then the actuator limits.
+  // Eq 24 about trim (plus the nominal rotor-rate term when enabled), then the actuator limits.
+  Vec3 u_rate = Vec3::Zero();
+  if (params_.rotor_rate_compensation) {
+    // Body-rate derivative from the ESOs' Euler-angle accelerations (omega_dot ~ W^-1 eta_ddot,
+    // the W_dot omega term neglected as in G), to lead the servo lag.
+    const Vec3 eta_ddot(channels_[0].acceleration_estimate(),
+                        channels_[1].acceleration_estimate(),
+                        channels_[2].acceleration_estimate());
+    const Mat3 w = heli::math::euler_rate_matrix(in.measured.roll_rad, in.measured.pitch_rad);
+    Mat3 w_inv;
+    const Vec3 omega_dot = invert(w, w_inv) ? Vec3(w_inv * eta_ddot) : Vec3::Zero();
+    const Vec3 omega_pred = in.measured_rates_radps + model_.rate_lead_s * omega_dot;
+    u_rate = model_.rate_to_input_rad_per_radps * omega_pred;
+  }
   const Vec3 du = g_inv * u_channels;
-  const Vec3 u_cmd = model_.trim_input_rad + du;
+  const Vec3 u_cmd = model_.trim_input_rad + u_rate + du;
   const Vec3 u_sat = u_cmd.cwiseMax(limits_.min_rad).cwiseMin(limits_.max_rad);
-  const Vec3 u_applied = g * (u_sat - model_.trim_input_rad);
+  const Vec3 u_applied = g * (u_sat - model_.trim_input_rad - u_rate);
 
   AdrcOutput out;
   out.saturated = (u_sat.array() != u_cmd.array()).any();

@@ -1,6 +1,7 @@
 #include "heli/control/adrc_channel.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "validate_util.hpp"
 
@@ -12,6 +13,7 @@ void validate(const ChannelParams& p, double h_s, const std::string& path) {
   validate(p.eso, h_s, join(path, "eso"));
   validate(p.nlsef, join(path, "nlsef"));
   detail::require_positive(join(path, "u_limit"), p.u_limit);
+  detail::require_non_negative(join(path, "input_lag_s"), p.input_lag_s);
 }
 
 void AdrcChannel::configure(const ChannelParams& p, double h_s) {
@@ -29,25 +31,50 @@ void AdrcChannel::reset(double y0) noexcept {
   pending_y_ = y0;
   pending_u_ = 0.0;
   pending_h_s_ = 0.0;
+  lagged_u_ = 0.0;
+  model_x_ = y0;
+  model_v_ = 0.0;
+  model_a_ = 0.0;
   telemetry_ = ChannelTelemetry{y0, 0.0, y0, 0.0, 0.0, 0.0, 0.0};
+}
+
+double AdrcChannel::acceleration_estimate() const noexcept {
+  const double u_now = params_.input_lag_s > 0.0 ? lagged_u_ : pending_u_;
+  return eso_.z3() + params_.eso.b0 * u_now;
 }
 
 double AdrcChannel::update(double reference, double measured, double h_s) noexcept {
   // Finish eq 23 for the previous sample: z(k) from z(k-1), y(k-1) and the applied U(k-1).
-  if (has_pending_) eso_.update(pending_y_, pending_u_, pending_h_s_);
+  if (has_pending_) {
+    double u_seen = pending_u_;
+    if (params_.input_lag_s > 0.0) {
+      // Exact zero-order-hold discretisation of tau * x' = u - x over the step.
+      const double a = 1.0 - std::exp(-pending_h_s_ / params_.input_lag_s);
+      lagged_u_ += a * (pending_u_ - lagged_u_);
+      u_seen = lagged_u_;
+    }
+    eso_.update(pending_y_, u_seen, pending_h_s_);
+  }
 
   // U(k) from z(k) and v(k) (eq 23, corrected sign of eq 18; see nlsef.hpp).
-  const double e1 = td_.v1() - eso_.z1();
-  const double e2 = td_.v2() - eso_.z2();
-  const double u_ff = params_.reference_feedforward ? td_.acceleration(reference) : 0.0;
+  const bool lagged = params_.input_lag_s > 0.0;
+  const double e1 = (lagged ? model_x_ : td_.v1()) - eso_.z1();
+  const double e2 = (lagged ? model_v_ : td_.v2()) - eso_.z2();
+  const double td_acc = td_.acceleration(reference);
+  const double u_ff = params_.reference_feedforward ? td_acc : 0.0;
   const double u0 = nlsef(params_.nlsef, e1, e2) + u_ff;
   const double u_raw = (u0 - eso_.z3()) / params_.eso.b0;
   const double u = std::clamp(u_raw, -params_.u_limit, params_.u_limit);
 
   telemetry_ = ChannelTelemetry{td_.v1(), td_.v2(), eso_.z1(), eso_.z2(), eso_.z3(), u0, u};
 
-  // v(k+1) from v0(k) (eq 11).
+  // v(k+1) from v0(k) (eq 11), and the reference model one step on, in the same Euler order.
   td_.update(reference, h_s);
+  if (lagged) {
+    model_x_ += h_s * model_v_;
+    model_v_ += h_s * model_a_;
+    model_a_ += (1.0 - std::exp(-h_s / params_.input_lag_s)) * (td_acc - model_a_);
+  }
 
   has_pending_ = true;
   pending_y_ = measured;

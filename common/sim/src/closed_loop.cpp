@@ -55,6 +55,18 @@ control::NominalModel make_nominal_model(const model::HelicopterParams& nominal,
   m.trim_input_rad = {trim.command.pedal_rad, trim.command.lon_cyclic_rad,
                       trim.command.lat_cyclic_rad};
   m.trim_collective_rad = trim.command.collective_rad;
+  // The flap-back of the nominal rotor (Gavrilets 2001 flapping equations): steady flapping
+  // [a1s, b1s] = K [lon, lat] - tau_e [q, p], so the cyclic K^-1 tau_e [q, p] cancels the rates.
+  const auto& mr = p.main_rotor;
+  Eigen::Matrix2d k;
+  k << mr.a_lon_rad_per_rad, mr.a_lat_rad_per_rad, mr.b_lon_rad_per_rad, mr.b_lat_rad_per_rad;
+  const Eigen::Matrix2d c = mr.flap_time_constant_s * k.inverse();  // [lon, lat] per [q, p]
+  m.rate_to_input_rad_per_radps.setZero();
+  m.rate_to_input_rad_per_radps(1, 1) = c(0, 0);  // lon from q
+  m.rate_to_input_rad_per_radps(1, 0) = c(0, 1);  // lon from p
+  m.rate_to_input_rad_per_radps(2, 1) = c(1, 0);  // lat from q
+  m.rate_to_input_rad_per_radps(2, 0) = c(1, 1);  // lat from p
+  m.rate_lead_s = p.servo.time_constant_s;
   return m;
 }
 

@@ -32,6 +32,14 @@ struct NominalModel {
   Mat3 control_moment_nm_per_rad{Mat3::Identity()};
   Vec3 trim_input_rad{Vec3::Zero()};  ///< [pedal, lon, lat] at hover trim [rad]
   double trim_collective_rad{0.0};    ///< passed through: the collective holds hover [rad]
+  /// Input [rad] per body rate [rad/s] that cancels the rotor's flap-back from body rates:
+  /// the tip-path plane lags the fuselage (Gavrilets 2001: a1s' = -q - a1s/tau_e + A_lon lon/tau_e,
+  /// b1s' = -p - b1s/tau_e + B_lat lat/tau_e), so a rate p tilts the disc by -tau_e p and
+  /// the rotor acts as a strong rate damper. Rows [pedal, lon, lat], columns [p, q, r].
+  Mat3 rate_to_input_rad_per_radps{Mat3::Zero()};
+  /// Servo time constant [s]: the rate term is applied to the rate predicted this far ahead
+  /// (omega + lead * omega_dot, omega_dot from the ESO), since the servo delays it by that much.
+  double rate_lead_s{0.0};
 };
 
 /// Actuator limits [rad], order [pedal, lon, lat].
@@ -46,6 +54,11 @@ struct AdrcParams {
   ChannelParams roll{};
   ChannelParams pitch{};
   ChannelParams yaw{};
+  /// Adds NominalModel::rate_to_input * measured body rates to the command (the known part of
+  /// f(x) in eq 19, from the nominal rotor model). It removes the rotor's rate coupling, which
+  /// leaves the ESO a double integrator behind a first-order lag instead of a heavily damped,
+  /// rate-command plant. Not in the paper (false reproduces eq 24).
+  bool rotor_rate_compensation{false};
 };
 
 /// Names `h_s`, `roll.eso.delta`, `pitch.nlsef.kp`, ...

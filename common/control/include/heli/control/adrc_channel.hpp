@@ -28,6 +28,14 @@ struct ChannelParams {
   /// Without it the PD part lags the TD's bang-bang profile and a step overshoots by about
   /// r / wc^2 [rad] (measured ~10 % of a 0.2 rad step for r = 2..20, wc = 6..10 rad/s).
   bool reference_feedforward{false};
+  /// Time constant [s] of the actuator path the ESO assumes between U and the acceleration it
+  /// produces (servo plus rotor flapping lag). 0 = none, as in the paper (eq 23). When > 0 the
+  /// ESO is fed the applied U through a first-order lag of this time constant, so z3 estimates
+  /// the disturbance rather than the lag, and the NLSEF error is taken against a reference
+  /// model: the TD trajectory passed through the same lag (what the lagged plant can follow).
+  /// Without the model the TD's acceleration, delayed by the lag, and the feedback on the
+  /// resulting tracking error add up: ~35 % overshoot on a 10 deg step with a 0.125 s lag.
+  double input_lag_s{0.0};
 };
 
 /// Validates every member, naming `<path>.td.r`, `<path>.eso.delta`, `<path>.u_limit`, ...
@@ -57,6 +65,9 @@ class AdrcChannel {
   void observe_applied(double u_applied) noexcept { pending_u_ = u_applied; }
 
   ChannelTelemetry telemetry() const noexcept { return telemetry_; }
+  /// The ESO's estimate of the channel's present acceleration [rad/s^2]: z3 plus the input it
+  /// believes acts now (the lagged U when input_lag_s > 0).
+  double acceleration_estimate() const noexcept;
   const ChannelParams& params() const noexcept { return params_; }
   const ExtendedStateObserver& eso() const noexcept { return eso_; }
   const TrackingDifferentiator& td() const noexcept { return td_; }
@@ -70,6 +81,10 @@ class AdrcChannel {
   double pending_y_{0.0};     // y(k-1) [rad]
   double pending_u_{0.0};     // U applied at k-1 [rad/s^2]
   double pending_h_s_{0.0};   // step that followed k-1 [s]
+  double lagged_u_{0.0};      // applied U through the assumed actuator lag [rad/s^2]
+  double model_x_{0.0};       // reference model: TD trajectory through the lag [rad]
+  double model_v_{0.0};       // [rad/s]
+  double model_a_{0.0};       // [rad/s^2]
 };
 
 }  // namespace heli::control
