@@ -149,5 +149,76 @@ TEST(ControlYaml, GivenValueRejectedByValidate_WhenLoaded_ThenFileAndFieldNamed)
   expect_config_error(write_temp("omega.yaml", text), kH, {"omega.yaml", "roll.eso.omega0", "0.5"});
 }
 
+TEST(ControlYaml, GivenShippedTunedYaml_WhenLoaded_ThenRateCompensationAndInputLagsSet) {
+  // GIVEN deploy/config/controller/tuned.yaml  WHEN loaded at 1000 Hz
+  const control::AdrcParams p = load_adrc_preset(kDir + "tuned.yaml", kH);
+  // THEN the rotor-rate compensation is on and the lags are rotor + servo (cyclic), servo (yaw)
+  EXPECT_TRUE(p.rotor_rate_compensation);
+  EXPECT_DOUBLE_EQ(p.roll.input_lag_s, 0.125);
+  EXPECT_DOUBLE_EQ(p.pitch.input_lag_s, 0.125);
+  EXPECT_DOUBLE_EQ(p.yaw.input_lag_s, 0.025);
+  EXPECT_TRUE(p.roll.reference_feedforward);
+}
+
+TEST(ControlYaml, GivenShippedPaperYaml_WhenLoaded_ThenNoRateCompensationAndNoLag) {
+  // GIVEN deploy/config/controller/paper.yaml (rule: paper)  WHEN loaded
+  const control::AdrcParams p = load_adrc_preset(kDir + "paper.yaml", kH);
+  // THEN eq 23/24 as written: no rate compensation, no input lag on any channel
+  EXPECT_FALSE(p.rotor_rate_compensation);
+  EXPECT_DOUBLE_EQ(p.roll.input_lag_s, 0.0);
+  EXPECT_DOUBLE_EQ(p.pitch.input_lag_s, 0.0);
+  EXPECT_DOUBLE_EQ(p.yaw.input_lag_s, 0.0);
+}
+
+TEST(ControlYaml, GivenNewKeysOmittedOrSet_WhenLoaded_ThenDefaultsAndValuesMapped) {
+  // GIVEN the file without the new keys  WHEN loaded  THEN false and 0 (the paper's structure)
+  const control::AdrcParams d = load_adrc_preset(write_temp("defaults.yaml", kValid), kH);
+  EXPECT_FALSE(d.rotor_rate_compensation);
+  EXPECT_DOUBLE_EQ(d.roll.input_lag_s, 0.0);
+  EXPECT_DOUBLE_EQ(d.yaw.input_lag_s, 0.0);
+  // GIVEN rotor_rate_compensation: true and input_lag_s: 0.05 on pitch only
+  std::string text = kValid;
+  text.replace(text.find("roll:"), 5, "rotor_rate_compensation: true\nroll:");
+  text.replace(text.find("  nlsef: {type: fal"), 0, "  input_lag_s: 0.05\n");
+  const control::AdrcParams p = load_adrc_preset(write_temp("newkeys.yaml", text), kH);
+  // THEN both land in the right place, the other channels keep 0
+  EXPECT_TRUE(p.rotor_rate_compensation);
+  EXPECT_DOUBLE_EQ(p.pitch.input_lag_s, 0.05);
+  EXPECT_DOUBLE_EQ(p.roll.input_lag_s, 0.0);
+  EXPECT_DOUBLE_EQ(p.yaw.input_lag_s, 0.0);
+}
+
+TEST(ControlYaml, GivenUnknownTopLevelKeyNextToRateCompensation_WhenLoaded_ThenConfigErrorNamesIt) {
+  // GIVEN rotor_rate_compensation plus a misspelt sibling  WHEN loaded  THEN the sibling is named
+  std::string text = kValid;
+  text.replace(text.find("roll:"), 5,
+               "rotor_rate_compensation: true\nrotor_rate_lead: 0.02\nroll:");
+  expect_config_error(write_temp("toplevel.yaml", text), kH,
+                      {"toplevel.yaml", "rotor_rate_lead", "unknown"});
+  // GIVEN rotor_rate_compensation next to rule: paper (which lists no options)  THEN refused
+  expect_config_error(
+      write_temp("rulerate.yaml",
+                 "preset: p\nrate_hz: 1000\nrule: paper\nrotor_rate_compensation: true\n"),
+      kH, {"rulerate.yaml", "rotor_rate_compensation", "unknown"});
+}
+
+TEST(ControlYaml, GivenBadRateCompensationOrLag_WhenLoaded_ThenConfigErrorNamesField) {
+  // GIVEN rotor_rate_compensation: maybe  THEN the field, the text and the accepted values
+  std::string text = kValid;
+  text.replace(text.find("roll:"), 5, "rotor_rate_compensation: maybe\nroll:");
+  expect_config_error(write_temp("maybe.yaml", text), kH,
+                      {"maybe.yaml", "rotor_rate_compensation", "'maybe'", "true or false"});
+  // GIVEN input_lag_s: -0.1 on roll  THEN validate's path, with the file
+  text = kValid;
+  text.replace(text.find("  u_limit: 200"), 0, "  input_lag_s: -0.1\n");
+  expect_config_error(write_temp("neglag.yaml", text), kH,
+                      {"neglag.yaml", "roll.input_lag_s: got -0.1"});
+  // GIVEN input_lag_s: slow  THEN the type error names it
+  text = kValid;
+  text.replace(text.find("  u_limit: 200"), 0, "  input_lag_s: slow\n");
+  expect_config_error(write_temp("textlag.yaml", text), kH,
+                      {"textlag.yaml", "roll.input_lag_s", "'slow'"});
+}
+
 }  // namespace
 }  // namespace heli::config

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,9 @@
 // Counting global allocator: every operator new in this test binary goes through here.
 namespace {
 std::atomic<long> g_allocations{0};
+// The deletes free through this volatile pointer: at -O3 GCC otherwise inlines them into a test
+// body, pairs the free() with the replaced operator new and reports -Wmismatched-new-delete.
+void (*volatile g_release)(void*) = std::free;
 }  // namespace
 
 void* operator new(std::size_t size) {
@@ -28,10 +32,10 @@ void* operator new[](std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { g_release(p); }
+void operator delete[](void* p) noexcept { g_release(p); }
+void operator delete(void* p, std::size_t) noexcept { g_release(p); }
+void operator delete[](void* p, std::size_t) noexcept { g_release(p); }
 
 namespace heli::control {
 namespace {
@@ -299,6 +303,195 @@ TEST(ThreeChannelAdrc, GivenBadConfiguration_WhenConfigured_ThenThrowsNamingFiel
     EXPECT_NE(std::string(e.what()).find("nominal.trim_input_rad[0]: got 0.9"), std::string::npos)
         << e.what();
   }
+}
+
+// ---- rotor_rate_compensation: u = u_trim + R (omega + lead W^-1 eta_ddot_est) + G^-1 U ----
+
+// Rows [pedal, lon, lat], columns [p, q, r] [rad per rad/s]: the X-Cell-like diagonal
+// tau_e / B_lat = 0.1 / 4.2 and tau_e / A_lon, plus small cross terms so every entry is exercised.
+Mat3 test_rate_to_input() {
+  Mat3 r;
+  r << 0.001, 0.002, 0.003,  //
+      0.004, 0.0238, 0.005,  //
+      0.0238, 0.006, 0.007;
+  return r;
+}
+
+NominalModel rate_model(double rate_lead_s) {
+  NominalModel m = test_model();
+  m.rate_to_input_rad_per_radps = test_rate_to_input();
+  m.rate_lead_s = rate_lead_s;
+  return m;
+}
+
+AdrcParams with_rate_compensation(bool enabled) {
+  AdrcParams p = tuned_like();
+  p.rotor_rate_compensation = enabled;
+  return p;
+}
+
+TEST(ThreeChannelAdrc, GivenRateCompensation_WhenOnlyRollRateMeasured_ThenLatDiffersByRTimesP) {
+  // GIVEN two controllers with the same nominal model (R set, lead 0.025 s), one compensating
+  ThreeChannelAdrc with;
+  ThreeChannelAdrc without;
+  with.configure(with_rate_compensation(true), rate_model(0.025), wide_limits());
+  without.configure(with_rate_compensation(false), rate_model(0.025), wide_limits());
+  // WHEN both see reference = measurement = level, at rest, except a measured p = 0.5 rad/s
+  AdrcInput in = input(Euler{}, Euler{});
+  in.measured_rates_radps = Vec3(0.5, 0.0, 0.0);
+  const AdrcOutput a = with.update(in);
+  const AdrcOutput b = without.update(in);
+  // THEN (first update: the channels' U and acceleration estimates are 0, so the lead adds
+  //      nothing) the output differs by R * [0.5, 0, 0]: lat by R(2,0) * 0.5
+  ASSERT_TRUE(a.input_valid);
+  ASSERT_TRUE(b.input_valid);
+  const Mat3 r = test_rate_to_input();
+  EXPECT_NEAR(a.u_rad(2) - b.u_rad(2), r(2, 0) * 0.5, 1e-9);
+  EXPECT_NEAR(a.u_rad(1) - b.u_rad(1), r(1, 0) * 0.5, 1e-9);
+  EXPECT_NEAR(a.u_rad(0) - b.u_rad(0), r(0, 0) * 0.5, 1e-9);
+  EXPECT_NEAR(b.u_rad(2), test_model().trim_input_rad(2), 1e-12);  // uncompensated: trim
+  EXPECT_FALSE(a.saturated);
+}
+
+TEST(ThreeChannelAdrc, GivenRateCompensationWithLead_WhenTracking_ThenRateTermUsesPredictedRate) {
+  // GIVEN the same pair of controllers, tilted (roll 0.1, pitch 0.05 rad: W != I), tracking a
+  //       step with a varying measured body rate; unsaturated, so both ESOs observe the same U
+  constexpr double kLeadS = 0.025;
+  ThreeChannelAdrc with;
+  ThreeChannelAdrc without;
+  with.configure(with_rate_compensation(true), rate_model(kLeadS), wide_limits());
+  without.configure(with_rate_compensation(false), rate_model(kLeadS), wide_limits());
+  const Euler meas0{0.1, 0.05, 0.0};
+  with.reset(meas0);
+  without.reset(meas0);
+  const Euler ref{0.15, 0.0, 0.1};
+  const Mat3 r = test_rate_to_input();
+  double max_err = 0.0;
+  double max_lead_part = 0.0;
+  // WHEN 300 updates run on an open-loop measurement sequence (identical for both)
+  for (int k = 0; k < 300; ++k) {
+    const double t = k * kH;
+    const Euler meas{0.1 + 0.02 * t, 0.05 - 0.01 * t, 0.03 * t};
+    AdrcInput in = input(ref, meas);
+    in.measured_rates_radps = Vec3(0.2 + std::sin(10.0 * t), -0.1, 0.3 * std::cos(5.0 * t));
+    const AdrcOutput a = with.update(in);
+    const AdrcOutput b = without.update(in);
+    ASSERT_TRUE(a.input_valid && b.input_valid) << "k " << k;
+    ASSERT_FALSE(a.saturated || b.saturated) << "k " << k;
+    // The channels' acceleration estimates (no input lag): z3 + b0 U, from the telemetry.
+    Vec3 eta_ddot;
+    for (int i = 0; i < 3; ++i) {
+      const ChannelTelemetry& c = a.channel[static_cast<std::size_t>(i)];
+      eta_ddot(i) = c.z3 + c.u;  // b0 = 1 in tuned_like()
+    }
+    const Mat3 w = heli::math::euler_rate_matrix(meas.roll_rad, meas.pitch_rad);
+    const Vec3 lead_part = kLeadS * (w.inverse() * eta_ddot);
+    const Vec3 expected = r * (in.measured_rates_radps + lead_part);
+    // THEN the difference is exactly R (omega + lead W^-1 eta_ddot_est)
+    max_err = std::max(max_err, (a.u_rad - b.u_rad - expected).cwiseAbs().maxCoeff());
+    max_lead_part = std::max(max_lead_part, (r * lead_part).cwiseAbs().maxCoeff());
+    // AND the channels are unaffected by the compensation (the ESO sees G (u - trim - u_rate))
+    EXPECT_NEAR(a.channel[0].z3, b.channel[0].z3, 1e-9) << "k " << k;
+  }
+  EXPECT_LT(max_err, 1e-9);
+  EXPECT_GT(max_lead_part, 1e-4);  // the lead did contribute, so the check above tests it
+  RecordProperty("max_lead_part_rad", std::to_string(max_lead_part));
+}
+
+TEST(ThreeChannelAdrc, GivenRateCompensation_WhenRateIsNan_ThenRejectedAndHeld) {
+  // GIVEN two identical compensating controllers after 100 identical steps
+  ThreeChannelAdrc a;
+  ThreeChannelAdrc b;
+  a.configure(with_rate_compensation(true), rate_model(0.025), wide_limits());
+  b.configure(with_rate_compensation(true), rate_model(0.025), wide_limits());
+  const Euler ref{0.1, 0.0, 0.0};
+  AdrcInput in = input(ref, Euler{});
+  in.measured_rates_radps = Vec3(0.1, -0.2, 0.05);
+  AdrcOutput last;
+  for (int k = 0; k < 100; ++k) {
+    last = a.update(in);
+    b.update(in);
+  }
+  // WHEN a gets a NaN pitch rate
+  AdrcInput bad = in;
+  bad.measured_rates_radps(1) = std::nan("");
+  const AdrcOutput held = a.update(bad);
+  // THEN it is rejected, counted, the last output held
+  EXPECT_FALSE(held.input_valid);
+  EXPECT_EQ(a.rejected_inputs(), 1U);
+  EXPECT_EQ(held.u_rad, last.u_rad);
+  // AND the next valid input continues as if the NaN had never arrived
+  const AdrcOutput next_a = a.update(in);
+  const AdrcOutput next_b = b.update(in);
+  EXPECT_TRUE(next_a.input_valid);
+  EXPECT_EQ(next_a.u_rad, next_b.u_rad);
+  EXPECT_DOUBLE_EQ(next_a.channel[0].z3, next_b.channel[0].z3);
+}
+
+TEST(ThreeChannelAdrc, GivenNoRateCompensation_WhenRateIsNan_ThenIgnored) {
+  // GIVEN a controller without compensation (the rates are unused)
+  ThreeChannelAdrc adrc;
+  adrc.configure(with_rate_compensation(false), rate_model(0.025), wide_limits());
+  AdrcInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
+  // WHEN the rates are NaN / inf
+  in.measured_rates_radps = Vec3(std::nan(""), std::numeric_limits<double>::infinity(), 0.0);
+  const AdrcOutput out = adrc.update(in);
+  // THEN the input is accepted, nothing counted, and the output is finite
+  EXPECT_TRUE(out.input_valid);
+  EXPECT_EQ(adrc.rejected_inputs(), 0U);
+  EXPECT_TRUE(out.u_rad.allFinite());
+}
+
+TEST(ThreeChannelAdrc, GivenBadRateModel_WhenConfigured_ThenThrowsNamingField) {
+  ThreeChannelAdrc adrc;
+  // GIVEN rate_lead_s < 0  WHEN configured  THEN nominal.rate_lead_s is named
+  try {
+    adrc.configure(with_rate_compensation(true), rate_model(-0.01), wide_limits());
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("nominal.rate_lead_s: got -0.01"), std::string::npos)
+        << e.what();
+  }
+  // GIVEN a NaN rate_lead_s  THEN refused as well
+  EXPECT_THROW(
+      adrc.configure(with_rate_compensation(true), rate_model(std::nan("")), wide_limits()),
+      std::invalid_argument);
+  // GIVEN a NaN in rate_to_input(1,2)  THEN the entry is named (also when compensation is off)
+  NominalModel m = rate_model(0.025);
+  m.rate_to_input_rad_per_radps(1, 2) = std::nan("");
+  for (bool enabled : {true, false}) {
+    try {
+      adrc.configure(with_rate_compensation(enabled), m, wide_limits());
+      ADD_FAILURE() << "expected a throw, enabled " << enabled;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("nominal.rate_to_input_rad_per_radps(1,2): got nan"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST(ThreeChannelAdrc, GivenRateCompensation_WhenUpdated_ThenNoHeapAllocation) {
+  // GIVEN a compensating controller with input-lagged channels (the tuned.yaml structure)
+  AdrcParams p = with_rate_compensation(true);
+  p.roll.input_lag_s = 0.125;
+  p.pitch.input_lag_s = 0.125;
+  p.yaw.input_lag_s = 0.025;
+  ThreeChannelAdrc adrc;
+  adrc.configure(p, rate_model(0.025), wide_limits());
+  AdrcInput in = input(Euler{0.1, -0.05, 0.2}, Euler{0.02, 0.01, 0.0});
+  in.measured_rates_radps = Vec3(0.3, -0.2, 0.1);
+  // WHEN 1000 updates run, every 100th with a NaN rate (rejected)
+  const long before = g_allocations.load();
+  for (int k = 0; k < 1000; ++k) {
+    AdrcInput step = in;
+    if (k % 100 == 3) step.measured_rates_radps(0) = std::nan("");
+    (void)adrc.update(step);
+  }
+  const long after = g_allocations.load();
+  // THEN nothing was allocated, and the rejections were counted
+  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(adrc.rejected_inputs(), 10U);
 }
 
 }  // namespace

@@ -151,5 +151,187 @@ TEST(AdrcChannel, GivenInvalidParams_WhenConfigured_ThenThrowsNamingField) {
   }
 }
 
+// ---- input_lag_s: ESO behind a first-order actuator lag, error against a reference model ----
+
+constexpr double kLagTauS = 0.125;   // [s] tuned.yaml roll: rotor tau_e 0.1 + servo 0.025
+constexpr double kLagStepRad = 0.2;  // [rad]
+constexpr double kLagSettleS = 2.0;  // [s] at reference 0 first, so z3 has learnt the disturbance
+constexpr double kLagRunS = 4.0;     // [s] after the step
+
+// x'' = lag_tau(U) + d: the acceleration follows U through tau a' = U - a (forward Euler at kH),
+// the constant disturbance d enters after the lag, as a wind moment would.
+struct LagPlant {
+  double tau_s{kLagTauS};
+  double y{0.0};
+  double ydot{0.0};
+  double a_lag{0.0};  // lagged U [rad/s^2]
+  double acceleration() const { return a_lag + kDisturbance; }
+  void step(double u) {
+    const double a = acceleration();
+    y += kH * ydot + 0.5 * kH * kH * a;
+    ydot += kH * a;
+    a_lag += kH * (u - a_lag) / tau_s;
+  }
+};
+
+// The tuned.yaml roll channel: TD r = 20, linear ESO omega0 = 200, kp = 25, kd = 12,
+// feed-forward, with the given assumed lag.
+ChannelParams lag_channel(double input_lag_s) {
+  ChannelParams p = linear_channel(kH, 5.0, 200.0, 20.0, 200.0, true);
+  p.nlsef.kp = 25.0;
+  p.nlsef.kd = 12.0;
+  p.input_lag_s = input_lag_s;
+  return p;
+}
+
+struct LagStepResult {
+  double overshoot_frac{0.0};    // (y_max - step) / step after the step
+  double late_abs_err_rad{0.0};  // max |y - step| from 1.0 s after the step on
+  double y_final{0.0};
+  double z3_final{0.0};
+  double acc_est_final{0.0};     // acceleration_estimate() at the end [rad/s^2]
+  double max_acc_est_err{0.0};   // max |acceleration_estimate() - true acceleration| after the step
+  double max_unlagged_err{0.0};  // the same for z3 + b0 U (what ignoring the lag would give)
+  double max_true_acc{0.0};      // max |true acceleration| after the step
+};
+
+LagStepResult run_lag_step(const ChannelParams& p, double plant_tau_s) {
+  AdrcChannel ch;
+  ch.configure(p, kH);
+  ch.reset(0.0);
+  LagPlant plant;
+  plant.tau_s = plant_tau_s;
+  const int settle_steps = static_cast<int>(kLagSettleS / kH);
+  const int run_steps = static_cast<int>(kLagRunS / kH);
+  const int late_steps = static_cast<int>(1.0 / kH);
+  LagStepResult out;
+  double y_max = 0.0;
+  for (int k = 0; k < settle_steps + run_steps; ++k) {
+    const bool stepped = k >= settle_steps;
+    const double u = ch.update(stepped ? kLagStepRad : 0.0, plant.y, kH);
+    if (stepped) {
+      // Both sides describe step k: the ESO's z3(k) and lagged U(k), the plant's a_lag(k).
+      const double acc_true = plant.acceleration();
+      const double b0 = p.eso.b0;
+      out.max_acc_est_err =
+          std::max(out.max_acc_est_err, std::fabs(ch.acceleration_estimate() - acc_true));
+      out.max_unlagged_err =
+          std::max(out.max_unlagged_err, std::fabs(ch.eso().z3() + b0 * u - acc_true));
+      out.max_true_acc = std::max(out.max_true_acc, std::fabs(acc_true));
+    }
+    plant.step(u);
+    if (stepped) {
+      y_max = std::max(y_max, plant.y);
+      if (k - settle_steps >= late_steps) {
+        out.late_abs_err_rad = std::max(out.late_abs_err_rad, std::fabs(plant.y - kLagStepRad));
+      }
+    }
+  }
+  out.overshoot_frac = (y_max - kLagStepRad) / kLagStepRad;
+  out.y_final = plant.y;
+  out.z3_final = ch.eso().z3();
+  out.acc_est_final = ch.acceleration_estimate();
+  return out;
+}
+
+TEST(AdrcChannel, GivenLaggedPlantAndMatchingInputLag_WhenStepped_ThenNoOvershootAndSettledIn1s) {
+  // GIVEN x'' = lag_0.125(U) - 4 and the channel told input_lag_s = 0.125, with feed-forward
+  const ChannelParams p = lag_channel(kLagTauS);
+  // WHEN the reference steps by 0.2 rad (after 2 s at 0 with the disturbance acting)
+  const LagStepResult r = run_lag_step(p, kLagTauS);
+  // THEN overshoot < 2 %, within 2 % of the step from 1.0 s on, settled at the end
+  EXPECT_LT(r.overshoot_frac, 0.02);
+  EXPECT_LT(r.late_abs_err_rad, 0.02 * kLagStepRad);
+  EXPECT_NEAR(r.y_final, kLagStepRad, 1e-4);
+  RecordProperty("overshoot_pct_lag_model", std::to_string(100.0 * r.overshoot_frac));
+  RecordProperty("late_abs_err_rad_lag_model", std::to_string(r.late_abs_err_rad));
+}
+
+TEST(AdrcChannel, GivenLaggedPlantAndNoInputLag_WhenStepped_ThenOvershootsMoreThan10Percent) {
+  // GIVEN the same plant and gains, but the channel assumes no lag (eq 23 as written)
+  const ChannelParams p = lag_channel(0.0);
+  // WHEN stepped
+  const LagStepResult r = run_lag_step(p, kLagTauS);
+  // THEN the delayed feed-forward and the feedback add up: overshoot > 10 % (why the feature
+  //      exists); the loop still stays bounded
+  EXPECT_GT(r.overshoot_frac, 0.10);
+  EXPECT_TRUE(std::isfinite(r.y_final));
+  EXPECT_LT(std::fabs(r.y_final), 1.0);
+  RecordProperty("overshoot_pct_no_lag_model", std::to_string(100.0 * r.overshoot_frac));
+}
+
+TEST(AdrcChannel, GivenPlantLagLongerThanAssumed_WhenStepped_ThenOvershootBelow5Percent) {
+  // GIVEN the plant's lag 0.15 s while the channel assumes 0.125 s (20 % mismatch)
+  const ChannelParams p = lag_channel(kLagTauS);
+  // WHEN stepped
+  const LagStepResult r = run_lag_step(p, 0.15);
+  // THEN the ESO absorbs the mismatch: overshoot < 5 %, and the step is still reached
+  EXPECT_LT(r.overshoot_frac, 0.05);
+  EXPECT_NEAR(r.y_final, kLagStepRad, 1e-3);
+  RecordProperty("overshoot_pct_lag_mismatch", std::to_string(100.0 * r.overshoot_frac));
+}
+
+TEST(AdrcChannel,
+     GivenInputLagAndConstantDisturbance_WhenSettled_ThenAccelerationEstimateZeroAndZ3EqualsD) {
+  // GIVEN the lagged plant with d = -4 rad/s^2 and the matching channel
+  const ChannelParams p = lag_channel(kLagTauS);
+  // WHEN a step is tracked and held for 4 s
+  const LagStepResult r = run_lag_step(p, kLagTauS);
+  // THEN z3 -> d, and z3 + b0 * lagged U -> 0 (the plant is at rest, not accelerating)
+  EXPECT_NEAR(r.z3_final, kDisturbance, 1e-2);
+  EXPECT_NEAR(r.acc_est_final, 0.0, 1e-3);
+  // AND during the transient the estimate follows the true acceleration, which z3 + b0 U
+  //     (ignoring the lag) does not
+  EXPECT_GT(r.max_true_acc, 1.0);
+  EXPECT_LT(r.max_acc_est_err, 0.1 * r.max_true_acc);
+  EXPECT_GT(r.max_unlagged_err, 3.0 * r.max_acc_est_err);
+  RecordProperty("max_acc_est_err", std::to_string(r.max_acc_est_err));
+  RecordProperty("max_unlagged_err", std::to_string(r.max_unlagged_err));
+}
+
+TEST(AdrcChannel,
+     GivenNoInputLag_WhenAppliedUReported_ThenAccelerationEstimateIsZ3PlusB0TimesApplied) {
+  // GIVEN a channel without lag and b0 = 2
+  ChannelParams p = linear_channel(kH, 8.0, 60.0, 10.0, 200.0);
+  p.eso = linear_eso_from_bandwidth(60.0, 2.0);
+  AdrcChannel ch;
+  ch.configure(p, kH);
+  ch.reset(0.0);
+  // WHEN nothing has run yet  THEN the estimate is 0
+  EXPECT_DOUBLE_EQ(ch.acceleration_estimate(), 0.0);
+  // WHEN a step is commanded (the TD needs a few steps to move off 0) and only part of U is
+  //      reported as applied
+  double u = 0.0;
+  for (int k = 0; k < 5; ++k) u = ch.update(0.5, 0.0, kH);
+  ASSERT_GT(std::fabs(u), 1e-3);
+  EXPECT_DOUBLE_EQ(ch.acceleration_estimate(), ch.eso().z3() + 2.0 * u);
+  ch.observe_applied(0.25 * u);
+  // THEN the estimate uses the applied U, not the commanded one
+  EXPECT_DOUBLE_EQ(ch.acceleration_estimate(), ch.eso().z3() + 2.0 * 0.25 * u);
+  // AND after further steps it is still z3 + b0 * (last U)
+  double u_k = 0.0;
+  for (int k = 0; k < 20; ++k) u_k = ch.update(0.5, 0.001 * k, kH);
+  EXPECT_NE(ch.eso().z3(), 0.0);
+  EXPECT_DOUBLE_EQ(ch.acceleration_estimate(), ch.eso().z3() + 2.0 * u_k);
+}
+
+TEST(AdrcChannel, GivenNegativeOrNanInputLag_WhenConfigured_ThenThrowsNamingInputLag) {
+  // GIVEN input_lag_s = -0.1, then NaN  WHEN configured  THEN invalid_argument naming the field
+  for (double lag : {-0.1, std::nan("")}) {
+    ChannelParams p = lag_channel(lag);
+    AdrcChannel ch;
+    try {
+      ch.configure(p, kH);
+      ADD_FAILURE() << "expected a throw for input_lag_s = " << lag;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("channel.input_lag_s: got"), std::string::npos)
+          << e.what();
+    }
+  }
+  // AND 0 (no lag, the paper) is accepted
+  AdrcChannel ch;
+  EXPECT_NO_THROW(ch.configure(lag_channel(0.0), kH));
+}
+
 }  // namespace
 }  // namespace heli::control

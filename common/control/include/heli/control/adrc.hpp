@@ -75,7 +75,7 @@ Mat3 decoupling_matrix(const NominalModel& m, double roll_rad, double pitch_rad)
 struct AdrcInput {
   Euler reference{};             ///< wanted attitude [rad]
   Euler measured{};              ///< measured attitude [rad]; yaw may wrap at +-pi
-  Vec3 measured_rates_radps{};   ///< body rates [rad/s]; unused (the ESO estimates rates), not checked
+  Vec3 measured_rates_radps{};   ///< body rates p, q, r [rad/s] (gyro); used and checked only with rotor_rate_compensation
   double dt_s{0.0};              ///< time since the previous update [s]
 };
 

@@ -1,0 +1,25 @@
+# Ablation of tuned.yaml: the same gains without the rotor rate compensation (docs/tuning.md).
+preset: tuned_no_rate_compensation
+rate_hz: 1000
+rotor_rate_compensation: false
+roll:
+  td: {r: 20}                               # [rad/s^2]: a 10 deg step in 2 sqrt(0.1745/20) = 0.19 s
+  eso: {type: linear, omega0: 200}          # [rad/s]
+  nlsef: {type: linear, kp: 25, kd: 12}     # [1/s^2], [1/s]: wc = 5 rad/s, damping 1.2
+  u_limit: 200                              # [rad/s^2]
+  reference_feedforward: true
+  input_lag_s: 0.125                        # [s] rotor tau_e 0.1 + servo 0.025
+pitch:
+  td: {r: 20}
+  eso: {type: linear, omega0: 200}
+  nlsef: {type: linear, kp: 25, kd: 12}
+  u_limit: 200
+  reference_feedforward: true
+  input_lag_s: 0.125
+yaw:
+  td: {r: 5}                                # a 30 deg step in 2 sqrt(0.52/5) = 0.65 s
+  eso: {type: linear, omega0: 120}
+  nlsef: {type: linear, wc: 6}
+  u_limit: 100
+  reference_feedforward: true
+  input_lag_s: 0.025                        # [s] servo only: the tail rotor has no flapping lag
