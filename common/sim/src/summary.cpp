@@ -32,17 +32,20 @@ Series channel_series(const std::vector<Row>& rows, std::size_t c) {
   return s;
 }
 
-// Earliest event strictly after t0: a reference change of this channel or any disturbance start.
+// End of the window that starts at t0: just before the earliest event strictly after t0 (a
+// reference change of this channel or any disturbance start), so the sample at the event
+// itself belongs to the next window; `half_dt` is half the recording interval [s].
 double next_event(double t0, const std::vector<double>& changes,
-                  const std::vector<scenario::DisturbanceSpec>& dist, double t_end) {
-  double next = t_end;
+                  const std::vector<scenario::DisturbanceSpec>& dist, double t_end,
+                  double half_dt) {
+  double next = t_end + half_dt;
   for (double tc : changes) {
     if (tc > t0 + 1e-9) next = std::min(next, tc);
   }
   for (const auto& d : dist) {
     if (d.t_start_s > t0 + 1e-9) next = std::min(next, d.t_start_s);
   }
-  return next;
+  return next - half_dt;
 }
 
 }  // namespace
@@ -73,24 +76,35 @@ double channel_metric(const ChannelSummary& c, const std::string& metric) {
 }
 
 RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
-  const RunInputs& in = loop.inputs();
-  const scenario::Scenario& sc = in.scenario;
+  RunOutcome o;
+  o.status = loop.status();
+  o.divergence_reason = loop.divergence_reason();
+  o.divergence_time_s = loop.divergence_time_s();
+  o.steps = loop.steps_done();
+  o.rejected_controller_inputs = loop.rejected_controller_inputs();
+  o.sensor_dropouts = loop.sensor_dropouts();
+  o.wall_time_s = wall_time_s;
+  return summarise(loop.inputs().scenario, loop.inputs().controller.preset_name, loop.rows(), o);
+}
+
+RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
+                     const std::vector<Row>& rows, const RunOutcome& outcome) {
   RunSummary out;
   out.scenario = sc.name;
-  out.preset = in.controller.preset_name;
-  out.status = to_string(loop.status());
-  out.divergence_reason = loop.divergence_reason();
-  out.divergence_time_s = loop.divergence_time_s();
-  out.steps = loop.steps_done();
+  out.preset = preset;
+  out.status = to_string(outcome.status);
+  out.divergence_reason = outcome.divergence_reason;
+  out.divergence_time_s = outcome.divergence_time_s;
+  out.steps = outcome.steps;
   out.plant_rate_hz = sc.plant_rate_hz;
   out.controller_rate_hz = sc.controller_rate_hz;
   out.sim_time_s = static_cast<double>(out.steps) / sc.plant_rate_hz;
-  out.wall_time_s = wall_time_s;
-  out.rejected_controller_inputs = loop.rejected_controller_inputs();
-  out.sensor_dropouts = loop.sensor_dropouts();
+  out.wall_time_s = outcome.wall_time_s;
+  out.rejected_controller_inputs = outcome.rejected_controller_inputs;
+  out.sensor_dropouts = outcome.sensor_dropouts;
 
-  const std::vector<Row>& rows = loop.rows();
   const double t_end = rows.empty() ? 0.0 : rows.back().t_s;
+  const double half_dt = rows.size() > 1 ? 0.5 * (rows[1].t_s - rows[0].t_s) : 0.0;
   for (std::size_t c = 0; c < scenario::kChannelCount; ++c) {
     ChannelSummary& cs = out.channels[c];
     if (rows.empty()) break;
@@ -104,7 +118,7 @@ RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
     const std::vector<double> changes = ref.change_times();
     for (const auto& seg : ref.segments) {
       if (seg.type != scenario::SignalType::kStep || seg.t_start_s >= t_end) continue;
-      const double t1 = next_event(seg.t_start_s, changes, sc.disturbances, t_end);
+      const double t1 = next_event(seg.t_start_s, changes, sc.disturbances, t_end, half_dt);
       const double y0 = ref.value(seg.t_start_s - 1e-9);
       const double y1 = ref.value(seg.t_start_s);
       // The angle relative to trim, on the reference's branch: scenario value + error.
@@ -131,7 +145,7 @@ RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
       if (d.kind != scenario::DisturbanceKind::kTorque) continue;
       const double torque = d.vector[static_cast<Eigen::Index>(c)];
       if (torque == 0.0 || d.t_start_s >= t_end) continue;
-      const double t1 = next_event(d.t_start_s, changes, sc.disturbances, t_end);
+      const double t1 = next_event(d.t_start_s, changes, sc.disturbances, t_end, half_dt);
       const metrics::DisturbanceMetrics m = metrics::disturbance_metrics(
           s.t, s.err, d.t_start_s, t1, sc.recovery_tolerance_rad);
       DisturbanceResult r;
@@ -146,7 +160,7 @@ RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
     }
   }
 
-  out.pass = loop.status() == RunStatus::kCompleted;
+  out.pass = outcome.status == RunStatus::kCompleted;
   for (const auto& pc : sc.criteria) {
     const auto idx = static_cast<std::size_t>(
         std::find(scenario::kChannelNames.begin(), scenario::kChannelNames.end(), pc.channel) -

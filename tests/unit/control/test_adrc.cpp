@@ -3,39 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <stdexcept>
 #include <string>
 
 #include "heli/control/adrc.hpp"
 #include "heli/control/presets.hpp"
 
-// Counting global allocator: every operator new in this test binary goes through here.
-namespace {
-std::atomic<long> g_allocations{0};
-// The deletes free through this volatile pointer: at -O3 GCC otherwise inlines them into a test
-// body, pairs the free() with the replaced operator new and reports -Wmismatched-new-delete.
-void (*volatile g_release)(void*) = std::free;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { g_release(p); }
-void operator delete[](void* p) noexcept { g_release(p); }
-void operator delete(void* p, std::size_t) noexcept { g_release(p); }
-void operator delete[](void* p, std::size_t) noexcept { g_release(p); }
+#include "counting_allocator.hpp"
 
 namespace heli::control {
 namespace {
@@ -220,16 +197,16 @@ TEST(ThreeChannelAdrc, GivenConfigured_WhenUpdated_ThenNoHeapAllocation) {
   Euler bad;
   bad.pitch_rad = std::nan("");
   // WHEN 2000 updates run (valid and rejected inputs)
-  const long before = g_allocations.load();
+  const long before = heli::test_support::allocation_count();
   for (int k = 0; k < 2000; ++k) {
     const AdrcOutput out = adrc.update(input(ref, k % 500 == 7 ? bad : plant.measured()));
     plant.step(out.u_rad);
   }
-  const long after = g_allocations.load();
+  const long after = heli::test_support::allocation_count();
   // THEN no operator new was called (and the counter itself works)
   EXPECT_EQ(after - before, 0);
   auto* probe = new int(3);
-  EXPECT_GT(g_allocations.load(), after);
+  EXPECT_GT(heli::test_support::allocation_count(), after);
   delete probe;
 }
 
@@ -482,13 +459,13 @@ TEST(ThreeChannelAdrc, GivenRateCompensation_WhenUpdated_ThenNoHeapAllocation) {
   AdrcInput in = input(Euler{0.1, -0.05, 0.2}, Euler{0.02, 0.01, 0.0});
   in.measured_rates_radps = Vec3(0.3, -0.2, 0.1);
   // WHEN 1000 updates run, every 100th with a NaN rate (rejected)
-  const long before = g_allocations.load();
+  const long before = heli::test_support::allocation_count();
   for (int k = 0; k < 1000; ++k) {
     AdrcInput step = in;
     if (k % 100 == 3) step.measured_rates_radps(0) = std::nan("");
     (void)adrc.update(step);
   }
-  const long after = g_allocations.load();
+  const long after = heli::test_support::allocation_count();
   // THEN nothing was allocated, and the rejections were counted
   EXPECT_EQ(after - before, 0);
   EXPECT_EQ(adrc.rejected_inputs(), 10U);

@@ -65,7 +65,23 @@ struct RunSummary {
   bool pass{true};                 ///< completed and every criterion met
 };
 
-/// Computes the summary from the run's recording.
+/// How a run ended and what it counted, besides its recording.
+struct RunOutcome {
+  RunStatus status{RunStatus::kCompleted};
+  std::string divergence_reason;
+  double divergence_time_s{0.0};
+  std::uint64_t steps{0};  ///< plant steps simulated
+  std::uint64_t rejected_controller_inputs{0};
+  std::uint64_t sensor_dropouts{0};
+  double wall_time_s{0.0};
+};
+
+/// Computes the summary from a recording: the rows and the scenario that produced them. Any
+/// recorder (heli-sim, or a supervisor recording topics) can call it.
+RunSummary summarise(const scenario::Scenario& scenario, const std::string& preset,
+                     const std::vector<Row>& rows, const RunOutcome& outcome);
+
+/// The same for an in-process run.
 RunSummary summarise(const ClosedLoop& loop, double wall_time_s);
 
 /// The value of a per-channel metric by its summary.json name; NaN if not applicable.

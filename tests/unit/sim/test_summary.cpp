@@ -1,0 +1,148 @@
+// summarise() on synthetic recordings with known answers: which window each metric sees,
+// yaw across +-180 deg, disturbances per axis, criteria and run status.
+#include "heli/sim/summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace heli::sim {
+namespace {
+
+constexpr double kDt = 0.001;
+constexpr double kTau = 0.2;  // first-order response time constant [s]
+
+scenario::ReferenceSegment step(double t0, double amp_rad) {
+  scenario::ReferenceSegment s;
+  s.type = scenario::SignalType::kStep;
+  s.t_start_s = t0;
+  s.amplitude_rad = amp_rad;
+  return s;
+}
+
+// Rows where every channel follows a first-order lag of its own reference (trim + scenario).
+std::vector<Row> first_order_rows(const scenario::Scenario& sc, const math::Euler& trim) {
+  std::vector<Row> rows;
+  const scenario::ReferenceGenerator gen(sc.references, trim);
+  double y[3] = {0.0, 0.0, 0.0};  // response relative to trim
+  for (int k = 0; k < static_cast<int>(sc.duration_s / kDt); ++k) {
+    Row r;
+    r.t_s = k * kDt;
+    const math::Euler ref = gen.at(r.t_s);
+    r.reference = {ref.roll_rad, ref.pitch_rad, ref.yaw_rad};
+    const double base[3] = {trim.roll_rad, trim.pitch_rad, trim.yaw_rad};
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double target = sc.references[c].value(r.t_s);
+      r.angle[c] = math::wrap_pi(base[c] + y[c]);
+      r.z1[c] = r.angle[c];
+      r.td_v1[c] = r.reference[c];
+      y[c] += kDt / kTau * (target - y[c]);
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+RunOutcome completed(std::size_t rows) {
+  RunOutcome o;
+  o.steps = rows;
+  return o;
+}
+
+TEST(Summary, GivenFirstOrderStep_WhenSummarised_ThenTextbookStepMetrics) {
+  // GIVEN a 10 deg roll step at 1 s followed by a first-order response (tau = 0.2 s)
+  scenario::Scenario sc;
+  sc.duration_s = 5.0;
+  sc.references[0].segments = {step(1.0, 10.0 * math::kRadPerDeg)};
+  const auto rows = first_order_rows(sc, math::Euler{});
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN rise = tau ln 9, settling = tau ln 50, no overshoot, no steady error (one-step
+  // Euler discretisation: within two samples)
+  const ChannelSummary& roll = s.channels[0];
+  ASSERT_TRUE(roll.has_step);
+  EXPECT_NEAR(roll.first_step.amplitude_deg, 10.0, 1e-9);
+  EXPECT_NEAR(roll.first_step.rise_time_s, kTau * std::log(9.0), 2 * kDt);
+  EXPECT_NEAR(roll.first_step.settling_time_s, kTau * std::log(50.0), 2 * kDt);
+  EXPECT_DOUBLE_EQ(roll.first_step.overshoot_pct, 0.0);
+  EXPECT_LT(roll.first_step.steady_state_error_deg, 1e-3);
+  EXPECT_EQ(roll.eso_rms_error_deg, 0.0);  // z1 was set to the angle
+  EXPECT_FALSE(s.channels[1].has_step);
+  EXPECT_EQ(s.status, "completed");
+  EXPECT_TRUE(s.pass);
+  EXPECT_DOUBLE_EQ(s.sim_time_s, 5.0);
+}
+
+TEST(Summary, GivenYawStepAcrossPi_WhenSummarised_ThenNoSpuriousTurnError) {
+  // GIVEN a trim yaw of 179 deg and a +4 deg step: the reference and the angle wrap to -177
+  scenario::Scenario sc;
+  sc.duration_s = 4.0;
+  sc.references[2].segments = {step(1.0, 4.0 * math::kRadPerDeg)};
+  const auto rows = first_order_rows(sc, math::Euler{0.0, 0.0, 179.0 * math::kRadPerDeg});
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN the errors are those of a 4 deg step, not of a 360 deg jump
+  const ChannelSummary& yaw = s.channels[2];
+  EXPECT_LE(yaw.max_error_deg, 4.0 + 1e-9);
+  EXPECT_NEAR(yaw.first_step.amplitude_deg, 4.0, 1e-9);
+  EXPECT_NEAR(yaw.first_step.settling_time_s, kTau * std::log(50.0), 2 * kDt);
+}
+
+TEST(Summary, GivenStepThenDisturbance_WhenSummarised_ThenStepWindowEndsAtDisturbance) {
+  // GIVEN a pitch step at 1 s, then at 3 s a y-torque during which the angle sags 2 deg
+  scenario::Scenario sc;
+  sc.duration_s = 6.0;
+  sc.references[1].segments = {step(1.0, 5.0 * math::kRadPerDeg)};
+  scenario::DisturbanceSpec torque;
+  torque.t_start_s = 3.0;
+  torque.vector = {0.0, 1.0, 0.0};
+  sc.disturbances = {torque};
+  auto rows = first_order_rows(sc, math::Euler{});
+  for (auto& r : rows) {
+    if (r.t_s >= 3.0 && r.t_s < 3.5) r.angle[1] -= 2.0 * math::kRadPerDeg;
+  }
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN the step metrics do not see the sag, the disturbance metrics do, on pitch only
+  const ChannelSummary& pitch = s.channels[1];
+  EXPECT_TRUE(pitch.first_step.settled);
+  EXPECT_LT(pitch.first_step.steady_state_error_deg, 1e-3);
+  ASSERT_EQ(pitch.disturbances.size(), 1u);
+  EXPECT_NEAR(pitch.disturbances[0].peak_deviation_deg, 2.0, 1e-3);
+  EXPECT_TRUE(pitch.disturbances[0].recovered);
+  EXPECT_NEAR(pitch.disturbances[0].recovery_time_s, 0.5, 2 * kDt);
+  EXPECT_NEAR(pitch.disturbances[0].iae_deg_s, 2.0 * 0.5, 0.01);
+  EXPECT_TRUE(s.channels[0].disturbances.empty());
+  EXPECT_TRUE(s.channels[2].disturbances.empty());
+}
+
+TEST(Summary, GivenCriteria_WhenSummarised_ThenUnmeasurableFailsAndPassNeedsAll) {
+  scenario::Scenario sc;
+  sc.duration_s = 4.0;
+  sc.references[0].segments = {step(1.0, 10.0 * math::kRadPerDeg)};
+  sc.criteria = {{"roll", "settling_time_s", 1.0}, {"yaw", "overshoot_pct", 5.0}};
+  const auto rows = first_order_rows(sc, math::Euler{});
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  ASSERT_EQ(s.criteria.size(), 2u);
+  EXPECT_TRUE(s.criteria[0].pass);   // 0.78 s <= 1.0 s
+  EXPECT_FALSE(s.criteria[1].pass);  // yaw has no step: NaN is not a pass
+  EXPECT_TRUE(std::isnan(s.criteria[1].value));
+  EXPECT_FALSE(s.pass);
+}
+
+TEST(Summary, GivenDivergedRun_WhenSummarised_ThenNotAPassAndReasonKept) {
+  scenario::Scenario sc;
+  sc.duration_s = 2.0;
+  const auto rows = first_order_rows(sc, math::Euler{});
+  RunOutcome o = completed(rows.size());
+  o.status = RunStatus::kDiverged;
+  o.divergence_reason = "roll or pitch beyond 90 deg";
+  o.divergence_time_s = 1.5;
+  const RunSummary s = summarise(sc, "test", rows, o);
+  EXPECT_EQ(s.status, "diverged");
+  EXPECT_EQ(s.divergence_reason, "roll or pitch beyond 90 deg");
+  EXPECT_FALSE(s.pass);
+}
+
+}  // namespace
+}  // namespace heli::sim
