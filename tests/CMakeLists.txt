@@ -30,3 +30,6 @@ add_subdirectory(unit/scenario)
 add_subdirectory(unit/config)
 add_subdirectory(unit/sim)
 add_subdirectory(integration)
+
+# One .clang-format for the whole tree, enforced.
+add_test(NAME lint.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh)

@@ -17,9 +17,9 @@
 namespace {
 
 constexpr int kExitOk = 0;
-constexpr int kExitConfig = 1;        // bad input: a file, a field, a value
-constexpr int kExitCriteria = 3;      // the run diverged or missed the scenario's pass criteria
-constexpr int kExitOutput = 4;        // results could not be written
+constexpr int kExitConfig = 1;    // bad input: a file, a field, a value
+constexpr int kExitCriteria = 3;  // the run diverged or missed the scenario's pass criteria
+constexpr int kExitOutput = 4;    // results could not be written
 
 std::shared_ptr<spdlog::logger> make_logger(const std::string& log_file, bool quiet) {
   std::vector<spdlog::sink_ptr> sinks;
@@ -133,8 +133,7 @@ int main(int argc, char** argv) {
               heli::scenario::kChannelNames[c], ch.rms_error_deg, ch.max_error_deg,
               ch.eso_rms_error_deg,
               ch.has_step ? fmt::format(", first step: overshoot {:.2f} %, settling {:.3f} s",
-                                        ch.first_step.overshoot_pct,
-                                        ch.first_step.settling_time_s)
+                                        ch.first_step.overshoot_pct, ch.first_step.settling_time_s)
                           : std::string());
   }
   for (const auto& cr : summary.criteria) {

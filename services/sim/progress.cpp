@@ -6,7 +6,9 @@
 
 namespace heli::tools {
 
-bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
+bool stderr_is_terminal() {
+  return isatty(STDERR_FILENO) == 1;
+}
 
 ProgressBar::ProgressBar(std::uint64_t total, bool enabled)
     : total_(total == 0 ? 1 : total), enabled_(enabled) {}

@@ -64,9 +64,9 @@ TEST(HeliSimCli, GivenTypoInScenario_WhenRun_ThenExit1NamingFileAndField) {
 }
 
 TEST(HeliSimCli, GivenUnknownPreset_WhenRun_ThenExit1ListingPresets) {
-  const Result r = run("--scenario " + std::string(HELI_DEPLOY_DIR) +
-                       "/scenarios/paper.yaml --preset fancy --out " + ::testing::TempDir() +
-                       "preset_out");
+  const Result r =
+      run("--scenario " + std::string(HELI_DEPLOY_DIR) +
+          "/scenarios/paper.yaml --preset fancy --out " + ::testing::TempDir() + "preset_out");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("tuned"), std::string::npos) << r.output;
 }

@@ -9,8 +9,7 @@ namespace heli {
 namespace {
 
 bool identical(const std::vector<sim::Row>& a, const std::vector<sim::Row>& b) {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), a.size() * sizeof(sim::Row)) == 0;
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(sim::Row)) == 0;
 }
 
 TEST(Determinism, GivenSameInputs_WhenRunTwice_ThenRecordingsBitIdentical) {

@@ -16,8 +16,8 @@ model::ChannelLimits read_channel(const YamlNode& n) {
 }
 
 model::LiftingSurfaceParams read_surface(const YamlNode& n) {
-  n.expect_only({"area_m2", "lift_slope_per_rad", "stall_angle_rad", "arm_m", "height_m",
-                 "downwash_factor"});
+  n.expect_only(
+      {"area_m2", "lift_slope_per_rad", "stall_angle_rad", "arm_m", "height_m", "downwash_factor"});
   model::LiftingSurfaceParams s;
   s.area_m2 = n.number("area_m2");
   s.lift_slope_per_rad = n.number("lift_slope_per_rad");
@@ -56,8 +56,8 @@ model::MainRotorParams read_main_rotor(const YamlNode& n) {
 }
 
 model::TailRotorParams read_tail_rotor(const YamlNode& n) {
-  n.expect_only({"radius_m", "gear_ratio", "chord_m", "blade_count", "lift_slope_per_rad",
-                 "ct_max", "arm_m", "height_m"});
+  n.expect_only({"radius_m", "gear_ratio", "chord_m", "blade_count", "lift_slope_per_rad", "ct_max",
+                 "arm_m", "height_m"});
   model::TailRotorParams t;
   t.radius_m = n.number("radius_m");
   t.gear_ratio = n.number("gear_ratio");

@@ -16,9 +16,9 @@ std::string resolve_preset(const std::string& name_or_path) {
   if (fs::exists(name_or_path)) return fs::weakly_canonical(name_or_path).string();
   // HELI_DEPLOY_DIR in the environment points an installed binary at its deploy/ folder.
   const char* env = std::getenv("HELI_DEPLOY_DIR");
-  const fs::path deploy = (env != nullptr && *env != '\0') ? fs::path(env) : fs::path(HELI_DEPLOY_DIR);
-  const fs::path by_name = deploy / "config" / "controller" /
-                           (name_or_path + ".yaml");
+  const fs::path deploy =
+      (env != nullptr && *env != '\0') ? fs::path(env) : fs::path(HELI_DEPLOY_DIR);
+  const fs::path by_name = deploy / "config" / "controller" / (name_or_path + ".yaml");
   if (fs::exists(by_name)) return by_name.string();
   std::string known;
   for (const auto& e : fs::directory_iterator(by_name.parent_path())) {

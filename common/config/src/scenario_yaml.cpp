@@ -23,8 +23,8 @@ std::string resolve(const YamlNode& node, const std::string& key, const fs::path
 math::Vec3 vec3(const YamlNode& node, const std::string& key) {
   const auto items = node.child(key).elements();
   if (items.size() != 3) {
-    node.fail(key, "got a list of " + std::to_string(items.size()) +
-                       " numbers, accepted: [x, y, z]");
+    node.fail(key,
+              "got a list of " + std::to_string(items.size()) + " numbers, accepted: [x, y, z]");
   }
   return {items[0].as_number(), items[1].as_number(), items[2].as_number()};
 }
@@ -90,8 +90,9 @@ scenario::Scenario load_scenario(const std::string& file) {
     s.record_rate_hz = r.number_or("record_hz", s.record_rate_hz);
   }
   s.helicopter_file = resolve(root, "helicopter", base);
-  s.nominal_helicopter_file =
-      root.has("nominal_helicopter") ? resolve(root, "nominal_helicopter", base) : s.helicopter_file;
+  s.nominal_helicopter_file = root.has("nominal_helicopter")
+                                  ? resolve(root, "nominal_helicopter", base)
+                                  : s.helicopter_file;
   s.sensors_file = resolve(root, "sensors", base);
   s.controller_file = resolve(root, "controller", base);
   s.sensor_noise_scale = root.number_or("sensor_noise_scale", 1.0);
@@ -128,10 +129,10 @@ scenario::Scenario load_scenario(const std::string& file) {
       c.expect_only({"channel", "metric", "max"});
       scenario::PassCriterion pc;
       pc.channel = c.choice("channel", {"roll", "pitch", "yaw"});
-      pc.metric = c.choice("metric", {"rms_error_deg", "max_error_deg", "overshoot_pct",
-                                      "rise_time_s", "settling_time_s", "steady_state_error_deg",
-                                      "eso_rms_error_deg", "disturbance_peak_deg",
-                                      "disturbance_recovery_s"});
+      pc.metric =
+          c.choice("metric", {"rms_error_deg", "max_error_deg", "overshoot_pct", "rise_time_s",
+                              "settling_time_s", "steady_state_error_deg", "eso_rms_error_deg",
+                              "disturbance_peak_deg", "disturbance_recovery_s"});
       pc.max = c.number("max");
       s.criteria.push_back(pc);
     }

@@ -80,7 +80,9 @@ double YamlNode::as_number() const {
   return v;
 }
 
-double YamlNode::number(const std::string& key) const { return child(key).as_number(); }
+double YamlNode::number(const std::string& key) const {
+  return child(key).as_number();
+}
 
 double YamlNode::number_or(const std::string& key, double fallback) const {
   return has(key) ? number(key) : fallback;
@@ -96,8 +98,7 @@ double YamlNode::number_in(const std::string& key, double lo, double hi) const {
   return v;
 }
 
-double YamlNode::number_in_or(const std::string& key, double lo, double hi,
-                              double fallback) const {
+double YamlNode::number_in_or(const std::string& key, double lo, double hi, double fallback) const {
   return has(key) ? number_in(key, lo, hi) : fallback;
 }
 
@@ -153,8 +154,7 @@ std::string YamlNode::choice(const std::string& key,
   fail(key, "got '" + v + "', accepted: " + list);
 }
 
-std::string YamlNode::choice_or(const std::string& key,
-                                std::initializer_list<const char*> accepted,
+std::string YamlNode::choice_or(const std::string& key, std::initializer_list<const char*> accepted,
                                 const std::string& fallback) const {
   return has(key) ? choice(key, accepted) : fallback;
 }

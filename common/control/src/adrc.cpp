@@ -87,9 +87,9 @@ void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, con
   for (int i = 0; i < 3; ++i) {
     if (m.trim_input_rad(i) < l.min_rad(i) || m.trim_input_rad(i) > l.max_rad(i)) {
       const std::string idx = "[" + std::to_string(i) + "]";
-      detail::fail("nominal.trim_input_rad" + idx, m.trim_input_rad(i),
-                   "inside limits [" + detail::show(l.min_rad(i)) + ", " +
-                       detail::show(l.max_rad(i)) + "]");
+      detail::fail(
+          "nominal.trim_input_rad" + idx, m.trim_input_rad(i),
+          "inside limits [" + detail::show(l.min_rad(i)) + ", " + detail::show(l.max_rad(i)) + "]");
     }
   }
   params_ = p;
@@ -151,8 +151,7 @@ AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
   if (params_.rotor_rate_compensation) {
     // Body-rate derivative from the ESOs' Euler-angle accelerations (omega_dot ~ W^-1 eta_ddot,
     // the W_dot omega term neglected as in G), to lead the servo lag.
-    const Vec3 eta_ddot(channels_[0].acceleration_estimate(),
-                        channels_[1].acceleration_estimate(),
+    const Vec3 eta_ddot(channels_[0].acceleration_estimate(), channels_[1].acceleration_estimate(),
                         channels_[2].acceleration_estimate());
     const Mat3 w = heli::math::euler_rate_matrix(in.measured.roll_rad, in.measured.pitch_rad);
     Mat3 w_inv;

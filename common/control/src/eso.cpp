@@ -58,10 +58,11 @@ void validate(const EsoParams& p, double h_s, const std::string& path) {
     const double omega0_h = p.beta1 / 3.0 * h_s;
     throw std::invalid_argument(
         join(path, "omega0") + ": got omega0*h = " + detail::show(omega0_h) +
-        " (omega0 = beta1/3 = " + detail::show(p.beta1 / 3.0) + " rad/s, h = " +
-        detail::show(h_s) + " s), forward-Euler ESO pole radius " + detail::show(radius) +
+        " (omega0 = beta1/3 = " + detail::show(p.beta1 / 3.0) + " rad/s, h = " + detail::show(h_s) +
+        " s), forward-Euler ESO pole radius " + detail::show(radius) +
         ", accepted: pole radius < 1 (omega0*h < 2 for bandwidth gains); practical rule: keep "
-        "omega0*h <= ~" + detail::show(kPracticalMaxOmega0H));
+        "omega0*h <= ~" +
+        detail::show(kPracticalMaxOmega0H));
   }
 }
 

@@ -4,13 +4,13 @@ namespace heli::control {
 namespace {
 
 // Paper section 4.1 constants.
-constexpr double kPaperTdR0Factor = 0.0001;      // r0 = 0.0001 / h^2
-constexpr double kPaperBeta1Factor = 1.0;        // beta1 = 1 / h
-constexpr double kPaperBeta2Factor = 1.0 / 3.0;  // beta2 = 1 / (3 h^2)
-constexpr double kPaperBeta3Factor = 1.0 / 32.0; // beta3 = 1 / (32 h^3)
-constexpr double kPaperDelta = 0.0001;           // delta_i
-constexpr double kPaperR1Factor = 0.5;           // r1 = 0.5 / h^2
-constexpr double kPaperH1Factor = 5.0;           // h1 = 5 h
+constexpr double kPaperTdR0Factor = 0.0001;       // r0 = 0.0001 / h^2
+constexpr double kPaperBeta1Factor = 1.0;         // beta1 = 1 / h
+constexpr double kPaperBeta2Factor = 1.0 / 3.0;   // beta2 = 1 / (3 h^2)
+constexpr double kPaperBeta3Factor = 1.0 / 32.0;  // beta3 = 1 / (32 h^3)
+constexpr double kPaperDelta = 0.0001;            // delta_i
+constexpr double kPaperR1Factor = 0.5;            // r1 = 0.5 / h^2
+constexpr double kPaperH1Factor = 5.0;            // h1 = 5 h
 
 ChannelParams paper_channel(double h) {
   ChannelParams c;

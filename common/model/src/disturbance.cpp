@@ -107,8 +107,8 @@ void validate(const DisturbanceConfig& c) {
 }
 
 Vec3 dryden_scale_lengths_m(double altitude_m) {
-  const double h_ft = std::clamp(altitude_m / kMetresPerFoot, kDrydenMinAltitudeFt,
-                                 kDrydenMaxAltitudeFt);
+  const double h_ft =
+      std::clamp(altitude_m / kMetresPerFoot, kDrydenMinAltitudeFt, kDrydenMaxAltitudeFt);
   const double l_uv_ft = h_ft / std::pow(0.177 + 0.000823 * h_ft, 1.2);
   return Vec3(l_uv_ft, l_uv_ft, h_ft) * kMetresPerFoot;
 }
@@ -154,10 +154,10 @@ Vec3 DisturbanceSet::advance(const DrydenTurbulence& d, DrydenState& s, double d
   const double kv = d.sigma_mps.y() * std::sqrt(len.y() / (kPi * speed));
   const double kw = d.sigma_mps.z() * std::sqrt(len.z() / (kPi * speed));
   const double root3 = std::sqrt(3.0);
-  const double v = biquad_step(kv, root3 * tv, tv, dt_s, noise_scale * gaussian(s), s.v_in,
-                               s.v_out);
-  const double w = biquad_step(kw, root3 * tw, tw, dt_s, noise_scale * gaussian(s), s.w_in,
-                               s.w_out);
+  const double v =
+      biquad_step(kv, root3 * tv, tv, dt_s, noise_scale * gaussian(s), s.v_in, s.v_out);
+  const double w =
+      biquad_step(kw, root3 * tw, tw, dt_s, noise_scale * gaussian(s), s.w_in, s.w_out);
   return Vec3(s.u, v, w);
 }
 

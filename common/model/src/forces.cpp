@@ -64,14 +64,14 @@ RotorInflow solve_rotor_inflow(const RotorInflowInput& in_raw) noexcept {
   const double area = kPi * in.radius_m * in.radius_m;
   const double tip_speed = in.speed_radps * in.radius_m;
   const double k_thrust = in.air_density_kgpm3 * in.speed_radps * in.radius_m * in.radius_m *
-                          in.lift_slope_per_rad * static_cast<double>(in.blade_count) *
-                          in.chord_m / 4.0;
+                          in.lift_slope_per_rad * static_cast<double>(in.blade_count) * in.chord_m /
+                          4.0;
   const double t_max = in.ct_max * in.air_density_kgpm3 * area * tip_speed * tip_speed;
 
   // r(v) = v - F(v) with F >= 0, so r(0) <= 0. Find an upper bracket by doubling.
   double lo = 0.0;
-  double hi = std::max({1.0, std::sqrt(t_max / (2.0 * in.air_density_kgpm3 * area)),
-                        2.0 * std::abs(in.normal_mps)});
+  double hi = std::max(
+      {1.0, std::sqrt(t_max / (2.0 * in.air_density_kgpm3 * area)), 2.0 * std::abs(in.normal_mps)});
   for (int i = 0; i < 40 && eval_inflow(in, k_thrust, t_max, area, hi).residual < 0.0; ++i) {
     lo = hi;
     hi *= 2.0;
@@ -92,7 +92,8 @@ RotorInflow solve_rotor_inflow(const RotorInflowInput& in_raw) noexcept {
     }
     if (hi - lo <= kInflowTolerance * (1.0 + v)) break;
     const double dv = 1e-7 * (1.0 + v);
-    const double slope = (eval_inflow(in, k_thrust, t_max, area, v + dv).residual - e.residual) / dv;
+    const double slope =
+        (eval_inflow(in, k_thrust, t_max, area, v + dv).residual - e.residual) / dv;
     double next = (slope > 0.0) ? v - e.residual / slope : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     v = next;
@@ -127,17 +128,17 @@ ForcesMoments compute_forces_moments(const HelicopterParams& p, const StateVecto
     const double tip = mr.speed_radps * mr.radius_m;
     // Velocity normal to the tilted disc (positive down through it).
     const double w_r = wa + a1 * ua - b1 * va;
-    const RotorInflow mri = solve_rotor_inflow(RotorInflowInput{
-        rho, mr.speed_radps, mr.radius_m, mr.lift_slope_per_rad, mr.blade_count, mr.chord_m,
-        mr.ct_max, pitch.collective_rad, w_r, ua * ua + va * va});
+    const RotorInflow mri = solve_rotor_inflow(
+        RotorInflowInput{rho, mr.speed_radps, mr.radius_m, mr.lift_slope_per_rad, mr.blade_count,
+                         mr.chord_m, mr.ct_max, pitch.collective_rad, w_r, ua * ua + va * va});
     const double thrust = mri.thrust_n;
     const double ct = thrust / (rho * area * tip * tip);
     const double mu_sq = (ua * ua + va * va) / (tip * tip);
-    const double solidity =
-        static_cast<double>(mr.blade_count) * mr.chord_m / (kPi * mr.radius_m);
+    const double solidity = static_cast<double>(mr.blade_count) * mr.chord_m / (kPi * mr.radius_m);
     // C_Q = C_T (v_i - w_r)/(Omega R) + C_D0 sigma/8 (1 + 7/3 mu^2): induced + profile power.
-    const double cq = ct * (mri.induced_mps - w_r) / tip +
-                      mr.profile_drag_coeff * solidity / 8.0 * (1.0 + kProfilePowerMuFactor * mu_sq);
+    const double cq =
+        ct * (mri.induced_mps - w_r) / tip +
+        mr.profile_drag_coeff * solidity / 8.0 * (1.0 + kProfilePowerMuFactor * mu_sq);
     const double torque = cq * rho * area * tip * tip * mr.radius_m;
     const Vec3 f_mr(-thrust * std::sin(a1), thrust * std::sin(b1),
                     -thrust * std::cos(a1) * std::cos(b1));
@@ -157,10 +158,10 @@ ForcesMoments compute_forces_moments(const HelicopterParams& p, const StateVecto
     const TailRotorParams& tr = p.tail_rotor;
     const Vec3 tr_pos(-tr.arm_m, 0.0, -tr.height_m);
     const Vec3 v_tr = v_air + omega.cross(tr_pos);
-    const RotorInflow tri = solve_rotor_inflow(RotorInflowInput{
-        rho, tr.gear_ratio * mr.speed_radps, tr.radius_m, tr.lift_slope_per_rad, tr.blade_count,
-        tr.chord_m, tr.ct_max, pitch.pedal_rad, -v_tr.y(),
-        v_tr.x() * v_tr.x() + v_tr.z() * v_tr.z()});
+    const RotorInflow tri = solve_rotor_inflow(
+        RotorInflowInput{rho, tr.gear_ratio * mr.speed_radps, tr.radius_m, tr.lift_slope_per_rad,
+                         tr.blade_count, tr.chord_m, tr.ct_max, pitch.pedal_rad, -v_tr.y(),
+                         v_tr.x() * v_tr.x() + v_tr.z() * v_tr.z()});
     const Vec3 f_tr(0.0, tri.thrust_n, 0.0);
     out.tail_rotor.force_body_n = f_tr;
     out.tail_rotor.moment_body_nm = tr_pos.cross(f_tr);
@@ -171,9 +172,9 @@ ForcesMoments compute_forces_moments(const HelicopterParams& p, const StateVecto
     const double w_fus = wa - mri.induced_mps;
     const double v_inf = std::sqrt(ua * ua + va * va + w_fus * w_fus);
     const FuselageParams& fu = p.fuselage;
-    out.fuselage.force_body_n = -0.5 * rho * v_inf *
-                                Vec3(fu.drag_area_x_m2 * ua, fu.drag_area_y_m2 * va,
-                                     fu.drag_area_z_m2 * w_fus);
+    out.fuselage.force_body_n =
+        -0.5 * rho * v_inf *
+        Vec3(fu.drag_area_x_m2 * ua, fu.drag_area_y_m2 * va, fu.drag_area_z_m2 * w_fus);
 
     // --- Vertical fin: side force from the side-slip at the fin ---
     const Vec3 fin_pos(-p.fin.arm_m, 0.0, -p.fin.height_m);

@@ -158,8 +158,8 @@ bool operator==(const FuselageParams& a, const FuselageParams& b) {
 
 bool operator==(const LiftingSurfaceParams& a, const LiftingSurfaceParams& b) {
   return a.area_m2 == b.area_m2 && a.lift_slope_per_rad == b.lift_slope_per_rad &&
-         a.stall_angle_rad == b.stall_angle_rad && a.arm_m == b.arm_m &&
-         a.height_m == b.height_m && a.downwash_factor == b.downwash_factor;
+         a.stall_angle_rad == b.stall_angle_rad && a.arm_m == b.arm_m && a.height_m == b.height_m &&
+         a.downwash_factor == b.downwash_factor;
 }
 
 bool operator==(const ServoParams& a, const ServoParams& b) {
@@ -174,9 +174,9 @@ bool operator==(const ControlLimits& a, const ControlLimits& b) {
 bool operator==(const HelicopterParams& a, const HelicopterParams& b) {
   return a.mass_kg == b.mass_kg && a.inertia_kgm2 == b.inertia_kgm2 &&
          a.gravity_mps2 == b.gravity_mps2 && a.air_density_kgpm3 == b.air_density_kgpm3 &&
-         a.main_rotor == b.main_rotor && a.tail_rotor == b.tail_rotor &&
-         a.fuselage == b.fuselage && a.fin == b.fin && a.stabiliser == b.stabiliser &&
-         a.servo == b.servo && a.limits == b.limits && a.aero_enabled == b.aero_enabled &&
+         a.main_rotor == b.main_rotor && a.tail_rotor == b.tail_rotor && a.fuselage == b.fuselage &&
+         a.fin == b.fin && a.stabiliser == b.stabiliser && a.servo == b.servo &&
+         a.limits == b.limits && a.aero_enabled == b.aero_enabled &&
          a.gravity_enabled == b.gravity_enabled;
 }
 

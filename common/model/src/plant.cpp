@@ -22,7 +22,8 @@ void Plant::step(const ActuatorCommand& cmd, const Environment& env, double dt_s
   const ActuatorCommand u = clamp_to_limits(params_, cmd);
   auto f = [&](double /*t*/, const StateVector& x) { return derivative(params_, x, u, env); };
   state_ = math::rk4_step(f, time_s_, state_, dt_s);
-  set_attitude(state_, Quat(state_(kQuat), state_(kQuat + 1), state_(kQuat + 2), state_(kQuat + 3)));
+  set_attitude(state_,
+               Quat(state_(kQuat), state_(kQuat + 1), state_(kQuat + 2), state_(kQuat + 3)));
   time_s_ += dt_s;
 }
 

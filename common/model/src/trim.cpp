@@ -14,9 +14,9 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 constexpr int kTrimMaxIterations = 50;
-constexpr double kTrimTolerance = 1e-9;     // [m/s^2] / [rad/s^2], far below the 1e-6 goal
-constexpr double kJacobianStep = 1e-7;      // [rad], central differences
-constexpr double kControlMomentStep = 1e-5; // [rad]
+constexpr double kTrimTolerance = 1e-9;      // [m/s^2] / [rad/s^2], far below the 1e-6 goal
+constexpr double kJacobianStep = 1e-7;       // [rad], central differences
+constexpr double kControlMomentStep = 1e-5;  // [rad]
 // Starting point: ~6 deg collective, as momentum theory gives for the X-Cell, and a tail-rotor
 // pitch of the sign that cancels the main-rotor torque.
 constexpr double kCollectiveGuessRad = 0.1;
@@ -40,7 +40,9 @@ Vec6 accelerations(const HelicopterParams& p, const Vec6& z, double yaw) {
   return r;
 }
 
-bool within(double v, const ChannelLimits& l) { return v >= l.min_rad && v <= l.max_rad; }
+bool within(double v, const ChannelLimits& l) {
+  return v >= l.min_rad && v <= l.max_rad;
+}
 
 }  // namespace
 
@@ -67,8 +69,8 @@ TrimResult trim_hover(const HelicopterParams& p, double yaw_rad) {
       Vec6 zp = z, zm = z;
       zp(j) += kJacobianStep;
       zm(j) -= kJacobianStep;
-      jac.col(j) = (accelerations(p, zp, yaw_rad) - accelerations(p, zm, yaw_rad)) /
-                   (2.0 * kJacobianStep);
+      jac.col(j) =
+          (accelerations(p, zp, yaw_rad) - accelerations(p, zm, yaw_rad)) / (2.0 * kJacobianStep);
     }
     const Vec6 step = jac.fullPivLu().solve(-r);
     // Backtracking keeps Newton from overshooting into a region where C_T saturates.

@@ -8,7 +8,9 @@ namespace heli::report {
 namespace {
 
 // JSON has no NaN or infinity: a figure that does not apply (no step, never settled) is null.
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json step_json(const sim::StepResult& s) {
   return {{"t_step_s", s.t_step_s},
@@ -44,8 +46,8 @@ nlohmann::json summary_to_json(const sim::RunSummary& s) {
     ch["max_error_deg"] = num(cs.max_error_deg);
     ch["td_rms_error_deg"] = num(cs.td_rms_error_deg);
     ch["eso_rms_error_deg"] = num(cs.eso_rms_error_deg);
-    for (const char* m : {"overshoot_pct", "rise_time_s", "settling_time_s",
-                          "steady_state_error_deg"}) {
+    for (const char* m :
+         {"overshoot_pct", "rise_time_s", "settling_time_s", "steady_state_error_deg"}) {
       ch[m] = num(sim::channel_metric(cs, m));
     }
     ch["steps"] = nlohmann::json::array();

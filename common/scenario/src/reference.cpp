@@ -9,10 +9,14 @@ namespace heli::scenario {
 
 const char* to_string(SignalType type) noexcept {
   switch (type) {
-    case SignalType::kStep: return "step";
-    case SignalType::kRamp: return "ramp";
-    case SignalType::kSine: return "sine";
-    case SignalType::kDoublet: return "doublet";
+    case SignalType::kStep:
+      return "step";
+    case SignalType::kRamp:
+      return "ramp";
+    case SignalType::kSine:
+      return "sine";
+    case SignalType::kDoublet:
+      return "doublet";
   }
   return "?";
 }
@@ -28,7 +32,8 @@ double segment_value(const ReferenceSegment& s, double t) noexcept {
     case SignalType::kRamp:
       return tau >= s.duration_s ? s.amplitude_rad : s.amplitude_rad * tau / s.duration_s;
     case SignalType::kSine:
-      return tau > s.duration_s ? 0.0 : s.amplitude_rad * std::sin(2.0 * math::kPi * tau / s.period_s);
+      return tau > s.duration_s ? 0.0
+                                : s.amplitude_rad * std::sin(2.0 * math::kPi * tau / s.period_s);
     case SignalType::kDoublet:
       if (tau < 0.5 * s.duration_s) return s.amplitude_rad;
       if (tau < s.duration_s) return -s.amplitude_rad;

@@ -7,10 +7,14 @@ namespace heli::scenario {
 
 const char* to_string(DisturbanceKind kind) noexcept {
   switch (kind) {
-    case DisturbanceKind::kTorque: return "torque";
-    case DisturbanceKind::kForce: return "force";
-    case DisturbanceKind::kGust1Cos: return "gust_1cos";
-    case DisturbanceKind::kDryden: return "dryden";
+    case DisturbanceKind::kTorque:
+      return "torque";
+    case DisturbanceKind::kForce:
+      return "force";
+    case DisturbanceKind::kGust1Cos:
+      return "gust_1cos";
+    case DisturbanceKind::kDryden:
+      return "dryden";
   }
   return "?";
 }

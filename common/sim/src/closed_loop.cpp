@@ -23,16 +23,22 @@ bool whole_ratio(double base, double rate, std::uint64_t& ratio) {
   return true;
 }
 
-Vec3a euler_array(const math::Euler& e) { return {e.roll_rad, e.pitch_rad, e.yaw_rad}; }
+Vec3a euler_array(const math::Euler& e) {
+  return {e.roll_rad, e.pitch_rad, e.yaw_rad};
+}
 
 }  // namespace
 
 const char* to_string(RunStatus s) noexcept {
   switch (s) {
-    case RunStatus::kNotStarted: return "not_started";
-    case RunStatus::kRunning: return "running";
-    case RunStatus::kCompleted: return "completed";
-    case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kNotStarted:
+      return "not_started";
+    case RunStatus::kRunning:
+      return "running";
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kDiverged:
+      return "diverged";
   }
   return "?";
 }
@@ -129,8 +135,8 @@ void ClosedLoop::configure(const RunInputs& inputs) {
   if (std::abs(inputs_.controller.h_s - h) > 1e-9 * h) {
     throw std::invalid_argument("controller preset '" + inputs_.controller.preset_name +
                                 "' is for h = " + std::to_string(inputs_.controller.h_s) +
-                                " s, the scenario runs the controller at h = " +
-                                std::to_string(h) + " s");
+                                " s, the scenario runs the controller at h = " + std::to_string(h) +
+                                " s");
   }
 
   plant_.configure(inputs_.plant);

@@ -64,10 +64,10 @@ double channel_metric(const ChannelSummary& c, const std::string& metric) {
     if (c.disturbances.empty()) return kNaN;
     double worst = 0.0;
     for (const auto& d : c.disturbances) {
-      const double v = metric == "disturbance_peak_deg"
-                           ? d.peak_deviation_deg
-                           : (d.recovered ? d.recovery_time_s
-                                          : std::numeric_limits<double>::infinity());
+      const double v =
+          metric == "disturbance_peak_deg"
+              ? d.peak_deviation_deg
+              : (d.recovered ? d.recovery_time_s : std::numeric_limits<double>::infinity());
       worst = std::max(worst, v);
     }
     return worst;
@@ -124,8 +124,8 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
       // The angle relative to trim, on the reference's branch: scenario value + error.
       std::vector<double> y(s.err.size());
       for (std::size_t i = 0; i < y.size(); ++i) y[i] = ref.value(s.t[i]) + s.err[i];
-      const metrics::StepMetrics m = metrics::step_metrics(
-          s.t, y, seg.t_start_s, y0, y1, t1, kSettlingBand, kSteadyWindowS);
+      const metrics::StepMetrics m =
+          metrics::step_metrics(s.t, y, seg.t_start_s, y0, y1, t1, kSettlingBand, kSteadyWindowS);
       StepResult r;
       r.t_step_s = seg.t_start_s;
       r.amplitude_deg = math::rad_to_deg(y1 - y0);
@@ -146,8 +146,8 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
       const double torque = d.vector[static_cast<Eigen::Index>(c)];
       if (torque == 0.0 || d.t_start_s >= t_end) continue;
       const double t1 = next_event(d.t_start_s, changes, sc.disturbances, t_end, half_dt);
-      const metrics::DisturbanceMetrics m = metrics::disturbance_metrics(
-          s.t, s.err, d.t_start_s, t1, sc.recovery_tolerance_rad);
+      const metrics::DisturbanceMetrics m =
+          metrics::disturbance_metrics(s.t, s.err, d.t_start_s, t1, sc.recovery_tolerance_rad);
       DisturbanceResult r;
       r.t_start_s = d.t_start_s;
       r.torque_nm = torque;

@@ -122,10 +122,11 @@ TEST(ControlYaml, GivenUnknownKey_WhenLoaded_ThenConfigErrorNamesIt) {
   // GIVEN a typo inside roll.eso  WHEN loaded  THEN the file and roll.eso.omega_0 are named
   std::string text = kValid;
   text.replace(text.find("omega0: 50"), 10, "omega_0: 50");
-  expect_config_error(write_temp("typo.yaml", text), kH, {"typo.yaml", "roll.eso.omega_0", "unknown"});
+  expect_config_error(write_temp("typo.yaml", text), kH,
+                      {"typo.yaml", "roll.eso.omega_0", "unknown"});
   // GIVEN a channel list next to rule: paper  THEN refused as well
-  expect_config_error(write_temp("mixed.yaml", "preset: p\nrate_hz: 1000\nrule: paper\nroll: {}\n"), kH,
-                      {"mixed.yaml", "roll"});
+  expect_config_error(write_temp("mixed.yaml", "preset: p\nrate_hz: 1000\nrule: paper\nroll: {}\n"),
+                      kH, {"mixed.yaml", "roll"});
 }
 
 TEST(ControlYaml, GivenBadType_WhenLoaded_ThenConfigErrorNamesField) {

@@ -59,8 +59,9 @@ TEST(ModelYaml, GivenUnknownKey_WhenLoaded_ThenErrorNamesFileAndField) {
 
 TEST(ModelYaml, GivenMissingField_WhenLoaded_ThenErrorNamesFileAndField) {
   // GIVEN the servo time constant removed
-  const std::string f =
-      variant("missing", "  time_constant_s: 0.025         # [s] assumed (digital RC servos, 0.02-0.03 s)\n", "");
+  const std::string f = variant(
+      "missing",
+      "  time_constant_s: 0.025         # [s] assumed (digital RC servos, 0.02-0.03 s)\n", "");
   // WHEN loaded THEN the error names the file and servo.time_constant_s as missing
   const std::string m = load_error(f);
   EXPECT_NE(m.find(f), std::string::npos) << m;

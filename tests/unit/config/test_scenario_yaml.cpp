@@ -1,10 +1,9 @@
-#include "heli/config/scenario_yaml.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "heli/config/scenario_yaml.hpp"
 #include "heli/config/yaml_reader.hpp"
 
 namespace heli::config {
@@ -66,7 +65,8 @@ TEST(ScenarioYaml, GivenTypoedField_WhenLoaded_ThenErrorNamesFileAndField) {
 }
 
 TEST(ScenarioYaml, GivenBadSignalType_WhenLoaded_ThenAcceptedTypesListed) {
-  const std::string msg = error_of(variant("{type: step, t_start_s: 1.0", "{type: stair, t_start_s: 1.0"));
+  const std::string msg =
+      error_of(variant("{type: step, t_start_s: 1.0", "{type: stair, t_start_s: 1.0"));
   EXPECT_NE(msg.find("references.roll[0].type: got 'stair', accepted: step, ramp, sine, doublet"),
             std::string::npos)
       << msg;
@@ -79,8 +79,8 @@ TEST(ScenarioYaml, GivenBadRate_WhenLoaded_ThenValidateMessageCarriesFile) {
 }
 
 TEST(ScenarioYaml, GivenMissingHelicopterFile_WhenLoaded_ThenPathNamed) {
-  const std::string msg =
-      error_of(variant("helicopter: ../config/helicopter/xcell60.yaml", "helicopter: ../config/nope.yaml"));
+  const std::string msg = error_of(
+      variant("helicopter: ../config/helicopter/xcell60.yaml", "helicopter: ../config/nope.yaml"));
   EXPECT_NE(msg.find("helicopter: file"), std::string::npos) << msg;
   EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
 }

@@ -1,11 +1,11 @@
-#include "heli/config/yaml_reader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <string>
+
+#include "heli/config/yaml_reader.hpp"
 
 namespace heli::config {
 namespace {
@@ -60,11 +60,11 @@ TEST(YamlReader, GivenInfiniteOrChoice_WhenRead_ThenRejectedWithAcceptedValues) 
   const std::string path = temp_yaml("values.yaml", "x: .inf\nmode: fast\nn: 2.5\n");
   const YamlNode root = YamlNode::load_file(path);
   EXPECT_NE(error_of([&] { root.number("x"); }).find("finite"), std::string::npos);
-  EXPECT_NE(error_of([&] { root.choice("mode", {"linear", "nonlinear"}); })
-                .find("accepted: linear, nonlinear"),
+  EXPECT_NE(error_of([&] {
+              root.choice("mode", {"linear", "nonlinear"});
+            }).find("accepted: linear, nonlinear"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { root.integer_in("n", 0, 10); }).find("whole number"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { root.integer_in("n", 0, 10); }).find("whole number"), std::string::npos);
   EXPECT_DOUBLE_EQ(root.number_or("absent", 7.0), 7.0);
 }
 

@@ -9,10 +9,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "counting_allocator.hpp"
 #include "heli/control/adrc.hpp"
 #include "heli/control/presets.hpp"
-
-#include "counting_allocator.hpp"
 
 namespace heli::control {
 namespace {
@@ -25,7 +24,7 @@ NominalModel test_model() {
   // Rows L, M, N; columns [pedal, lon, lat]; cyclic ~ (K_beta + T h) * 4.2 rad/rad, with some
   // cross-coupling so the decoupling is exercised.
   m.control_moment_nm_per_rad << 2.0, 5.0, 300.0,  //
-      0.0, 280.0, -10.0,                            //
+      0.0, 280.0, -10.0,                           //
       25.0, 0.0, 0.0;
   m.trim_input_rad = Vec3(0.05, 0.01, -0.02);
   m.trim_collective_rad = 0.09;
@@ -59,9 +58,7 @@ struct Plant {
     angle += kH * rate + 0.5 * kH * kH * acc;
     rate += kH * acc;
   }
-  Euler measured() const {
-    return Euler{angle(0), angle(1), heli::math::wrap_pi(angle(2))};
-  }
+  Euler measured() const { return Euler{angle(0), angle(1), heli::math::wrap_pi(angle(2))}; }
 };
 
 AdrcInput input(const Euler& ref, const Euler& meas) {

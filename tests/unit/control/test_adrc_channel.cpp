@@ -101,7 +101,8 @@ double run_saturated(bool report_applied, double* z3_err_during_sat) {
     const double u = std::clamp(u_cmd, -kActuatorLimit, kActuatorLimit);
     if (report_applied) ch.observe_applied(u);
     if (u != u_cmd && k > 200) {
-      *z3_err_during_sat = std::max(*z3_err_during_sat, std::fabs(ch.telemetry().z3 - kDisturbance));
+      *z3_err_during_sat =
+          std::max(*z3_err_during_sat, std::fabs(ch.telemetry().z3 - kDisturbance));
     }
     plant.step(u);
     y_max = std::max(y_max, plant.y);

@@ -18,7 +18,7 @@ constexpr double kH = 0.001;
 constexpr double kDisturbance = 3.0;  // w [rad/s^2]
 
 struct EsoRun {
-  double max_err_z1_late{0.0};   // max |z1 - y| over [t_end - 0.5 s, t_end]
+  double max_err_z1_late{0.0};     // max |z1 - y| over [t_end - 0.5 s, t_end]
   double max_err_z1_after1s{0.0};  // max |z1 - y| over [1 s, t_end]
   double final_z3{0.0};
 };

@@ -51,7 +51,8 @@ TEST(Fhan, GivenMirroredStates_WhenEvaluated_ThenOddSymmetric) {
   EXPECT_DOUBLE_EQ(fhan(0.0, 0.0, kR, kH), 0.0);
 }
 
-TEST(Fhan, GivenDoubleIntegrator_WhenDrivenByFhan_ThenReachesOriginInTimeOptimalTimeWithoutOvershoot) {
+TEST(Fhan,
+     GivenDoubleIntegrator_WhenDrivenByFhan_ThenReachesOriginInTimeOptimalTimeWithoutOvershoot) {
   // GIVEN x'' = fhan(x, x', r, h), forward Euler with step h, x0 = 1, r = 10:
   //       bang-bang time 2 sqrt(|x0| / r) = 2 sqrt(0.1) = 0.6325 s
   const double r = 10.0;
@@ -86,7 +87,8 @@ TEST(Fal, GivenErrorsInBothZones_WhenEvaluated_ThenHandComputedValues) {
   EXPECT_DOUBLE_EQ(fal(-0.25, 0.5, 0.01), -0.5);
   // WHEN |e| <= delta: fal(0.005) = 0.005 / 0.01^(1 - 0.5) = 0.005 / 0.1 = 0.05
   EXPECT_NEAR(fal(0.005, 0.5, 0.01), 0.05, 1e-15);
-  // alpha = 0.25, delta = 1e-4, e = 1e-4 (boundary, linear branch): 1e-4 / 1e-4^0.75 = 1e-4^0.25 = 0.1
+  // alpha = 0.25, delta = 1e-4, e = 1e-4 (boundary, linear branch): 1e-4 / 1e-4^0.75 = 1e-4^0.25 =
+  // 0.1
   EXPECT_NEAR(fal(1e-4, 0.25, 1e-4), 0.1, 1e-12);
   // THEN alpha = 1 is the identity in both zones
   EXPECT_DOUBLE_EQ(fal(0.3, 1.0, 0.01), 0.3);

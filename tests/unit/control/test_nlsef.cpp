@@ -61,9 +61,12 @@ class NlsefForms : public ::testing::TestWithParam<int> {
  protected:
   NlsefParams params() const {
     switch (GetParam()) {
-      case 0: return linear_form();
-      case 1: return fal_form();
-      default: return fhan_form();
+      case 0:
+        return linear_form();
+      case 1:
+        return fal_form();
+      default:
+        return fhan_form();
     }
   }
 };
@@ -96,8 +99,10 @@ TEST(Nlsef, GivenForms_WhenEvaluated_ThenHandComputedValues) {
   EXPECT_NEAR(nlsef(linear_form(), 0.1, -0.2), 3.2, 1e-12);
   // GIVEN fal form: 64 * 0.25^0.75 + 16 * fal(0.005, 1.25, 0.01)
   //       = 64 * 0.353553 + 16 * 0.005 * 0.01^0.25 = 22.627417 + 0.025298
-  EXPECT_NEAR(nlsef(fal_form(), 0.25, 0.005), 64.0 * std::pow(0.25, 0.75) + 16.0 * 0.005 * std::pow(0.01, 0.25), 1e-12);
-  // GIVEN fhan form, e1 = 1, e2 = 0: x = z - v = -1 far away -> full +r1 = +50 towards the reference
+  EXPECT_NEAR(nlsef(fal_form(), 0.25, 0.005),
+              64.0 * std::pow(0.25, 0.75) + 16.0 * 0.005 * std::pow(0.01, 0.25), 1e-12);
+  // GIVEN fhan form, e1 = 1, e2 = 0: x = z - v = -1 far away -> full +r1 = +50 towards the
+  // reference
   EXPECT_DOUBLE_EQ(nlsef(fhan_form(), 1.0, 0.0), 50.0);
   // THEN the literal sign is the exact negative
   NlsefParams lit = fhan_form();
@@ -112,7 +117,8 @@ TEST(Nlsef, GivenBadFields_WhenValidated_ThenMessageNamesField) {
     validate(p, "pitch.nlsef");
     FAIL() << "expected a throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("pitch.nlsef.delta: got -1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pitch.nlsef.delta: got -1"), std::string::npos)
+        << e.what();
   }
   p = fal_form();
   p.alpha2 = 0.8;

@@ -36,7 +36,8 @@ TEST(TrackingDifferentiator, GivenStep_WhenFiltered_ThenConvergesWithoutOvershoo
   EXPECT_NEAR(td.v1(), 1.0, 1e-9);
 }
 
-TEST(TrackingDifferentiator, GivenStepsOfAnySize_WhenFiltered_ThenOvershootBelowDiscretisationScale) {
+TEST(TrackingDifferentiator,
+     GivenStepsOfAnySize_WhenFiltered_ThenOvershootBelowDiscretisationScale) {
   // GIVEN r in 1..100 rad/s^2 and steps of 0.1..10 rad
   // WHEN filtered  THEN v1 exceeds the step by at most 0.25 r h^2 (fhan's one-step zone is
   //      d0 = r h^2; the residual overshoot measured is <= 0.125 r h^2), and ends on it

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <heli/math/rk4.hpp>
 
 namespace heli::math {

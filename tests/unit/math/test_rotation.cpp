@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <heli/math/rotation.hpp>
 
 namespace heli::math {
@@ -71,7 +70,8 @@ TEST(Rotation, GivenRates_WhenQuatDerivativeTaken_ThenMatchesFiniteDifference) {
   const Vec3 angle = omega * h;
   const Quat q1 = q0 * Quat(Eigen::AngleAxisd(angle.norm(), angle.normalized()));
   const Eigen::Vector4d fd = (Eigen::Vector4d(q1.w(), q1.x(), q1.y(), q1.z()) -
-                              Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z())) / h;
+                              Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z())) /
+                             h;
   // THEN 0.5 q (x) [0, omega] matches
   EXPECT_LT((quat_derivative(q0, omega) - fd).norm(), 1e-6);
 }

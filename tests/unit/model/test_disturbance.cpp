@@ -82,8 +82,8 @@ TEST(Disturbance, GivenDryden_WhenRunLong_ThenStdWithin15PercentOfSigmaAndMeanNe
   DisturbanceSet d;
   d.configure(c);
   const double dt = 1e-2;
-  const int warmup = 5000;   // 50 s, several correlation times, lets the filters settle
-  const int n = 400000;      // 4000 s
+  const int warmup = 5000;  // 50 s, several correlation times, lets the filters settle
+  const int n = 400000;     // 4000 s
   // WHEN sampled
   Vec3 sum = Vec3::Zero(), sum_sq = Vec3::Zero();
   for (int i = 0; i < warmup + n; ++i) {

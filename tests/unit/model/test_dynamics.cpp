@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <heli/math/rk4.hpp>
 
 #include "heli/model/dynamics.hpp"
@@ -34,7 +33,9 @@ TEST(Dynamics, GivenTorqueFreeTumbling_WhenIntegrated10sAt1ms_ThenEnergyMomentum
   const double e0 = energy(x);
   const Vec3 h0 = momentum_ned(x);
   // WHEN integrated with RK4 at 1 ms for 10 s (without renormalising the quaternion)
-  auto f = [&](double, const StateVector& s) { return derivative(p, s, ActuatorCommand{}, Environment{}); };
+  auto f = [&](double, const StateVector& s) {
+    return derivative(p, s, ActuatorCommand{}, Environment{});
+  };
   double max_norm_err = 0.0;
   for (int i = 0; i < 10000; ++i) {
     x = math::rk4_step(f, 1e-3 * i, x, 1e-3);

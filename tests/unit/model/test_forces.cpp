@@ -11,8 +11,16 @@ namespace {
 
 RotorInflowInput main_rotor_input(const HelicopterParams& p, double pitch_rad, double normal) {
   const MainRotorParams& m = p.main_rotor;
-  return RotorInflowInput{p.air_density_kgpm3, m.speed_radps, m.radius_m, m.lift_slope_per_rad,
-                          m.blade_count, m.chord_m, m.ct_max, pitch_rad, normal, 0.0};
+  return RotorInflowInput{p.air_density_kgpm3,
+                          m.speed_radps,
+                          m.radius_m,
+                          m.lift_slope_per_rad,
+                          m.blade_count,
+                          m.chord_m,
+                          m.ct_max,
+                          pitch_rad,
+                          normal,
+                          0.0};
 }
 
 TEST(Forces, GivenHoverInflow_WhenSolved_ThenMomentumAndBladeElementAgree) {
@@ -54,8 +62,8 @@ TEST(Forces, GivenHugeCollective_WhenSolved_ThenThrustBoundedByCtMax) {
   const RotorInflowInput in = main_rotor_input(p, 0.7, 0.0);
   // WHEN solved THEN T <= C_T,max rho A (Omega R)^2
   const double tip = in.speed_radps * in.radius_m;
-  const double t_max = in.ct_max * in.air_density_kgpm3 * math::kPi * in.radius_m * in.radius_m *
-                       tip * tip;
+  const double t_max =
+      in.ct_max * in.air_density_kgpm3 * math::kPi * in.radius_m * in.radius_m * tip * tip;
   EXPECT_LE(solve_rotor_inflow(in).thrust_n, t_max * (1.0 + 1e-12));
   EXPECT_GT(solve_rotor_inflow(in).thrust_n, 0.99 * t_max);
 }
@@ -68,9 +76,9 @@ TEST(Forces, GivenTrimmedHover_WhenComponentsSummed_ThenTotalsMatchAndSignsAsDer
   // WHEN the forces are computed
   const ForcesMoments f = compute_forces_moments(p, t.state, Environment{});
   // THEN the totals equal the component sum and vanish
-  const Vec3 sum = f.main_rotor.force_body_n + f.tail_rotor.force_body_n +
-                   f.fuselage.force_body_n + f.fin.force_body_n + f.stabiliser.force_body_n +
-                   f.gravity.force_body_n + f.external.force_body_n;
+  const Vec3 sum = f.main_rotor.force_body_n + f.tail_rotor.force_body_n + f.fuselage.force_body_n +
+                   f.fin.force_body_n + f.stabiliser.force_body_n + f.gravity.force_body_n +
+                   f.external.force_body_n;
   EXPECT_LT((sum - f.total_force_body_n).norm(), 1e-12);
   EXPECT_LT(f.total_force_body_n.norm(), 1e-6 * p.mass_kg);
   // AND the main rotor carries the weight plus the small downwash loads, the tail rotor pushes

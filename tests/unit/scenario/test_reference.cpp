@@ -1,8 +1,8 @@
-#include "heli/scenario/reference.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "heli/scenario/reference.hpp"
 
 namespace heli::scenario {
 namespace {

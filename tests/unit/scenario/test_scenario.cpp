@@ -1,6 +1,6 @@
-#include "heli/scenario/scenario.hpp"
-
 #include <gtest/gtest.h>
+
+#include "heli/scenario/scenario.hpp"
 
 namespace heli::scenario {
 namespace {

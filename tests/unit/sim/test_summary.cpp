@@ -1,10 +1,10 @@
 // summarise() on synthetic recordings with known answers: which window each metric sees,
 // yaw across +-180 deg, disturbances per axis, criteria and run status.
-#include "heli/sim/summary.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "heli/sim/summary.hpp"
 
 namespace heli::sim {
 namespace {

@@ -2,9 +2,8 @@
 // Loader for the helicopter plant parameters (deploy/config/helicopter/*.yaml). The file layout
 // mirrors heli::model::HelicopterParams field by field; every field is required except the
 // test switches aero_enabled / gravity_enabled (default true).
-#include <string>
-
 #include <heli/model/params.hpp>
+#include <string>
 
 namespace heli::config {
 

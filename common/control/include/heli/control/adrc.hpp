@@ -73,15 +73,16 @@ void validate(const InputLimits& l);
 Mat3 decoupling_matrix(const NominalModel& m, double roll_rad, double pitch_rad) noexcept;
 
 struct AdrcInput {
-  Euler reference{};             ///< wanted attitude [rad]
-  Euler measured{};              ///< measured attitude [rad]; yaw may wrap at +-pi
-  Vec3 measured_rates_radps{};   ///< body rates p, q, r [rad/s] (gyro); used and checked only with rotor_rate_compensation
-  double dt_s{0.0};              ///< time since the previous update [s]
+  Euler reference{};            ///< wanted attitude [rad]
+  Euler measured{};             ///< measured attitude [rad]; yaw may wrap at +-pi
+  Vec3 measured_rates_radps{};  ///< body rates p, q, r [rad/s] (gyro); used and checked only with
+                                ///< rotor_rate_compensation
+  double dt_s{0.0};             ///< time since the previous update [s]
 };
 
 struct AdrcOutput {
-  Vec3 u_rad{Vec3::Zero()};   ///< [pedal, lon, lat] after saturation [rad]
-  double collective_rad{0.0};  ///< trim collective [rad]
+  Vec3 u_rad{Vec3::Zero()};                   ///< [pedal, lon, lat] after saturation [rad]
+  double collective_rad{0.0};                 ///< trim collective [rad]
   std::array<ChannelTelemetry, 3> channel{};  ///< roll, pitch, yaw
   bool input_valid{false};  ///< false: input rejected, this is the last valid output held
   bool saturated{false};    ///< an input limit or a channel's u_limit clamped this step

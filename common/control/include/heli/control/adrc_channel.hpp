@@ -77,14 +77,14 @@ class AdrcChannel {
   TrackingDifferentiator td_{};
   ExtendedStateObserver eso_{};
   ChannelTelemetry telemetry_{};
-  bool has_pending_{false};   // an ESO step for the previous sample is still to be taken
-  double pending_y_{0.0};     // y(k-1) [rad]
-  double pending_u_{0.0};     // U applied at k-1 [rad/s^2]
-  double pending_h_s_{0.0};   // step that followed k-1 [s]
-  double lagged_u_{0.0};      // applied U through the assumed actuator lag [rad/s^2]
-  double model_x_{0.0};       // reference model: TD trajectory through the lag [rad]
-  double model_v_{0.0};       // [rad/s]
-  double model_a_{0.0};       // [rad/s^2]
+  bool has_pending_{false};  // an ESO step for the previous sample is still to be taken
+  double pending_y_{0.0};    // y(k-1) [rad]
+  double pending_u_{0.0};    // U applied at k-1 [rad/s^2]
+  double pending_h_s_{0.0};  // step that followed k-1 [s]
+  double lagged_u_{0.0};     // applied U through the assumed actuator lag [rad/s^2]
+  double model_x_{0.0};      // reference model: TD trajectory through the lag [rad]
+  double model_v_{0.0};      // [rad/s]
+  double model_a_{0.0};      // [rad/s^2]
 };
 
 }  // namespace heli::control

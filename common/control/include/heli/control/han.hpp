@@ -19,6 +19,8 @@ double fhan(double x1, double x2, double r, double h) noexcept;
 double fal(double e, double alpha, double delta) noexcept;
 
 /// sign(x) with sign(0) = 0, the convention of eq 12.
-constexpr double sign(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+constexpr double sign(double x) noexcept {
+  return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
 
 }  // namespace heli::control

@@ -24,8 +24,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
 constexpr double kRadPerDeg = kPi / 180.0;
 
-inline constexpr double deg_to_rad(double deg) { return deg * kRadPerDeg; }
-inline constexpr double rad_to_deg(double rad) { return rad * kDegPerRad; }
+inline constexpr double deg_to_rad(double deg) {
+  return deg * kRadPerDeg;
+}
+inline constexpr double rad_to_deg(double rad) {
+  return rad * kDegPerRad;
+}
 
 /// Body->NED quaternion from ZYX Euler angles [rad].
 inline Quat quat_from_euler(const Euler& e) {

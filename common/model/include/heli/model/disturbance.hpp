@@ -2,11 +2,10 @@
 // Scenario disturbances, evaluated once per step outside the ODE (held constant over the step,
 // which is what Plant::step expects of its Environment).
 #include <cstdint>
+#include <heli/model/state.hpp>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <heli/model/state.hpp>
 
 namespace heli::model {
 
@@ -46,10 +45,10 @@ struct OneMinusCosineGust {
 struct DrydenTurbulence {
   double t_start_s{0.0};
   double duration_s{kForever};
-  double airspeed_mps{1.0};     ///< reference V for the filters [m/s], > 0
-  double altitude_m{10.0};      ///< height above ground [m] (clamped to the spec's 10-1000 ft)
-  Vec3 sigma_mps{0, 0, 0};      ///< intensities sigma_u, sigma_v, sigma_w [m/s]
-  std::uint64_t seed{1};        ///< RNG seed: equal seeds give bit-identical sequences
+  double airspeed_mps{1.0};  ///< reference V for the filters [m/s], > 0
+  double altitude_m{10.0};   ///< height above ground [m] (clamped to the spec's 10-1000 ft)
+  Vec3 sigma_mps{0, 0, 0};   ///< intensities sigma_u, sigma_v, sigma_w [m/s]
+  std::uint64_t seed{1};     ///< RNG seed: equal seeds give bit-identical sequences
 };
 
 struct DisturbanceConfig {
@@ -80,8 +79,8 @@ class DisturbanceSet {
     std::mt19937_64 rng;
     bool has_spare{false};
     double spare{0.0};
-    double u{0.0};                  // along-wind output [m/s] (exact first-order update)
-    double v_in[2]{0.0, 0.0};       // last two inputs of the lateral bilinear biquad
+    double u{0.0};             // along-wind output [m/s] (exact first-order update)
+    double v_in[2]{0.0, 0.0};  // last two inputs of the lateral bilinear biquad
     double v_out[2]{0.0, 0.0};
     double w_in[2]{0.0, 0.0};
     double w_out[2]{0.0, 0.0};

@@ -25,13 +25,13 @@ struct ComponentWrench {
 
 struct ForcesMoments {
   ComponentWrench main_rotor, tail_rotor, fuselage, fin, stabiliser, gravity, external;
-  Vec3 total_force_body_n{0, 0, 0};     ///< sum of all components [N]
-  Vec3 total_moment_body_nm{0, 0, 0};   ///< sum of all components [N·m]
-  double main_rotor_thrust_n{0};        ///< T_mr [N], > 0 = up through the disc
-  double main_rotor_torque_nm{0};       ///< shaft torque Q_mr [N·m], > 0 while powered
-  double main_rotor_induced_mps{0};     ///< induced velocity v_i [m/s], sign of the thrust
-  double tail_rotor_thrust_n{0};        ///< T_tr [N], > 0 = along +y_body
-  double tail_rotor_induced_mps{0};     ///< tail-rotor induced velocity [m/s], sign of thrust
+  Vec3 total_force_body_n{0, 0, 0};    ///< sum of all components [N]
+  Vec3 total_moment_body_nm{0, 0, 0};  ///< sum of all components [N·m]
+  double main_rotor_thrust_n{0};       ///< T_mr [N], > 0 = up through the disc
+  double main_rotor_torque_nm{0};      ///< shaft torque Q_mr [N·m], > 0 while powered
+  double main_rotor_induced_mps{0};    ///< induced velocity v_i [m/s], sign of the thrust
+  double tail_rotor_thrust_n{0};       ///< T_tr [N], > 0 = along +y_body
+  double tail_rotor_induced_mps{0};    ///< tail-rotor induced velocity [m/s], sign of thrust
 };
 
 /// Result of the momentum/blade-element inflow solution for one rotor.

@@ -34,14 +34,14 @@ struct MainRotorParams {
 
 /// Tail rotor: thrust along +y_body for positive pedal (blade pitch).
 struct TailRotorParams {
-  double radius_m{0.13};            ///< blade radius [m]
-  double gear_ratio{4.66};          ///< Omega_tr / Omega_mr [-]
-  double chord_m{0.029};            ///< blade chord [m]
-  int blade_count{2};               ///< number of blades [-]
-  double lift_slope_per_rad{5.0};   ///< blade lift-curve slope [1/rad]
-  double ct_max{0.05};              ///< bound on |thrust coefficient| [-]
-  double arm_m{0.91};               ///< hub behind the centre of gravity [m]
-  double height_m{0.08};            ///< hub above the centre of gravity [m]
+  double radius_m{0.13};           ///< blade radius [m]
+  double gear_ratio{4.66};         ///< Omega_tr / Omega_mr [-]
+  double chord_m{0.029};           ///< blade chord [m]
+  int blade_count{2};              ///< number of blades [-]
+  double lift_slope_per_rad{5.0};  ///< blade lift-curve slope [1/rad]
+  double ct_max{0.05};             ///< bound on |thrust coefficient| [-]
+  double arm_m{0.91};              ///< hub behind the centre of gravity [m]
+  double height_m{0.08};           ///< hub above the centre of gravity [m]
 };
 
 /// Fuselage as three flat-plate drag areas; its centre of pressure sits at the cg (no moment).
@@ -53,12 +53,12 @@ struct FuselageParams {
 
 /// A lifting surface at the tail (vertical fin or horizontal stabiliser).
 struct LiftingSurfaceParams {
-  double area_m2{0.01};              ///< planform area [m^2]
-  double lift_slope_per_rad{3.0};    ///< lift-curve slope [1/rad]
-  double stall_angle_rad{0.29};      ///< angle of attack where linear lift stops growing [rad]
-  double arm_m{0.71};                ///< aerodynamic centre behind the cg [m]
-  double height_m{0.0};              ///< aerodynamic centre above the cg [m]
-  double downwash_factor{0.0};       ///< share of main-rotor induced velocity it sees [-], 0..2
+  double area_m2{0.01};            ///< planform area [m^2]
+  double lift_slope_per_rad{3.0};  ///< lift-curve slope [1/rad]
+  double stall_angle_rad{0.29};    ///< angle of attack where linear lift stops growing [rad]
+  double arm_m{0.71};              ///< aerodynamic centre behind the cg [m]
+  double height_m{0.0};            ///< aerodynamic centre above the cg [m]
+  double downwash_factor{0.0};     ///< share of main-rotor induced velocity it sees [-], 0..2
 };
 
 /// First-order blade-pitch servo with a rate limit, the same for all four channels.
@@ -82,10 +82,12 @@ struct ControlLimits {
 
 /// Complete plant description. The defaults equal xcell60_params().
 struct HelicopterParams {
-  double mass_kg{8.2};                    ///< total mass m [kg]
-  Vec3 inertia_kgm2{0.18, 0.34, 0.28};    ///< diagonal inertia Ixx, Iyy, Izz [kg·m^2] (Ixz neglected, paper sec. 2.3)
-  double gravity_mps2{9.81};              ///< gravitational acceleration g [m/s^2]
-  double air_density_kgpm3{1.204};        ///< air density rho [kg/m^3]
+  double mass_kg{8.2};  ///< total mass m [kg]
+  Vec3 inertia_kgm2{
+      0.18, 0.34,
+      0.28};  ///< diagonal inertia Ixx, Iyy, Izz [kg·m^2] (Ixz neglected, paper sec. 2.3)
+  double gravity_mps2{9.81};        ///< gravitational acceleration g [m/s^2]
+  double air_density_kgpm3{1.204};  ///< air density rho [kg/m^3]
   MainRotorParams main_rotor{};
   TailRotorParams tail_rotor{};
   FuselageParams fuselage{};
@@ -117,6 +119,8 @@ bool operator==(const LiftingSurfaceParams& a, const LiftingSurfaceParams& b);
 bool operator==(const ServoParams& a, const ServoParams& b);
 bool operator==(const ControlLimits& a, const ControlLimits& b);
 bool operator==(const HelicopterParams& a, const HelicopterParams& b);
-inline bool operator!=(const HelicopterParams& a, const HelicopterParams& b) { return !(a == b); }
+inline bool operator!=(const HelicopterParams& a, const HelicopterParams& b) {
+  return !(a == b);
+}
 
 }  // namespace heli::model

@@ -46,31 +46,49 @@ struct ActuatorCommand {
 
 /// External disturbances on top of the aerodynamic model.
 struct Environment {
-  Vec3 wind_ned_mps{0, 0, 0};     ///< air-mass velocity in NED [m/s]
-  Vec3 force_body_n{0, 0, 0};     ///< extra force at the cg, body axes [N]
-  Vec3 torque_body_nm{0, 0, 0};   ///< extra torque, body axes [N·m]
+  Vec3 wind_ned_mps{0, 0, 0};    ///< air-mass velocity in NED [m/s]
+  Vec3 force_body_n{0, 0, 0};    ///< extra force at the cg, body axes [N]
+  Vec3 torque_body_nm{0, 0, 0};  ///< extra torque, body axes [N·m]
 };
 
-inline Vec3 position(const StateVector& x) { return x.segment<3>(kPos); }
-inline Vec3 velocity_body(const StateVector& x) { return x.segment<3>(kVel); }
+inline Vec3 position(const StateVector& x) {
+  return x.segment<3>(kPos);
+}
+inline Vec3 velocity_body(const StateVector& x) {
+  return x.segment<3>(kVel);
+}
 /// The stored quaternion, normalised.
 inline Quat attitude(const StateVector& x) {
   return Quat(x(kQuat), x(kQuat + 1), x(kQuat + 2), x(kQuat + 3)).normalized();
 }
-inline math::Euler attitude_euler(const StateVector& x) { return math::euler_from_quat(attitude(x)); }
-inline Vec3 rates(const StateVector& x) { return x.segment<3>(kOmega); }
-inline double a1s(const StateVector& x) { return x(kA1s); }
-inline double b1s(const StateVector& x) { return x(kB1s); }
+inline math::Euler attitude_euler(const StateVector& x) {
+  return math::euler_from_quat(attitude(x));
+}
+inline Vec3 rates(const StateVector& x) {
+  return x.segment<3>(kOmega);
+}
+inline double a1s(const StateVector& x) {
+  return x(kA1s);
+}
+inline double b1s(const StateVector& x) {
+  return x(kB1s);
+}
 /// Actual (servo-lagged) blade pitch.
 inline ActuatorCommand servo_positions(const StateVector& x) {
   return ActuatorCommand{x(kServoCollective), x(kServoLonCyclic), x(kServoLatCyclic),
                          x(kServoPedal)};
 }
 /// Velocity in NED [m/s].
-inline Vec3 velocity_ned(const StateVector& x) { return attitude(x) * velocity_body(x); }
+inline Vec3 velocity_ned(const StateVector& x) {
+  return attitude(x) * velocity_body(x);
+}
 
-inline void set_position(StateVector& x, const Vec3& p) { x.segment<3>(kPos) = p; }
-inline void set_velocity_body(StateVector& x, const Vec3& v) { x.segment<3>(kVel) = v; }
+inline void set_position(StateVector& x, const Vec3& p) {
+  x.segment<3>(kPos) = p;
+}
+inline void set_velocity_body(StateVector& x, const Vec3& v) {
+  x.segment<3>(kVel) = v;
+}
 inline void set_attitude(StateVector& x, const Quat& q) {
   const Quat n = q.normalized();
   x(kQuat) = n.w();
@@ -78,7 +96,9 @@ inline void set_attitude(StateVector& x, const Quat& q) {
   x(kQuat + 2) = n.y();
   x(kQuat + 3) = n.z();
 }
-inline void set_rates(StateVector& x, const Vec3& w) { x.segment<3>(kOmega) = w; }
+inline void set_rates(StateVector& x, const Vec3& w) {
+  x.segment<3>(kOmega) = w;
+}
 inline void set_flapping(StateVector& x, double a1s_rad, double b1s_rad) {
   x(kA1s) = a1s_rad;
   x(kB1s) = b1s_rad;

@@ -7,12 +7,12 @@
 namespace heli::model {
 
 struct TrimResult {
-  StateVector state;          ///< trimmed state: at the origin, at rest, flapping/servos steady
-  ActuatorCommand command;    ///< trim blade pitch [rad]
-  math::Euler attitude;       ///< trim roll, pitch [rad] (yaw as requested)
-  double max_residual{0};     ///< max |body acceleration| over u,v,w_dot [m/s^2], p,q,r_dot [rad/s^2]
-  int iterations{0};          ///< Newton iterations used
-  bool converged{false};      ///< max_residual < 1e-9 and the command within the limits
+  StateVector state;        ///< trimmed state: at the origin, at rest, flapping/servos steady
+  ActuatorCommand command;  ///< trim blade pitch [rad]
+  math::Euler attitude;     ///< trim roll, pitch [rad] (yaw as requested)
+  double max_residual{0};   ///< max |body acceleration| over u,v,w_dot [m/s^2], p,q,r_dot [rad/s^2]
+  int iterations{0};        ///< Newton iterations used
+  bool converged{false};    ///< max_residual < 1e-9 and the command within the limits
 };
 
 /// Solves collective, lon_cyclic, lat_cyclic, pedal, roll and pitch (six unknowns) so that the

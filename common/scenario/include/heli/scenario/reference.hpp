@@ -19,10 +19,10 @@ const char* to_string(SignalType type) noexcept;
 
 struct ReferenceSegment {
   SignalType type{SignalType::kStep};
-  double t_start_s{0.0};    ///< start time [s]
+  double t_start_s{0.0};      ///< start time [s]
   double amplitude_rad{0.0};  ///< step size, ramp end value, sine or doublet amplitude [rad]
-  double duration_s{0.0};   ///< ramp / sine / doublet length [s]; unused for a step
-  double period_s{0.0};     ///< sine period [s]
+  double duration_s{0.0};     ///< ramp / sine / doublet length [s]; unused for a step
+  double period_s{0.0};       ///< sine period [s]
 };
 
 /// Channel order everywhere: roll (phi), pitch (theta), yaw (psi).

@@ -13,10 +13,10 @@
 namespace heli::scenario {
 
 enum class DisturbanceKind {
-  kTorque,     ///< body torque [N·m] for duration (infinite = step)
-  kForce,      ///< body force [N] for duration
-  kGust1Cos,   ///< 1-cosine wind gust, peak vector [m/s] in NED, over duration
-  kDryden,     ///< Dryden turbulence, per-axis sigma [m/s], over duration
+  kTorque,    ///< body torque [N·m] for duration (infinite = step)
+  kForce,     ///< body force [N] for duration
+  kGust1Cos,  ///< 1-cosine wind gust, peak vector [m/s] in NED, over duration
+  kDryden,    ///< Dryden turbulence, per-axis sigma [m/s], over duration
 };
 
 const char* to_string(DisturbanceKind kind) noexcept;
@@ -32,9 +32,9 @@ struct DisturbanceSpec {
 /// The controller's nominal model is built from its own helicopter file, then scaled: a value of
 /// 1.3 means the controller believes the helicopter has 30 % more inertia than its file says.
 struct NominalMismatch {
-  math::Vec3 inertia_scale{1.0, 1.0, 1.0};   ///< per axis Ixx, Iyy, Izz [-]
-  double mass_scale{1.0};                    ///< [-]
-  double control_effectiveness_scale{1.0};   ///< scales the nominal control moments [-]
+  math::Vec3 inertia_scale{1.0, 1.0, 1.0};  ///< per axis Ixx, Iyy, Izz [-]
+  double mass_scale{1.0};                   ///< [-]
+  double control_effectiveness_scale{1.0};  ///< scales the nominal control moments [-]
 };
 
 /// A bound on one metric of summary.json: `channel.metric <= max`. Checked after the run.
@@ -47,16 +47,17 @@ struct PassCriterion {
 struct Scenario {
   std::string name;
   std::string description;
-  std::string source_file;              ///< where it was loaded from (for messages)
-  double duration_s{10.0};              ///< simulated time [s]
-  double plant_rate_hz{1000.0};         ///< plant RK4 step rate [Hz]
-  double controller_rate_hz{1000.0};    ///< ADRC rate [Hz]; divides the plant rate
-  double record_rate_hz{1000.0};        ///< CSV rows per simulated second; divides the plant rate
-  std::string helicopter_file;          ///< the true plant's parameters (absolute path after loading)
-  std::string nominal_helicopter_file;  ///< the controller's own model (defaults to helicopter_file)
+  std::string source_file;            ///< where it was loaded from (for messages)
+  double duration_s{10.0};            ///< simulated time [s]
+  double plant_rate_hz{1000.0};       ///< plant RK4 step rate [Hz]
+  double controller_rate_hz{1000.0};  ///< ADRC rate [Hz]; divides the plant rate
+  double record_rate_hz{1000.0};      ///< CSV rows per simulated second; divides the plant rate
+  std::string helicopter_file;        ///< the true plant's parameters (absolute path after loading)
+  std::string
+      nominal_helicopter_file;  ///< the controller's own model (defaults to helicopter_file)
   std::string sensors_file;
-  std::string controller_file;          ///< the ADRC preset
-  double sensor_noise_scale{1.0};       ///< multiplies every noise std of the sensor file [-]
+  std::string controller_file;     ///< the ADRC preset
+  double sensor_noise_scale{1.0};  ///< multiplies every noise std of the sensor file [-]
   double initial_yaw_rad{0.0};
   NominalMismatch mismatch;
   std::array<ChannelReference, kChannelCount> references{};

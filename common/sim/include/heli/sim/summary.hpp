@@ -15,8 +15,8 @@ struct StepResult {
   double t_step_s{0.0};
   double amplitude_deg{0.0};
   double overshoot_pct{0.0};
-  double rise_time_s{0.0};           ///< 10-90 %
-  double settling_time_s{0.0};       ///< into +-2 % of the step and staying
+  double rise_time_s{0.0};             ///< 10-90 %
+  double settling_time_s{0.0};         ///< into +-2 % of the step and staying
   double steady_state_error_deg{0.0};  ///< mean |error| over the window's last 0.5 s
   bool settled{false};
 };
@@ -32,7 +32,7 @@ struct DisturbanceResult {
 };
 
 struct ChannelSummary {
-  double rms_error_deg{0.0};      ///< true angle vs reference, whole run
+  double rms_error_deg{0.0};  ///< true angle vs reference, whole run
   double max_error_deg{0.0};
   double td_rms_error_deg{0.0};   ///< true angle vs TD output v1 (what the loop is asked to follow)
   double eso_rms_error_deg{0.0};  ///< ESO z1 vs true angle, whole run
@@ -51,18 +51,18 @@ struct CriterionResult {
 struct RunSummary {
   std::string scenario;
   std::string preset;
-  std::string status;              ///< completed | diverged
+  std::string status;  ///< completed | diverged
   std::string divergence_reason;
   double divergence_time_s{0.0};
   double sim_time_s{0.0};
   double wall_time_s{0.0};
-  std::uint64_t steps{0};          ///< plant steps simulated
+  std::uint64_t steps{0};  ///< plant steps simulated
   double plant_rate_hz{0.0}, controller_rate_hz{0.0};
   std::uint64_t rejected_controller_inputs{0};
   std::uint64_t sensor_dropouts{0};
   std::array<ChannelSummary, scenario::kChannelCount> channels{};
   std::vector<CriterionResult> criteria;
-  bool pass{true};                 ///< completed and every criterion met
+  bool pass{true};  ///< completed and every criterion met
 };
 
 /// How a run ended and what it counted, besides its recording.
