@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "heli/config/run_yaml.hpp"
 #include "heli/model/dynamics.hpp"
@@ -22,15 +23,21 @@ void BM_AdrcThreeChannelStep(benchmark::State& state) {
   heli::control::ThreeChannelAdrc adrc;
   adrc.configure(in.controller, nominal, heli::sim::input_limits(in.nominal));
   adrc.reset(heli::math::Euler{});
+  // Measurements from a precomputed table (a slow oscillation that keeps fhan and the ESO in
+  // their nonlinear ranges), so the loop times the controller, not std::sin.
+  constexpr std::size_t kTable = 4096;
+  std::vector<heli::math::Euler> measured(kTable);
+  for (std::size_t i = 0; i < kTable; ++i) {
+    const double t = 1e-3 * static_cast<double>(i);
+    measured[i] = {0.01 * std::sin(t), 0.01 * std::cos(t), 0.0};
+  }
   heli::control::AdrcInput input;
   input.dt_s = in.controller.h_s;
-  double t = 0.0;
+  input.reference.roll_rad = 0.1;
+  std::size_t i = 0;
   for (auto _ : state) {
-    // A slowly varying measurement keeps every branch of fhan/fal honest.
-    input.measured.roll_rad = 0.01 * std::sin(t);
-    input.measured.pitch_rad = 0.01 * std::cos(t);
-    input.reference.roll_rad = 0.1;
-    t += 1e-3;
+    input.measured = measured[i];
+    i = (i + 1) % kTable;
     benchmark::DoNotOptimize(adrc.update(input));
   }
 }

@@ -12,6 +12,9 @@ namespace {
 // while max |W_ij| grows like 1/cos(pitch), so for a well-conditioned B this rejects only
 // attitudes within ~1e-4 rad of pitch = +-90 deg, where eq 24 has no solution anyway.
 constexpr double kMinRelDet = 1e-9;
+// |cos(pitch)| below this (pitch within ~1e-4 rad of +-90 deg) is rejected: there the Euler
+// angles of eqs 8-10 are singular and eq 24 has no meaning.
+constexpr double kMinCosPitch = 1e-4;
 
 bool finite(const Euler& e) {
   return std::isfinite(e.roll_rad) && std::isfinite(e.pitch_rad) && std::isfinite(e.yaw_rad);
@@ -95,6 +98,10 @@ void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, con
   params_ = p;
   model_ = m;
   limits_ = l;
+  // G(x) = W(phi, theta) * diag(I)^-1 * B; the attitude-independent factor and its inverse are
+  // computed once, so a step costs two 3x3 products instead of a general inverse.
+  moment_map_ = m.inertia_kgm2.cwiseInverse().asDiagonal() * m.control_moment_nm_per_rad;
+  moment_map_inv_ = m.control_moment_nm_per_rad.inverse() * m.inertia_kgm2.asDiagonal();
   channels_[0].configure(p.roll, p.h_s);
   channels_[1].configure(p.pitch, p.h_s);
   channels_[2].configure(p.yaw, p.h_s);
@@ -130,9 +137,15 @@ AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
       (params_.rotor_rate_compensation && !in.measured_rates_radps.allFinite())) {
     return reject();
   }
-  const Mat3 g = decoupling_matrix(model_, in.measured.roll_rad, in.measured.pitch_rad);
-  Mat3 g_inv;
-  if (!invert(g, g_inv)) return reject();
+  // Eq 24 needs G^-1 = (W M)^-1 = M^-1 E with E = W^-1 the body-rate matrix; W, and with it
+  // the Euler-angle model of eqs 8-10, is singular at pitch = +-90 deg.
+  Mat3 w;
+  Mat3 e;
+  heli::math::euler_rate_matrices(in.measured.roll_rad, in.measured.pitch_rad, w, e);
+  // cos^2(pitch) = E(1,2)^2 + E(2,2)^2, without another cosine.
+  if (e(1, 2) * e(1, 2) + e(2, 2) * e(2, 2) < kMinCosPitch * kMinCosPitch) return reject();
+  const Mat3 g = w * moment_map_;
+  const Mat3 g_inv = moment_map_inv_ * e;
 
   // Continuous yaw: accumulate the shortest-angle change of the measurement, and express the
   // reference as the shortest angle from the measurement, so a crossing of +-pi by either
@@ -153,9 +166,7 @@ AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
     // the W_dot omega term neglected as in G), to lead the servo lag.
     const Vec3 eta_ddot(channels_[0].acceleration_estimate(), channels_[1].acceleration_estimate(),
                         channels_[2].acceleration_estimate());
-    const Mat3 w = heli::math::euler_rate_matrix(in.measured.roll_rad, in.measured.pitch_rad);
-    Mat3 w_inv;
-    const Vec3 omega_dot = invert(w, w_inv) ? Vec3(w_inv * eta_ddot) : Vec3::Zero();
+    const Vec3 omega_dot = e * eta_ddot;
     const Vec3 omega_pred = in.measured_rates_radps + model_.rate_lead_s * omega_dot;
     u_rate = model_.rate_to_input_rad_per_radps * omega_pred;
   }

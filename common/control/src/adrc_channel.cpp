@@ -19,6 +19,7 @@ void validate(const ChannelParams& p, double h_s, const std::string& path) {
 void AdrcChannel::configure(const ChannelParams& p, double h_s) {
   validate(p, h_s);
   params_ = p;
+  lag_h_s_ = -1.0;  // the cached lag coefficient belongs to the old parameters
   td_.configure(p.td);
   eso_.configure(p.eso);
   reset(0.0);
@@ -38,6 +39,16 @@ void AdrcChannel::reset(double y0) noexcept {
   telemetry_ = ChannelTelemetry{y0, 0.0, y0, 0.0, 0.0, 0.0, 0.0};
 }
 
+double AdrcChannel::lag_coefficient(double h_s) noexcept {
+  // Exact zero-order-hold discretisation of tau x' = u - x over one step, cached: h changes
+  // only if the caller's step does.
+  if (h_s != lag_h_s_) {
+    lag_h_s_ = h_s;
+    lag_alpha_ = 1.0 - std::exp(-h_s / params_.input_lag_s);
+  }
+  return lag_alpha_;
+}
+
 double AdrcChannel::acceleration_estimate() const noexcept {
   const double u_now = params_.input_lag_s > 0.0 ? lagged_u_ : pending_u_;
   return eso_.z3() + params_.eso.b0 * u_now;
@@ -48,9 +59,7 @@ double AdrcChannel::update(double reference, double measured, double h_s) noexce
   if (has_pending_) {
     double u_seen = pending_u_;
     if (params_.input_lag_s > 0.0) {
-      // Exact zero-order-hold discretisation of tau * x' = u - x over the step.
-      const double a = 1.0 - std::exp(-pending_h_s_ / params_.input_lag_s);
-      lagged_u_ += a * (pending_u_ - lagged_u_);
+      lagged_u_ += lag_coefficient(pending_h_s_) * (pending_u_ - lagged_u_);
       u_seen = lagged_u_;
     }
     eso_.update(pending_y_, u_seen, pending_h_s_);
@@ -69,11 +78,11 @@ double AdrcChannel::update(double reference, double measured, double h_s) noexce
   telemetry_ = ChannelTelemetry{td_.v1(), td_.v2(), eso_.z1(), eso_.z2(), eso_.z3(), u0, u};
 
   // v(k+1) from v0(k) (eq 11), and the reference model one step on, in the same Euler order.
-  td_.update(reference, h_s);
+  td_.advance(td_acc, h_s);
   if (lagged) {
     model_x_ += h_s * model_v_;
     model_v_ += h_s * model_a_;
-    model_a_ += (1.0 - std::exp(-h_s / params_.input_lag_s)) * (td_acc - model_a_);
+    model_a_ += lag_coefficient(h_s) * (td_acc - model_a_);
   }
 
   has_pending_ = true;

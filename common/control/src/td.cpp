@@ -15,8 +15,11 @@ double TrackingDifferentiator::acceleration(double v0) const noexcept {
 }
 
 void TrackingDifferentiator::update(double v0, double h_s) noexcept {
+  advance(acceleration(v0), h_s);
+}
+
+void TrackingDifferentiator::advance(double accel, double h_s) noexcept {
   // Paper eq 11: both right-hand sides use the state at step k.
-  const double accel = acceleration(v0);
   v1_ += h_s * v2_;
   v2_ += h_s * accel;
 }

@@ -76,6 +76,21 @@ TEST(Rotation, GivenRates_WhenQuatDerivativeTaken_ThenMatchesFiniteDifference) {
   EXPECT_LT((quat_derivative(q0, omega) - fd).norm(), 1e-6);
 }
 
+TEST(Rotation, GivenAttitudes_WhenBodyRateMatrixTimesEulerRateMatrix_ThenIdentity) {
+  // GIVEN attitudes away from the pitch singularity; WHEN E(phi, theta) * W(phi, theta)
+  // THEN it is the identity (E is W's inverse)
+  for (double roll : {-2.5, -0.4, 0.0, 0.3, 1.2}) {
+    for (double pitch : {-1.3, -0.2, 0.0, 0.5, 1.4}) {
+      const Mat3 p = body_rate_matrix(roll, pitch) * euler_rate_matrix(roll, pitch);
+      EXPECT_LT((p - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-12) << roll << " " << pitch;
+      Mat3 w, e;
+      euler_rate_matrices(roll, pitch, w, e);
+      EXPECT_LT((w - euler_rate_matrix(roll, pitch)).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((e - body_rate_matrix(roll, pitch)).cwiseAbs().maxCoeff(), 1e-12);
+    }
+  }
+}
+
 TEST(Rotation, GivenAngles_WhenWrapped_ThenInHalfOpenInterval) {
   // GIVEN angles beyond +-pi WHEN wrapped THEN they land in (-pi, pi]
   EXPECT_NEAR(wrap_pi(3.0 * kPi / 2.0), -kPi / 2.0, 1e-12);

@@ -115,6 +115,8 @@ class ThreeChannelAdrc {
 
   AdrcParams params_{};
   NominalModel model_{};
+  Mat3 moment_map_{Mat3::Identity()};      // diag(I)^-1 B: inputs -> body angular acceleration
+  Mat3 moment_map_inv_{Mat3::Identity()};  // B^-1 diag(I), so G^-1 = moment_map_inv_ * E
   InputLimits limits_{};
   std::array<AdrcChannel, 3> channels_{};
   AdrcOutput last_output_{};

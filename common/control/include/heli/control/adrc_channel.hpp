@@ -73,6 +73,8 @@ class AdrcChannel {
   const TrackingDifferentiator& td() const noexcept { return td_; }
 
  private:
+  double lag_coefficient(double h_s) noexcept;
+
   ChannelParams params_{};
   TrackingDifferentiator td_{};
   ExtendedStateObserver eso_{};
@@ -85,6 +87,8 @@ class AdrcChannel {
   double model_x_{0.0};      // reference model: TD trajectory through the lag [rad]
   double model_v_{0.0};      // [rad/s]
   double model_a_{0.0};      // [rad/s^2]
+  double lag_h_s_{-1.0};     // step the cached lag coefficient is for [s]
+  double lag_alpha_{0.0};    // 1 - exp(-h / input_lag_s)
 };
 
 }  // namespace heli::control

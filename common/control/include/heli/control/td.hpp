@@ -26,6 +26,8 @@ class TrackingDifferentiator {
   /// One forward-Euler step of eq 11 towards the reference v0, step h_s [s]. Both states
   /// advance from their values at k (v2 is updated after v1 uses the old v2).
   void update(double v0, double h_s) noexcept;
+  /// The same step with acceleration(v0) already computed by the caller (saves one fhan).
+  void advance(double accel, double h_s) noexcept;
   /// The acceleration [units/s^2] update(v0, ...) would apply from the current state: the
   /// TD's estimate of the reference's second derivative.
   double acceleration(double v0) const noexcept;

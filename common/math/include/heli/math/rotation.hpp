@@ -70,6 +70,31 @@ inline Mat3 euler_rate_matrix(double roll_rad, double pitch_rad) {
   return w;
 }
 
+/// Body rates from Euler-angle rates, the inverse of euler_rate_matrix: omega = E * eta_dot.
+/// Defined at every attitude (it is W that is singular at theta = +-90 deg).
+inline Mat3 body_rate_matrix(double roll_rad, double pitch_rad) {
+  const double sp = std::sin(roll_rad), cp = std::cos(roll_rad);
+  const double st = std::sin(pitch_rad), ct = std::cos(pitch_rad);
+  Mat3 e;
+  e << 1.0, 0.0, -st,    //
+      0.0, cp, sp * ct,  //
+      0.0, -sp, cp * ct;
+  return e;
+}
+
+/// Both matrices at once, with one evaluation of the trigonometric functions.
+inline void euler_rate_matrices(double roll_rad, double pitch_rad, Mat3& w, Mat3& e) {
+  const double sp = std::sin(roll_rad), cp = std::cos(roll_rad);
+  const double st = std::sin(pitch_rad), ct = std::cos(pitch_rad);
+  const double tt = st / ct;
+  w << 1.0, sp * tt, cp * tt,  //
+      0.0, cp, -sp,            //
+      0.0, sp / ct, cp / ct;
+  e << 1.0, 0.0, -st,    //
+      0.0, cp, sp * ct,  //
+      0.0, -sp, cp * ct;
+}
+
 /// Wraps an angle [rad] into (-pi, pi].
 inline double wrap_pi(double a) {
   a = std::remainder(a, 2.0 * kPi);
