@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   std::string preset;
   bool no_plots = false;
+  std::uint64_t sensor_seed = 0;
   bool quiet = false;
   app.add_option("--scenario", scenario_file, "scenario YAML, e.g. deploy/scenarios/paper.yaml")
       ->required()
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output folder (created if missing)")->required();
   app.add_option("--preset", preset,
                  "controller preset replacing the scenario's: a name (paper, tuned) or a file");
+  app.add_option("--sensor-seed", sensor_seed,
+                 "replace the sensor file's RNG seed (same seed: bit-identical run)");
   app.add_flag("--no-plots", no_plots, "skip the PNG plots");
   app.add_flag("-q,--quiet", quiet, "only warnings and errors on the terminal");
   app.footer(
@@ -73,14 +76,15 @@ int main(int argc, char** argv) {
 
   heli::sim::ClosedLoop loop;
   try {
-    const heli::sim::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
+    heli::sim::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
+    if (app.count("--sensor-seed") > 0) inputs.sensors.seed = sensor_seed;
     log->info("scenario '{}' ({}): {:.1f} s, plant {:.0f} Hz, controller {:.0f} Hz",
               inputs.scenario.name, scenario_file, inputs.scenario.duration_s,
               inputs.scenario.plant_rate_hz, inputs.scenario.controller_rate_hz);
     log->info("plant: {}; controller's model: {}; sensors: {}", inputs.scenario.helicopter_file,
               inputs.scenario.nominal_helicopter_file, inputs.scenario.sensors_file);
-    log->info("controller preset '{}' ({})", inputs.controller.preset_name,
-              inputs.scenario.controller_file);
+    log->info("controller preset '{}' ({}); sensor seed {}", inputs.controller.preset_name,
+              inputs.scenario.controller_file, inputs.sensors.seed);
     loop.configure(inputs);
   } catch (const std::exception& e) {
     log->error("{}", e.what());

@@ -6,15 +6,15 @@
 namespace heli {
 namespace {
 
-// The target is "back within 0.5 deg in <= 0.5 s". Yaw meets it; roll and pitch do not
-// (measured 1.1 s and 0.57 s with the tuned preset): the counter-moment reaches the fuselage
-// only through the servo and the rotor's 0.1 s flapping lag (docs/tuning.md has the data). The
-// bounds below are the measured figures with a ~1.4x margin, so a regression still fails.
+// The target is "back within 0.5 deg in <= 0.5 s". Pitch and yaw meet it; roll takes
+// 0.56 s (0.41-0.63 s over sensor seeds 1-8): the counter-moment reaches the fuselage only
+// through the servo and the rotor's 0.1 s flapping lag (docs/tuning.md). The roll bound is the
+// worst seed with a margin, the others the target itself, so a regression still fails.
 struct AxisBound {
   double recovery_s;
   double peak_deg;
 };
-constexpr AxisBound kBounds[3] = {{1.6, 6.5}, {0.9, 3.5}, {0.5, 1.0}};
+constexpr AxisBound kBounds[3] = {{0.8, 2.7}, {0.5, 1.4}, {0.5, 1.0}};
 
 TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEachAxisRecoversWithinBound) {
   // GIVEN the shipped disturbance scenario; WHEN flown
@@ -28,7 +28,7 @@ TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEachAxisRecoversWithinB
     EXPECT_DOUBLE_EQ(d.torque_nm, 1.0);
     EXPECT_TRUE(d.recovered);
     EXPECT_LE(d.recovery_time_s, kBounds[c].recovery_s);
-    EXPECT_GT(d.peak_deviation_deg, 0.1);  // a real disturbance moves the helicopter
+    EXPECT_GT(d.peak_deviation_deg, 0.2);  // a real disturbance moves the helicopter
     EXPECT_LT(d.peak_deviation_deg, kBounds[c].peak_deg);
   }
 }
@@ -38,7 +38,7 @@ TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEsoEstimatesTheTorqueAs
   sim::ClosedLoop loop;
   testing_support::run_to_end(
       loop, config::load_run_inputs(testing_support::scenario_path("disturbance")));
-  // THEN the roll ESO's z3 has moved by about -1 N·m / Ixx (the disturbance it cancels), with
+  // THEN the roll ESO's z3 has moved by b0 * 1 N·m / Ixx (its share of the disturbance), with
   // the translational coupling allowed for by a +-20 % band
   // (z3 carries the sensor noise at omega0 = 200 rad/s: compare window means, not samples).
   const auto& rows = loop.rows();
@@ -48,7 +48,9 @@ TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEsoEstimatesTheTorqueAs
     return sum / static_cast<double>(to - from);
   };
   const double shift = mean_z3(3000, 3900) - mean_z3(300, 900);
-  const double expected = 1.0 / loop.inputs().plant.inertia_kgm2.x();  // [rad/s^2]
+  // In steady state z3 = f + (b - b0) u with b = 1 after G^-1 and u = -f: z3 = b0 f, f = 1/Ixx.
+  const double b0 = loop.inputs().controller.roll.eso.b0;
+  const double expected = b0 / loop.inputs().plant.inertia_kgm2.x();  // [rad/s^2]
   EXPECT_GT(shift, 0.8 * expected);
   EXPECT_LT(shift, 1.2 * expected);
 }

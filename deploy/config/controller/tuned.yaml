@@ -16,27 +16,32 @@
 #    taken against the TD trajectory through the same lag (reference model), so the TD's
 #    feed-forward and the feedback do not add up into overshoot.
 #  - reference_feedforward: the TD's acceleration is fed forward (U0 += v1'').
+#  - b0 < 1: the ESO's input model carries only part of the nominal control effectiveness and
+#    z3 the rest (z3 = f + (b - b0) u); a perfect ESO would make b0 irrelevant, a real one
+#    reacts faster to errors and disturbances this way. Found by grid (b0 0.5-1.15): 0.5 on
+#    roll and pitch cut the 1 N·m disturbance peak from 4.0 to 1.8 deg and kept every step
+#    target, also at +-30 % inertia error.
 # Gains: omega0 * h = 0.2 (roll, pitch) and 0.12 (yaw), well inside the practical 0.5 limit.
 preset: tuned
 rate_hz: 1000
 rotor_rate_compensation: true
 roll:
   td: {r: 20}                               # [rad/s^2]: a 10 deg step in 2 sqrt(0.1745/20) = 0.19 s
-  eso: {type: linear, omega0: 200}          # [rad/s]
-  nlsef: {type: linear, kp: 25, kd: 12}     # [1/s^2], [1/s]: wc = 5 rad/s, damping 1.2
+  eso: {type: linear, omega0: 200, b0: 0.5} # omega0 [rad/s], b0 [-]
+  nlsef: {type: linear, kp: 36, kd: 13}     # [1/s^2], [1/s]: wc = 6 rad/s, damping 1.1
   u_limit: 200                              # [rad/s^2]
   reference_feedforward: true
   input_lag_s: 0.125                        # [s] rotor tau_e 0.1 + servo 0.025
 pitch:
   td: {r: 20}
-  eso: {type: linear, omega0: 200}
-  nlsef: {type: linear, kp: 25, kd: 12}
+  eso: {type: linear, omega0: 200, b0: 0.5}
+  nlsef: {type: linear, kp: 36, kd: 13}
   u_limit: 200
   reference_feedforward: true
   input_lag_s: 0.125
 yaw:
   td: {r: 5}                                # a 30 deg step in 2 sqrt(0.52/5) = 0.65 s
-  eso: {type: linear, omega0: 120}
+  eso: {type: linear, omega0: 120, b0: 0.8}
   nlsef: {type: linear, wc: 6}
   u_limit: 100
   reference_feedforward: true
