@@ -107,4 +107,16 @@ TEST(HeliSimCli, GivenShortRun_WhenRun_ThenCsvSummaryPlotsAndLogWritten) {
   EXPECT_EQ(j["pass"], false);
 }
 
+TEST(HeliSimCli, GivenOutFolderWithQuoteAndSpace_WhenRun_ThenPlotsStillWritten) {
+  // GIVEN an output folder whose name would break a shell command line
+  const std::string path = scenario_variant("quote.yaml", "duration_s: 20.0", "duration_s: 1.0");
+  const fs::path out = fs::path(::testing::TempDir()) / "it's a run";
+  fs::remove_all(out);
+  // WHEN heli-sim runs into it (the argument is quoted for popen's shell only)
+  const Result r = run("--scenario " + path + " --out \"" + out.string() + "\"");
+  // THEN the plot script got the folder intact
+  EXPECT_EQ(r.code, 3) << r.output;  // criteria on steps that never happen in 1 s
+  EXPECT_TRUE(fs::exists(out / "tracking.png")) << r.output;
+}
+
 }  // namespace

@@ -30,7 +30,9 @@ control::EsoParams parse_eso(const YamlNode& n) {
       if (n.has("beta1") || n.has("beta2") || n.has("beta3")) {
         n.fail("omega0", "give either omega0 or beta1/beta2/beta3, not both");
       }
-      eso = control::linear_eso_from_bandwidth(n.number("omega0"), b0);
+      // Named here so an error points at the key the user wrote, not at a derived beta.
+      constexpr double kMaxOmega0 = 1e6;  // [rad/s], far beyond any discrete ESO at >= 1 Hz
+      eso = control::linear_eso_from_bandwidth(n.number_in("omega0", 1e-6, kMaxOmega0), b0);
     } else {
       eso.type = control::EsoType::kLinear;
       eso.beta1 = n.number("beta1");
@@ -59,7 +61,8 @@ control::NlsefParams parse_nlsef(const YamlNode& n) {
     p.type = control::NlsefType::kLinear;
     if (n.has("wc")) {
       if (n.has("kp") || n.has("kd")) n.fail("wc", "give either wc or kp/kd, not both");
-      const double wc = n.number("wc");
+      constexpr double kMaxWc = 1e4;  // [rad/s]
+      const double wc = n.number_in("wc", 1e-6, kMaxWc);
       p.kp = wc * wc;  // Gao 2003 bandwidth parameterisation
       p.kd = 2.0 * wc;
     } else {

@@ -13,19 +13,21 @@ namespace heli::config {
 
 std::string resolve_preset(const std::string& name_or_path) {
   namespace fs = std::filesystem;
-  if (fs::exists(name_or_path)) return fs::weakly_canonical(name_or_path).string();
+  if (fs::is_regular_file(name_or_path)) return fs::weakly_canonical(name_or_path).string();
   // HELI_DEPLOY_DIR in the environment points an installed binary at its deploy/ folder.
   const char* env = std::getenv("HELI_DEPLOY_DIR");
   const fs::path deploy =
       (env != nullptr && *env != '\0') ? fs::path(env) : fs::path(HELI_DEPLOY_DIR);
   const fs::path by_name = deploy / "config" / "controller" / (name_or_path + ".yaml");
-  if (fs::exists(by_name)) return by_name.string();
+  if (fs::is_regular_file(by_name)) return by_name.string();
   std::string known;
-  for (const auto& e : fs::directory_iterator(by_name.parent_path())) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(by_name.parent_path(), ec)) {
     if (e.path().extension() == ".yaml") {
       known += (known.empty() ? "" : ", ") + e.path().stem().string();
     }
   }
+  if (ec) known = "(none: cannot read " + by_name.parent_path().string() + ")";
   throw ConfigError("--preset: '" + name_or_path + "' is neither a file nor a preset name; " +
                     "accepted: a YAML file or one of: " + known);
 }

@@ -8,9 +8,8 @@
 namespace heli::control {
 namespace {
 
-// G is treated as singular when |det G| <= kMinRelDet * (max |G_ij|)^3. det W = 1/cos(pitch)
-// while max |W_ij| grows like 1/cos(pitch), so for a well-conditioned B this rejects only
-// attitudes within ~1e-4 rad of pitch = +-90 deg, where eq 24 has no solution anyway.
+// validate(NominalModel) treats a control-moment matrix B as singular when
+// |det B| <= kMinRelDet * (max |B_ij|)^3 (scale-free, so N·m/rad of any size is judged alike).
 constexpr double kMinRelDet = 1e-9;
 // |cos(pitch)| below this (pitch within ~1e-4 rad of +-90 deg) is rejected: there the Euler
 // angles of eqs 8-10 are singular and eq 24 has no meaning.

@@ -5,6 +5,11 @@
 
 namespace heli::control {
 
+namespace {
+// fal(e, alpha2) = |e|^alpha2 underflows to 0 for any useful |e| < 1 long before this.
+constexpr double kMaxFalAlpha2 = 1e3;
+}  // namespace
+
 void validate(const NlsefParams& p, const std::string& path) {
   using detail::join;
   switch (p.type) {
@@ -20,8 +25,8 @@ void validate(const NlsefParams& p, const std::string& path) {
       if (!(p.alpha1 > 0.0 && p.alpha1 < 1.0)) {
         detail::fail(join(path, "alpha1"), p.alpha1, "0 < alpha1 < 1 (paper eq 18)");
       }
-      if (!(p.alpha2 > 1.0) || p.alpha2 > 1e3) {
-        detail::fail(join(path, "alpha2"), p.alpha2, "finite and > 1 (paper eq 18)");
+      if (!(p.alpha2 > 1.0) || p.alpha2 > kMaxFalAlpha2) {
+        detail::fail(join(path, "alpha2"), p.alpha2, "1 < alpha2 <= 1000 (paper eq 18)");
       }
       break;
     case NlsefType::kFhan:

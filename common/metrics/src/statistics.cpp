@@ -22,7 +22,10 @@ double rms(const std::vector<double>& values) {
 double max_abs(const std::vector<double>& values) {
   if (values.empty()) return kNaN;
   double m = 0.0;
-  for (double v : values) m = std::fmax(m, std::fabs(v));
+  for (double v : values) {
+    if (std::isnan(v)) return kNaN;  // fmax would drop it and report a clean maximum
+    m = std::max(m, std::fabs(v));
+  }
   return m;
 }
 

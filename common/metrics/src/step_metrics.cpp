@@ -159,6 +159,8 @@ DisturbanceMetrics disturbance_metrics(const std::vector<double>& t_s,
   std::vector<double> dev(err.size(), 0.0);
   double peak = -1.0;
   for (std::size_t i = w.begin; i < w.end; ++i) {
+    // A non-finite error is no measurement: the whole window has none (NaN, not recovered).
+    if (!std::isfinite(err[i])) return m;
     dev[i] = std::fabs(err[i]);
     if (dev[i] > peak) {
       peak = dev[i];

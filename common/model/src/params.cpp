@@ -85,6 +85,16 @@ void validate(const HelicopterParams& p) {
   finite("main_rotor.a_lat_rad_per_rad", m.a_lat_rad_per_rad);
   finite("main_rotor.b_lat_rad_per_rad", m.b_lat_rad_per_rad);
   finite("main_rotor.b_lon_rad_per_rad", m.b_lon_rad_per_rad);
+  // The cyclics must be able to tilt the disc both ways: [a1s, b1s] = K [lon, lat] needs an
+  // invertible K, or no cyclic reaches some tip-path-plane tilt (and G of eq 24 is singular).
+  constexpr double kMinCyclicGainDet = 1e-6;  // [rad^2/rad^2], far below the X-Cell's 17.6
+  const double det =
+      m.a_lon_rad_per_rad * m.b_lat_rad_per_rad - m.a_lat_rad_per_rad * m.b_lon_rad_per_rad;
+  if (!(std::fabs(det) > kMinCyclicGainDet)) {
+    reject("main_rotor.a_lon_rad_per_rad", m.a_lon_rad_per_rad,
+           "cyclic gains with A_lon*B_lat - A_lat*B_lon away from 0 (got " + std::to_string(det) +
+               ": the cyclic gain matrix is singular)");
+  }
   non_negative("main_rotor.blowback_scale", m.blowback_scale);
 
   const TailRotorParams& t = p.tail_rotor;

@@ -58,7 +58,9 @@ void write_csv(const std::string& path, const std::vector<sim::Row>& rows) {
     put3(r.disturbance_torque);
     std::fputc('\n', f.get());
   }
-  if (std::ferror(f.get())) throw std::runtime_error(path + ": write error");
+  // Close by hand: the final flush happens in fclose, and a full disk shows up only there.
+  const bool failed = std::ferror(f.get()) != 0;
+  if (std::fclose(f.release()) != 0 || failed) throw std::runtime_error(path + ": write error");
 }
 
 }  // namespace heli::report

@@ -1,9 +1,13 @@
+#include <spawn.h>
 #include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "heli/report/report.hpp"
+
+extern char** environ;
 
 namespace heli::report {
 
@@ -16,10 +20,23 @@ int write_plots(const std::string& run_dir, std::string& error) {
     error = std::string(kPython) + " not found: install python3-matplotlib to get the plots";
     return 127;
   }
-  const std::string cmd = std::string(kPython) + " '" + HELI_PLOT_SCRIPT + "' '" + run_dir + "'";
-  const int rc = std::system(cmd.c_str());
-  const int code = (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : 1;
-  if (code != 0) error = "plot script failed (exit " + std::to_string(code) + "): " + cmd;
+  // No shell: the folder name reaches the script as one argument, whatever it contains.
+  std::string python = kPython;
+  std::string script = HELI_PLOT_SCRIPT;
+  std::string dir = run_dir;
+  std::vector<char*> argv{python.data(), script.data(), dir.data(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ) != 0) {
+    error = "cannot start " + python + " " + script;
+    return 126;
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) {
+    error = "lost the plot process";
+    return 1;
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  if (code != 0) error = "plot script failed (exit " + std::to_string(code) + "): " + script;
   return code;
 }
 

@@ -79,6 +79,7 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
   out << j.dump(2) << '\n';
+  out.close();  // the flush, where a full disk fails
   if (!out) throw std::runtime_error(path + ": write error");
 }
 

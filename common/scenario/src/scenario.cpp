@@ -1,6 +1,7 @@
 #include "heli/scenario/scenario.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace heli::scenario {
@@ -22,7 +23,10 @@ const char* to_string(DisturbanceKind kind) noexcept {
 namespace {
 
 [[noreturn]] void reject(const std::string& field, double value, const std::string& accepted) {
-  throw std::invalid_argument(field + ": got " + std::to_string(value) + ", accepted: " + accepted);
+  std::ostringstream msg;
+  msg.precision(10);  // std::to_string would print 1e-7 as 0.000000
+  msg << field << ": got " << value << ", accepted: " << accepted;
+  throw std::invalid_argument(msg.str());
 }
 
 bool divides(double base_hz, double rate_hz) {
@@ -57,7 +61,9 @@ void validate(const Scenario& s) {
   }
   for (int i = 0; i < 3; ++i) {
     const double k = s.mismatch.inertia_scale[i];
-    if (!(k >= 0.1 && k <= 10.0)) reject("mismatch.inertia_scale", k, "0.1 to 10 per axis");
+    if (!(k >= 0.1 && k <= 10.0)) {
+      reject("mismatch.inertia_scale[" + std::to_string(i) + "]", k, "0.1 to 10");
+    }
   }
   if (!(s.mismatch.mass_scale >= 0.1 && s.mismatch.mass_scale <= 10.0)) {
     reject("mismatch.mass_scale", s.mismatch.mass_scale, "0.1 to 10");
@@ -67,10 +73,31 @@ void validate(const Scenario& s) {
     reject("mismatch.control_effectiveness_scale", s.mismatch.control_effectiveness_scale,
            "0.1 to 10");
   }
+  // Segments add up: the sum must also stay clear of the Euler singularity at pitch +-90 deg
+  // (and of a roll the helicopter cannot hold). Checked at every change time and at every
+  // sine's extremes, where a sum of steps, ramps, doublets and sines reaches its extremes.
+  constexpr double kMaxSumRad = 80.0 * math::kRadPerDeg;
   for (int c = 0; c < kChannelCount; ++c) {
-    const auto& segs = s.references[static_cast<std::size_t>(c)].segments;
+    const ChannelReference& ref = s.references[static_cast<std::size_t>(c)];
+    const auto& segs = ref.segments;
     for (std::size_t i = 0; i < segs.size(); ++i) {
       validate(segs[i], kChannelNames[static_cast<std::size_t>(c)], i);
+    }
+    if (c == kYaw) continue;  // yaw wraps; any heading is fine
+    std::vector<double> probes = ref.change_times();
+    for (const auto& seg : segs) {
+      if (seg.type != SignalType::kSine) continue;
+      for (double k = 0.25; seg.period_s * k < seg.duration_s; k += 0.5) {
+        probes.push_back(seg.t_start_s + seg.period_s * k);
+      }
+    }
+    for (double t : probes) {
+      const double v = ref.value(t);
+      if (std::abs(v) > kMaxSumRad) {
+        reject(std::string("references.") + kChannelNames[static_cast<std::size_t>(c)] +
+                   " (sum of segments at t = " + std::to_string(t) + " s) [deg]",
+               v * math::kDegPerRad, "-80 to 80");
+      }
     }
   }
   for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
@@ -81,6 +108,13 @@ void validate(const Scenario& s) {
     }
     if (!(d.duration_s > 0.0)) reject(where + "duration_s", d.duration_s, "> 0 (or omitted)");
     if (!d.vector.allFinite()) reject(where + "vector", d.vector.norm(), "finite components");
+    if (d.kind == DisturbanceKind::kDryden) {
+      for (int k = 0; k < 3; ++k) {
+        if (d.vector[k] < 0.0) {
+          reject(where + "sigma_mps[" + std::to_string(k) + "]", d.vector[k], ">= 0 [m/s]");
+        }
+      }
+    }
     if ((d.kind == DisturbanceKind::kGust1Cos || d.kind == DisturbanceKind::kDryden) &&
         !std::isfinite(d.duration_s)) {
       reject(where + "duration_s", d.duration_s, "a finite duration for gusts and turbulence");

@@ -139,6 +139,18 @@ void ClosedLoop::configure(const RunInputs& inputs) {
                                 " s");
   }
 
+  // The ADRC flies on the AHRS attitude, and the rotor rate compensation on the gyro: a run
+  // without them would fail as a "divergence" that is really a configuration error.
+  if (!inputs_.sensors.attitude.enabled) {
+    throw std::invalid_argument(sc.sensors_file +
+                                ": attitude.enabled: got false, accepted: true (the ADRC "
+                                "measures the attitude through the AHRS)");
+  }
+  if (inputs_.controller.rotor_rate_compensation && !inputs_.sensors.gyro.enabled) {
+    throw std::invalid_argument(sc.sensors_file + ": gyro.enabled: got false, accepted: true (" +
+                                "preset '" + inputs_.controller.preset_name +
+                                "' uses rotor_rate_compensation, which needs body rates)");
+  }
   plant_.configure(inputs_.plant);
   plant_trim_ = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);
   if (!plant_trim_.converged) {

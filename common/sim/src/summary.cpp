@@ -68,6 +68,7 @@ double channel_metric(const ChannelSummary& c, const std::string& metric) {
           metric == "disturbance_peak_deg"
               ? d.peak_deviation_deg
               : (d.recovered ? d.recovery_time_s : std::numeric_limits<double>::infinity());
+      if (std::isnan(v)) return kNaN;  // an unmeasured disturbance makes the worst unknown
       worst = std::max(worst, v);
     }
     return worst;

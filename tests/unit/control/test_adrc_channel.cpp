@@ -81,9 +81,11 @@ TEST(AdrcChannel, GivenPaperChannel_WhenStepped_ThenStaysBoundedButDoesNotSettle
     plant.step(ch.update(0.2, plant.y, kH));
     if (k >= 3000) late_err = std::max(late_err, std::fabs(plant.y - 0.2));
   }
-  // THEN the loop does not blow up (corrected sign) — the residual is recorded for the report
+  // THEN the loop does not blow up (corrected sign), but it does not settle either: the NLESO's
+  // limit cycle keeps the error above 2 % of the step (measured 0.094 rad)
   EXPECT_TRUE(std::isfinite(plant.y));
   EXPECT_LT(std::fabs(plant.y), 10.0);
+  EXPECT_GT(late_err, 0.02 * 0.2);
   RecordProperty("paper_channel_late_abs_err_rad", std::to_string(late_err));
 }
 

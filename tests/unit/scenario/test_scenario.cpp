@@ -41,5 +41,39 @@ TEST(Scenario, GivenBadFields_WhenValidated_ThenEachRejectedByName) {
   EXPECT_NE(error_of(s).find("sensor_noise_scale"), std::string::npos);
 }
 
+TEST(Scenario, GivenStepsThatAddUpPast80Deg_WhenValidated_ThenSumRejectedByChannel) {
+  // GIVEN two 50 deg pitch steps at the same time: each is fine, their sum (100 deg) is not
+  Scenario s;
+  ReferenceSegment step;
+  step.t_start_s = 1.0;
+  step.amplitude_rad = 50.0 * math::kRadPerDeg;
+  s.references[kPitch].segments = {step, step};
+  // WHEN validated THEN the sum is named
+  EXPECT_NE(error_of(s).find("references.pitch (sum of segments"), std::string::npos)
+      << error_of(s);
+  // and the same two steps on yaw, which wraps, are accepted
+  Scenario y;
+  y.references[kYaw].segments = {step, step};
+  EXPECT_EQ(error_of(y), "");
+}
+
+TEST(Scenario, GivenNegativeDrydenSigma_WhenValidated_ThenComponentNamed) {
+  Scenario s;
+  DisturbanceSpec d;
+  d.kind = DisturbanceKind::kDryden;
+  d.duration_s = 5.0;
+  d.vector = {1.0, -1.0, 0.5};
+  s.disturbances = {d};
+  EXPECT_NE(error_of(s).find("disturbances[0].sigma_mps[1]: got -1"), std::string::npos)
+      << error_of(s);
+}
+
+TEST(Scenario, GivenTinyBadValue_WhenValidated_ThenMessageShowsTheValueNotZero) {
+  // GIVEN a noise scale of -1e-7 (std::to_string would print it as -0.000000)
+  Scenario s;
+  s.sensor_noise_scale = -1e-7;
+  EXPECT_NE(error_of(s).find("got -1e-07"), std::string::npos) << error_of(s);
+}
+
 }  // namespace
 }  // namespace heli::scenario

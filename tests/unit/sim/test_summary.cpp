@@ -130,6 +130,31 @@ TEST(Summary, GivenCriteria_WhenSummarised_ThenUnmeasurableFailsAndPassNeedsAll)
   EXPECT_FALSE(s.pass);
 }
 
+TEST(Summary, GivenDisturbanceWithEmptyWindow_WhenCriterionChecked_ThenNaNAndFail) {
+  // GIVEN two torque steps less than half a sample apart: the first one's window is empty
+  scenario::Scenario sc;
+  sc.duration_s = 3.0;
+  scenario::DisturbanceSpec roll_torque;
+  roll_torque.t_start_s = 1.0;
+  roll_torque.vector = {5.0, 0.0, 0.0};
+  scenario::DisturbanceSpec yaw_torque = roll_torque;
+  yaw_torque.t_start_s = 1.0002;
+  yaw_torque.vector = {0.0, 0.0, 0.1};
+  sc.disturbances = {roll_torque, yaw_torque};
+  sc.criteria = {{"roll", "disturbance_peak_deg", 0.01}};
+  auto rows = first_order_rows(sc, math::Euler{});
+  for (auto& r : rows) {
+    if (r.t_s > 1.0) r.angle[0] = 8.0 * math::kRadPerDeg;  // a large roll error
+  }
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN the unmeasured peak is NaN and the criterion fails instead of passing with 0
+  ASSERT_EQ(s.criteria.size(), 1u);
+  EXPECT_TRUE(std::isnan(s.criteria[0].value));
+  EXPECT_FALSE(s.criteria[0].pass);
+  EXPECT_FALSE(s.pass);
+}
+
 TEST(Summary, GivenDivergedRun_WhenSummarised_ThenNotAPassAndReasonKept) {
   scenario::Scenario sc;
   sc.duration_s = 2.0;

@@ -40,7 +40,7 @@ struct Row {
   Vec3a body_rate{};                ///< true body rates p, q, r [rad/s]
   Vec3a measured{};                 ///< AHRS attitude fed to the controller
   Vec3a z1{}, z2{}, z3{};           ///< ESO states [rad], [rad/s], [rad/s^2]
-  Vec3a u0{}, u{};                  ///< NLSEF output U0 and U = U0 - z3 [rad/s^2]
+  Vec3a u0{}, u{};                  ///< U0 and U = clamp((U0 - z3) / b0) [rad/s^2]
   std::array<double, 4> command{};  ///< collective, lon, lat, pedal commanded [rad]
   std::array<double, 4> servo{};    ///< the same, actual servo positions [rad]
   Vec3a disturbance_torque{};       ///< external body torque applied [N·m]
