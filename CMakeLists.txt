@@ -37,6 +37,15 @@ endif()
 # Source-tree locations the tools and tests need at run time.
 set(HELI_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
 
+if(HELI_BUILD_SERVICES)
+  # Fast DDS 2.9.1 / Fast CDR 1.0 / fastddsgen 2.3 as Debian 12 ships them (the 2.x API).
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps 2.9 REQUIRED)
+  find_package(Threads REQUIRED)
+  include(HeliIdl)
+  add_subdirectory(idl)  # heli_idl: the DDS message types, generated into the build tree
+endif()
+
 add_subdirectory(common)
 add_subdirectory(services)
 

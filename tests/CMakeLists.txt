@@ -30,6 +30,10 @@ add_subdirectory(unit/scenario)
 add_subdirectory(unit/config)
 add_subdirectory(unit/sim)
 add_subdirectory(integration)
+if(HELI_BUILD_SERVICES)
+  add_subdirectory(unit/dds)         # heli_dds: conversions, profiles (Fast DDS)
+  add_subdirectory(integration/dds)  # two-process publish/subscribe on udp_loopback and shm
+endif()
 
 # One .clang-format for the whole tree, enforced.
 add_test(NAME lint.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh)

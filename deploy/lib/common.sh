@@ -8,6 +8,8 @@ HELI_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang-format git
+  # Fast DDS 2.9.1 (services); fastddsgen is a Java program whose package depends on no JRE.
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   python3 python3-matplotlib python3-numpy
 )
 

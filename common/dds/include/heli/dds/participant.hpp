@@ -1,0 +1,100 @@
+#pragma once
+// One DomainParticipant per process (notes/fastdds-2.9.md, pitfall 9: one listener thread and
+// one event thread per participant; CPU grows with participants), created from a named XML
+// participant profile, with its one Publisher, one Subscriber and the topics.
+//
+// Trap avoided (pitfall 4): the XML is loaded explicitly with load_XML_profiles_file (once per
+// file and process: loading a file twice is an error in 2.9) and the participant is created with
+// create_participant_with_profile; FASTRTPS_DEFAULT_PROFILES_FILE is never relied upon.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace heli::dds {
+
+/// Environment variable that overrides the profile's domain id.
+constexpr const char* kDomainIdEnv = "HELI_DOMAIN_ID";
+/// Largest domain id whose UDP ports stay below 65535 (7400 + 250 * 232 + offsets,
+/// RTPS 2.2 9.6.1.1).
+constexpr int kMaxDomainId = 232;
+
+/// Loads a Fast DDS XML profiles file into the process's factory, once per path (a second call
+/// with the same path does nothing). Throws std::runtime_error naming the file if it does not
+/// exist or does not parse.
+void load_profiles_file(const std::string& path);
+
+/// True when a participant / data_writer / data_reader profile of that name has been loaded.
+bool participant_profile_exists(const std::string& name);
+bool writer_profile_exists(const std::string& name);
+bool reader_profile_exists(const std::string& name);
+
+/// The domain id from HELI_DOMAIN_ID, if set. Throws std::invalid_argument when it is not an
+/// integer in [0, kMaxDomainId].
+std::optional<int> domain_id_from_env();
+
+struct ParticipantOptions {
+  std::string profiles_file;     ///< path of deploy/dds/profiles.xml (or another profiles file)
+  std::string profile{"shm"};    ///< participant profile name in that file
+  std::optional<int> domain_id;  ///< overrides HELI_DOMAIN_ID, which overrides the profile's
+};
+
+namespace detail {
+/// A Writer or Reader registered with its Participant, so that the participant can delete the
+/// DDS entity first if the wrapper outlives it.
+class Endpoint {
+ public:
+  virtual ~Endpoint() = default;
+  /// Deletes the DDS entity now; the wrapper then does nothing. Called by ~Participant.
+  virtual void detach() noexcept = 0;
+};
+}  // namespace detail
+
+class Participant {
+ public:
+  /// Loads the profiles file, checks the profile exists, resolves the domain id (argument, then
+  /// HELI_DOMAIN_ID, then the profile's), creates the participant, its publisher and subscriber.
+  /// Throws std::runtime_error / std::invalid_argument with the profile name and file in the
+  /// message when the profile is unknown or creation fails.
+  explicit Participant(const ParticipantOptions& options);
+  /// Deletes every endpoint still alive, then delete_contained_entities() and delete_participant():
+  /// a clean exit leaves no fastrtps_* / fast_datasharing_* files in /dev/shm (pitfall 6).
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// The topic of that name, created on first use with the message type of PubSubType
+  /// (registered once). Throws std::invalid_argument if the name is taken by another type.
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic& topic(const std::string& name) {
+    return topic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+  }
+  eprosima::fastdds::dds::Topic& topic(const std::string& name,
+                                       eprosima::fastdds::dds::TypeSupport type);
+
+  eprosima::fastdds::dds::DomainParticipant& native() { return *participant_; }
+  eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
+  eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+  int domain_id() const { return domain_id_; }
+  const std::string& profile() const { return options_.profile; }
+
+  // Used by Writer / Reader (setup time only, not thread-safe).
+  void attach(detail::Endpoint* e);
+  void detach(detail::Endpoint* e) noexcept;
+
+ private:
+  ParticipantOptions options_;
+  int domain_id_{0};
+  eprosima::fastdds::dds::DomainParticipant* participant_{nullptr};
+  eprosima::fastdds::dds::Publisher* publisher_{nullptr};
+  eprosima::fastdds::dds::Subscriber* subscriber_{nullptr};
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<detail::Endpoint*> endpoints_;
+};
+
+}  // namespace heli::dds

@@ -1,0 +1,170 @@
+#include "heli/dds/participant.hpp"
+
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+namespace heli::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+std::mutex& profiles_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Paths already loaded: 2.9 reports an error when the same file is loaded twice.
+std::set<std::string>& loaded_files() {
+  static std::set<std::string> files;
+  return files;
+}
+
+}  // namespace
+
+void load_profiles_file(const std::string& path) {
+  const std::lock_guard<std::mutex> lock(profiles_mutex());
+  if (loaded_files().count(path) != 0U) {
+    return;
+  }
+  if (!std::ifstream(path).good()) {
+    throw std::runtime_error("DDS profiles file '" + path + "': cannot be opened");
+  }
+  const ReturnCode_t rc =
+      fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path);
+  if (rc != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("DDS profiles file '" + path +
+                             "': Fast DDS could not parse it (see the Fast DDS log above)");
+  }
+  loaded_files().insert(path);
+}
+
+bool participant_profile_exists(const std::string& name) {
+  fdds::DomainParticipantQos qos;
+  return fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+             name, qos) == ReturnCode_t::RETCODE_OK;
+}
+
+bool writer_profile_exists(const std::string& name) {
+  eprosima::fastrtps::PublisherAttributes attr;
+  return eprosima::fastrtps::xmlparser::XMLProfileManager::fillPublisherAttributes(
+             name, attr, false) == eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK;
+}
+
+bool reader_profile_exists(const std::string& name) {
+  eprosima::fastrtps::SubscriberAttributes attr;
+  return eprosima::fastrtps::xmlparser::XMLProfileManager::fillSubscriberAttributes(
+             name, attr, false) == eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK;
+}
+
+std::optional<int> domain_id_from_env() {
+  const char* env = std::getenv(kDomainIdEnv);
+  if (env == nullptr || *env == '\0') {
+    return std::nullopt;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(env, &end, 10);
+  if (errno != 0 || end == env || *end != '\0' || v < 0 || v > kMaxDomainId) {
+    throw std::invalid_argument(std::string(kDomainIdEnv) + ": got '" + env +
+                                "', accepted: an integer in [0, " + std::to_string(kMaxDomainId) +
+                                "]");
+  }
+  return static_cast<int>(v);
+}
+
+Participant::Participant(const ParticipantOptions& options) : options_(options) {
+  load_profiles_file(options_.profiles_file);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options_.profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::invalid_argument("DDS participant profile '" + options_.profile +
+                                "': not found in '" + options_.profiles_file +
+                                "', accepted: a <participant profile_name=...> of that file");
+  }
+  std::optional<int> domain = options_.domain_id;
+  if (!domain) {
+    domain = domain_id_from_env();
+  }
+  if (domain && (*domain < 0 || *domain > kMaxDomainId)) {
+    throw std::invalid_argument("DDS domain id: got " + std::to_string(*domain) +
+                                ", accepted: [0, " + std::to_string(kMaxDomainId) + "]");
+  }
+  // No participant listener: every writer and reader has its own (pitfall 1).
+  participant_ = domain ? factory->create_participant_with_profile(
+                              static_cast<fdds::DomainId_t>(*domain), options_.profile, nullptr,
+                              fdds::StatusMask::none())
+                        : factory->create_participant_with_profile(options_.profile, nullptr,
+                                                                   fdds::StatusMask::none());
+  if (participant_ == nullptr) {
+    throw std::runtime_error("DDS participant with profile '" + options_.profile +
+                             "': Fast DDS refused to create it (see the Fast DDS log above)");
+  }
+  domain_id_ = static_cast<int>(participant_->get_domain_id());
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT, nullptr,
+                                              fdds::StatusMask::none());
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT, nullptr,
+                                                fdds::StatusMask::none());
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw std::runtime_error("DDS participant '" + options_.profile +
+                             "': cannot create its publisher/subscriber");
+  }
+}
+
+Participant::~Participant() {
+  // Endpoints still alive lose their entity now, so their destructors do not touch freed memory.
+  while (!endpoints_.empty()) {
+    detail::Endpoint* e = endpoints_.back();
+    endpoints_.pop_back();
+    e->detach();
+  }
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic& Participant::topic(const std::string& name, fdds::TypeSupport type) {
+  const auto it = topics_.find(name);
+  if (it != topics_.end()) {
+    if (it->second->get_type_name() != type.get_type_name()) {
+      throw std::invalid_argument("DDS topic '" + name + "': got type " + type.get_type_name() +
+                                  ", accepted: " + it->second->get_type_name() +
+                                  " (the topic's type)");
+    }
+    return *it->second;
+  }
+  const std::string type_name = type.get_type_name();
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("DDS type '" + type_name + "': cannot be registered");
+  }
+  fdds::Topic* t = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) {
+    throw std::runtime_error("DDS topic '" + name + "': cannot be created");
+  }
+  topics_.emplace(name, t);
+  return *t;
+}
+
+void Participant::attach(detail::Endpoint* e) {
+  endpoints_.push_back(e);
+}
+
+void Participant::detach(detail::Endpoint* e) noexcept {
+  endpoints_.erase(std::remove(endpoints_.begin(), endpoints_.end(), e), endpoints_.end());
+}
+
+}  // namespace heli::dds

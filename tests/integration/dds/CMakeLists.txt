@@ -1,0 +1,6 @@
+# DDS integration tests (HELI_BUILD_SERVICES=ON only). DDS domain ids: integration.dds.pubsub
+# uses 110 (udp_loopback), 111 (shm) and 112 (SIGTERM clean stop). Every DDS test takes the
+# heli_dev_shm resource lock: the /dev/shm before/after comparison must not see another DDS
+# test's files.
+heli_add_test(integration.dds.pubsub SOURCES test_pubsub.cpp LIBS heli_dds)
+set_tests_properties(integration.dds.pubsub PROPERTIES RESOURCE_LOCK heli_dev_shm)

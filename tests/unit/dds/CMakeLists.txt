@@ -1,0 +1,6 @@
+# DDS unit tests (HELI_BUILD_SERVICES=ON only). DDS domain ids: unit.dds.profiles uses 101 and
+# 102; unit.dds.conversions creates no participant. Every DDS test has its own ids so that tests
+# running in parallel never discover each other.
+heli_add_test(unit.dds.conversions SOURCES test_conversions.cpp LIBS heli_dds)
+heli_add_test(unit.dds.profiles SOURCES test_profiles.cpp LIBS heli_dds)
+set_tests_properties(unit.dds.profiles PROPERTIES RESOURCE_LOCK heli_dev_shm)
