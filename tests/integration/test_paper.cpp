@@ -52,13 +52,13 @@ TEST(PaperScenario, GivenPaperPreset_WhenFlown_ThenObserverLimitCycleSpoilsTrack
   const sim::RunSummary paper = testing_support::run_scenario("paper", "paper");
   const sim::RunSummary tuned = testing_support::run_scenario("paper");
   // THEN the paper preset's ESO error is at least 10x the tuned one's on every channel and
-  // its steps miss the overshoot target, while the tuned preset meets it
+  // its steps never settle into the 2 % band, while the tuned preset meets every criterion
   EXPECT_EQ(paper.preset, "paper");
   for (std::size_t c = 0; c < 3; ++c) {
     SCOPED_TRACE(scenario::kChannelNames[c]);
     EXPECT_GT(paper.channels[c].eso_rms_error_deg, 10.0 * tuned.channels[c].eso_rms_error_deg);
     ASSERT_TRUE(paper.channels[c].has_step);
-    EXPECT_GT(paper.channels[c].first_step.overshoot_pct, 5.0);
+    EXPECT_FALSE(paper.channels[c].first_step.settled);
   }
   EXPECT_FALSE(paper.pass);
   EXPECT_TRUE(tuned.pass);

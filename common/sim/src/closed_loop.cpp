@@ -161,7 +161,6 @@ void ClosedLoop::configure(const RunInputs& inputs) {
 
   nominal_ = make_nominal_model(inputs_.nominal, sc.mismatch);
   adrc_.configure(inputs_.controller, nominal_, input_limits(inputs_.nominal));
-  adrc_.reset(plant_trim_.attitude);
 
   sensor_suite_.configure(scale_noise(inputs_.sensors, sc.sensor_noise_scale), sc.plant_rate_hz);
   sensor_suite_.reset();
@@ -208,6 +207,9 @@ bool ClosedLoop::step() noexcept {
   last_measured_ = sample.attitude;
 
   if (step_ % controller_every_ == 0) {
+    // The controller starts from its first measurement, not from the plant's true trim: it
+    // cannot know the latter, and the DDS controller service does the same.
+    if (step_ == 0) adrc_.reset(sample.attitude);
     control::AdrcInput in;
     in.reference = references_.at(t);
     in.measured = sample.attitude;
