@@ -10,4 +10,5 @@ add_subdirectory(sim)        # heli_sim: the closed-loop stepper shared by heli-
 add_subdirectory(report)     # heli_report: CSV, summary.json and plots of a run
 if(HELI_BUILD_SERVICES)
   add_subdirectory(dds)      # heli_dds: participant, typed writers/readers, IDL <-> library conversions
+  add_subdirectory(runtime)  # heli_runtime: service CLI, logging, heartbeat, loop stats, pacer
 endif()

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# The main job: build heli-sim and run the paper's attitude test (paper section 4) with the
-# tuned ADRC preset. Usage: ./deploy/run.sh [SCENARIO.yaml [OUT_DIR]] [-- extra heli-sim args]
+# The main job: build, then fly the paper's attitude test (paper section 4) with the tuned ADRC
+# preset as four DDS processes (plant, sensors, controller, supervisor) in lockstep on this
+# host, through heli-launch.
+# Usage: ./deploy/run.sh [SCENARIO.yaml [OUT_DIR]] [-- extra heli-launch args]
+#   HELI_RUN=sim ./deploy/run.sh ...   the same run in one process (heli-sim)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh"
 
@@ -11,12 +14,19 @@ shift $(( $# > 2 ? 2 : $# ))
 
 heli_ensure_packages
 heli_build "$HELI_ROOT/build" -DCMAKE_BUILD_TYPE=Release
-heli_log "running $scenario"
 rc=0
-"$HELI_ROOT/build/bin/heli-sim" --scenario "$scenario" --out "$out" "$@" || rc=$?
+if [ "${HELI_RUN:-launch}" = "sim" ] || [ ! -x "$HELI_ROOT/build/bin/heli-launch" ]; then
+  heli_log "running $scenario in one process (heli-sim)"
+  "$HELI_ROOT/build/bin/heli-sim" --scenario "$scenario" --out "$out" "$@" || rc=$?
+else
+  heli_log "running $scenario as four processes, lockstep (heli-launch)"
+  "$HELI_ROOT/build/bin/heli-launch" --scenario "$scenario" --out "$out" --mode lockstep "$@" ||
+    rc=$?
+fi
 echo
 echo "Results: $out"
 echo "  summary.json    per-channel tracking metrics (deg, s)"
 echo "  timeseries.csv  the recorded signals (SI units in the column names)"
 echo "  *.png           tracking, actuators, ESO estimates"
+echo "  *.log           what each process did"
 exit $rc

@@ -4,4 +4,9 @@ if(HELI_BUILD_BENCHMARKS)
 endif()
 if(HELI_BUILD_SERVICES)
   # The DDS services (plant, sensors, controller, supervisor) arrive with the distributed issue.
+  add_subdirectory(plant)       # heli-plant
+  add_subdirectory(sensors)     # heli-sensors
+  add_subdirectory(controller)  # heli-controller
+  add_subdirectory(supervisor)  # heli-supervisor: lifecycle, failsafe watch, recorder
+  add_subdirectory(launch)      # heli-launch: starts the four services, collects exit codes
 endif()

@@ -3,6 +3,20 @@ include(GoogleTest)
 
 # heli_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable per unit; the ctest name
 # carries its level and area, e.g. unit.control.eso or integration.sim.paper.
+# Under AddressSanitizer, Fast DDS 2.9.1 itself trips new-delete-type-mismatch when a
+# participant is deleted (a sized delete in eprosima::fastrtps::rtps::RTPSReader::~RTPSReader,
+# inside libfastrtps.so, not our code). Each DDS test folder calls this at its end to turn
+# that one check off for its own tests only.
+function(heli_dds_sanitizer_env)
+  if(HELI_SANITIZER MATCHES "address")
+    get_property(dir_tests DIRECTORY PROPERTY TESTS)
+    if(dir_tests)
+      set_property(TEST ${dir_tests} APPEND PROPERTY ENVIRONMENT
+                   "ASAN_OPTIONS=new_delete_type_mismatch=0")
+    endif()
+  endif()
+endfunction()
+
 function(heli_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   string(REPLACE "." "_" exe "test_${name}")
@@ -33,6 +47,8 @@ add_subdirectory(integration)
 if(HELI_BUILD_SERVICES)
   add_subdirectory(unit/dds)         # heli_dds: conversions, profiles (Fast DDS)
   add_subdirectory(integration/dds)  # two-process publish/subscribe on udp_loopback and shm
+  add_subdirectory(integration/distributed)  # heli-launch runs vs heli-sim
+  add_subdirectory(service)          # service binaries: smoke tests (heartbeat, SIGTERM, /dev/shm)
 endif()
 
 # One .clang-format for the whole tree, enforced.

@@ -4,3 +4,5 @@
 # test's files.
 heli_add_test(integration.dds.pubsub SOURCES test_pubsub.cpp LIBS heli_dds)
 set_tests_properties(integration.dds.pubsub PROPERTIES RESOURCE_LOCK heli_dev_shm)
+
+heli_dds_sanitizer_env()

@@ -34,8 +34,11 @@ using PlantWriter = Writer<msg::PlantState, msg::PlantStatePubSubType>;
 using PlantReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
 
 const std::string kProfilesFile = std::string(HELI_DEPLOY_DIR) + "/dds/profiles.xml";
-constexpr int kSamples = 200;      // published by the child, at kPlantStateRateHz
-constexpr int kMinReceived = 150;  // of those, the parent must see at least this many
+constexpr int kSamples = 200;  // published by the child, at kPlantStateRateHz
+// Of those, the parent must see at least this many. The loop profile is KEEP_LAST 1: a parent
+// descheduled for a millisecond loses the overwritten samples (137 of 200 seen on a loaded
+// 2-core machine), so the bound proves delivery and order, not a loss rate.
+constexpr int kMinReceived = 20;
 constexpr double kDtS = 1.0 / kPlantStateRateHz;
 // Safety nets only (a broken run fails instead of hanging); nothing asserts on time.
 constexpr auto kMatchTimeout = std::chrono::seconds(20);

@@ -1,0 +1,50 @@
+#pragma once
+// The services' side of the run lifecycle: reads the latched ModeCommand topic and keeps the
+// newest valid command of this process's run (commands with another run_id are ignored and
+// counted; invalid ones are rejected and counted).
+#include <cstdint>
+#include <memory>
+
+#include "heli/dds/codes.hpp"
+#include "heli/dds/endpoint.hpp"
+#include "heli/dds/participant.hpp"
+#include "heli/dds/wait_set.hpp"
+#include "mode_command.h"
+#include "mode_commandPubSubTypes.h"
+
+namespace heli::runtime {
+
+using ModeReader = dds::Reader<msg::ModeCommand, msg::ModeCommandPubSubType>;
+using ModeWriter = dds::Writer<msg::ModeCommand, msg::ModeCommandPubSubType>;
+
+class ModeFollower {
+ public:
+  /// Creates the reader (QoS "latched": a service that joins late still gets the current mode)
+  /// and attaches it to `ws`.
+  ModeFollower(dds::Participant& p, dds::WaitSet& ws, std::uint32_t run_id);
+
+  /// Takes every pending command. Returns true when the accepted mode changed.
+  bool poll() noexcept;
+
+  dds::Mode mode() const noexcept { return mode_; }
+  dds::ClockMode clock() const noexcept { return clock_; }
+  /// True once a command with our run id has been accepted.
+  bool received() const noexcept { return received_; }
+  std::uint64_t other_run() const noexcept { return other_run_; }
+  std::uint64_t rejected() const noexcept { return rejected_; }
+  ModeReader& reader() noexcept { return *reader_; }
+
+ private:
+  std::unique_ptr<ModeReader> reader_;
+  std::uint32_t run_id_;
+  msg::ModeCommand scratch_{};
+  dds::Mode mode_{dds::Mode::kIdle};
+  dds::ClockMode clock_{dds::ClockMode::kLockstep};
+  bool received_{false};
+  std::uint64_t other_run_{0};
+  std::uint64_t rejected_{0};
+};
+
+const char* to_string(dds::Mode m) noexcept;
+
+}  // namespace heli::runtime

@@ -1,0 +1,68 @@
+#pragma once
+// The command line every service process shares (heli-plant, heli-sensors, heli-controller,
+// heli-supervisor, heli-launch): scenario, clock mode, DDS domain / profile / profiles file,
+// run id, log level and (supervisor, launch) the output folder.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "heli/dds/codes.hpp"
+#include "heli/dds/participant.hpp"
+#include "heli/dds/topics.hpp"
+
+namespace heli::runtime {
+
+/// Exit codes shared by the services (heli-sim uses the same meaning for 0, 1, 3, 4).
+constexpr int kExitOk = 0;        ///< clean stop (mode=stop or SIGINT/SIGTERM)
+constexpr int kExitConfig = 1;    ///< bad command line or input file (the message names the field)
+constexpr int kExitRuntime = 2;   ///< DDS or another run-time failure
+constexpr int kExitFailsafe = 3;  ///< the run was stopped by a failsafe or missed its criteria
+constexpr int kExitOutput = 4;    ///< results could not be written
+
+/// Domain id used when neither --domain nor HELI_DOMAIN_ID is given (issue 3).
+constexpr int kDefaultDomainId = 42;
+/// Run id used when --run-id is not given.
+constexpr std::uint32_t kDefaultRunId = 1;
+/// Environment variable naming the deploy/ folder (profiles.xml under dds/).
+constexpr const char* kDeployDirEnv = "HELI_DEPLOY_DIR";
+
+struct ServiceOptions {
+  std::string scenario_file;                        ///< --scenario (required)
+  std::string mode{"lockstep"};                     ///< --mode: realtime | lockstep
+  int domain_id{-1};                                ///< --domain; -1 = not given on the line
+  std::string profile{dds::kProfileShm};            ///< --profile: shm | udp_loopback
+  std::string profiles_file;                        ///< --profiles; "" = default
+  std::uint32_t run_id{kDefaultRunId};              ///< --run-id
+  std::string log_level{"info"};                    ///< --log-level
+  std::string out_dir;                              ///< --out (supervisor, launch only)
+  dds::ClockMode clock{dds::ClockMode::kLockstep};  ///< resolved from mode by resolve()
+};
+
+/// Adds --scenario, --mode, --domain, --profile, --profiles, --run-id, --log-level to `app`
+/// (and --out, required, when with_out), bound to `o`. Call resolve() after parsing.
+void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out = false);
+
+/// Resolves the defaults (domain: --domain, else HELI_DOMAIN_ID, else kDefaultDomainId;
+/// profiles file: --profiles, else $HELI_DEPLOY_DIR/dds/profiles.xml, else the source tree's
+/// deploy/dds/profiles.xml) and validates every field. Throws std::invalid_argument naming the
+/// option, the value and what is accepted, e.g. "--domain: got 300, accepted: 0..232".
+void resolve(ServiceOptions& o);
+
+/// The participant options of a resolved ServiceOptions.
+dds::ParticipantOptions participant_options(const ServiceOptions& o);
+
+/// The arguments that reproduce `o` on another service's command line (launcher use):
+/// --scenario, --mode, --domain, --profile, --profiles, --run-id, --log-level (no --out).
+std::vector<std::string> common_args(const ServiceOptions& o);
+
+const char* to_string(dds::ClockMode c) noexcept;
+
+/// Simulation time of plant step k [s]: k * dt_s, the same expression as sim::ClosedLoop
+/// (static_cast<double>(step) * dt_s with dt_s = 1 / plant_rate_hz), so that a lockstep run is
+/// bit-identical to heli-sim (k / rate differs from k * (1 / rate) in the last bit).
+inline double step_time_s(std::uint64_t k, double dt_s) noexcept {
+  return static_cast<double>(k) * dt_s;
+}
+
+}  // namespace heli::runtime

@@ -1,0 +1,41 @@
+#pragma once
+// Realtime pacing with steady_clock::sleep_until on a fixed plan: tick n is due at
+// start + n * period, so a late tick does not shift the following ones (no drift). A tick that is
+// already overdue by more than one period is counted as missed and the plan skips ahead instead
+// of bursting to catch up.
+#include <chrono>
+#include <cstdint>
+
+namespace heli::runtime {
+
+class Pacer {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// rate_hz > 0 and finite; throws std::invalid_argument otherwise.
+  explicit Pacer(double rate_hz);
+
+  /// Sets tick 0 to now; the first wait_next() returns at now + period.
+  void start() noexcept;
+  /// Sleeps until the next planned tick. Returns the lateness of this wake-up [ns] (>= 0)
+  /// measured from the planned time (no coordinated omission).
+  std::int64_t wait_next() noexcept;
+  /// The planned time of the next tick.
+  Clock::time_point next_deadline() const noexcept { return next_; }
+
+  std::chrono::nanoseconds period() const noexcept { return period_; }
+  std::uint64_t ticks() const noexcept { return ticks_; }
+  /// Planned ticks skipped because the loop was more than one period late [-].
+  std::uint64_t missed() const noexcept { return missed_; }
+  /// Largest wake-up lateness seen [ns].
+  std::int64_t max_lateness_ns() const noexcept { return max_lateness_ns_; }
+
+ private:
+  std::chrono::nanoseconds period_;
+  Clock::time_point next_{};
+  std::uint64_t ticks_{0};
+  std::uint64_t missed_{0};
+  std::int64_t max_lateness_ns_{0};
+};
+
+}  // namespace heli::runtime

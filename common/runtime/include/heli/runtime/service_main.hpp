@@ -1,0 +1,43 @@
+#pragma once
+// The common main() of a service process: parse the common command line (plus the service's
+// own options), validate, set up the logger, load the run inputs (load_run_inputs of the
+// scenario), block SIGINT/SIGTERM into a WaitSet (StopSignals, before any DDS thread exists),
+// create the one participant, then hand over to the service. Errors before the run exit with
+// kExitConfig (bad input, the message names the field) or kExitRuntime (DDS refused).
+#include <spdlog/logger.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "heli/dds/participant.hpp"
+#include "heli/dds/wait_set.hpp"
+#include "heli/runtime/options.hpp"
+#include "heli/sim/closed_loop.hpp"
+
+namespace heli::runtime {
+
+/// What the service's own part gets; it returns the process exit code.
+struct ServiceContext {
+  dds::Participant& participant;
+  dds::WaitSet& wait_set;
+  const dds::StopSignals& signals;
+  const ServiceOptions& options;
+  const sim::RunInputs& inputs;
+  std::shared_ptr<spdlog::logger> log;
+};
+using ServiceBody = std::function<int(ServiceContext&)>;
+
+struct ServiceSpec {
+  std::string name;         ///< program and logger name, e.g. "heli-plant"
+  std::string description;  ///< --help text (units where they apply)
+  bool with_out{false};     ///< adds the required --out DIR option
+  /// Adds the service's own options to the app (optional).
+  std::function<void(CLI::App&)> extra_options;
+};
+
+/// Runs the whole process; returns the exit code. Exceptions of `body` that escape are logged
+/// and give kExitConfig for std::invalid_argument (configuration), else kExitRuntime.
+int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBody& body);
+
+}  // namespace heli::runtime

@@ -1,0 +1,109 @@
+#include "heli/runtime/options.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "heli/runtime/logging.hpp"
+
+namespace heli::runtime {
+namespace {
+
+std::string default_profiles_file() {
+  if (const char* dir = std::getenv(kDeployDirEnv); dir != nullptr && dir[0] != '\0') {
+    return (std::filesystem::path(dir) / "dds" / "profiles.xml").string();
+  }
+  return (std::filesystem::path(HELI_DEPLOY_DIR_DEFAULT) / "dds" / "profiles.xml").string();
+}
+
+}  // namespace
+
+const char* to_string(dds::ClockMode c) noexcept {
+  switch (c) {
+    case dds::ClockMode::kRealtime:
+      return "realtime";
+    case dds::ClockMode::kLockstep:
+      return "lockstep";
+  }
+  return "?";
+}
+
+void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
+  app.add_option("--scenario", o.scenario_file,
+                 "scenario YAML (durations [s], rates [Hz]), e.g. deploy/scenarios/paper.yaml")
+      ->required();
+  app.add_option("--mode", o.mode,
+                 "clock mode: lockstep (the plant steps when the command for its step arrived; "
+                 "deterministic, faster than real time) or realtime (plant paced by steady_clock "
+                 "at plant_rate_hz)")
+      ->capture_default_str();
+  app.add_option("--domain", o.domain_id,
+                 "DDS domain id 0..232 (default: env HELI_DOMAIN_ID, else 42)");
+  app.add_option("--profile", o.profile,
+                 "participant profile in the profiles file: shm or udp_loopback (both stay on "
+                 "this host)")
+      ->capture_default_str();
+  app.add_option("--profiles", o.profiles_file,
+                 "Fast DDS XML profiles file (default: $HELI_DEPLOY_DIR/dds/profiles.xml, else "
+                 "the source tree's deploy/dds/profiles.xml)");
+  app.add_option("--run-id", o.run_id, "run id; mode commands carrying another run id are ignored")
+      ->capture_default_str();
+  app.add_option("--log-level", o.log_level, std::string("log level: ") + kLogLevels)
+      ->capture_default_str();
+  if (with_out) {
+    app.add_option("--out", o.out_dir, "output folder (created if missing)")->required();
+  }
+}
+
+void resolve(ServiceOptions& o) {
+  if (o.scenario_file.empty()) {
+    throw std::invalid_argument("--scenario: got \"\", accepted: a scenario YAML file");
+  }
+  if (!std::filesystem::is_regular_file(o.scenario_file)) {
+    throw std::invalid_argument("--scenario: got \"" + o.scenario_file +
+                                "\", accepted: an existing file");
+  }
+  if (o.mode == "lockstep") {
+    o.clock = dds::ClockMode::kLockstep;
+  } else if (o.mode == "realtime") {
+    o.clock = dds::ClockMode::kRealtime;
+  } else {
+    throw std::invalid_argument("--mode: got \"" + o.mode + "\", accepted: realtime, lockstep");
+  }
+  if (o.domain_id < 0) {
+    // HELI_DOMAIN_ID throws with its own message when it is not an integer in range.
+    o.domain_id = dds::domain_id_from_env().value_or(kDefaultDomainId);
+  }
+  if (o.domain_id > dds::kMaxDomainId) {
+    throw std::invalid_argument("--domain: got " + std::to_string(o.domain_id) + ", accepted: 0.." +
+                                std::to_string(dds::kMaxDomainId));
+  }
+  if (o.profile != dds::kProfileShm && o.profile != dds::kProfileUdpLoopback) {
+    throw std::invalid_argument("--profile: got \"" + o.profile + "\", accepted: " +
+                                dds::kProfileShm + ", " + dds::kProfileUdpLoopback);
+  }
+  if (o.profiles_file.empty()) o.profiles_file = default_profiles_file();
+  if (!std::filesystem::is_regular_file(o.profiles_file)) {
+    throw std::invalid_argument("--profiles: got \"" + o.profiles_file +
+                                "\", accepted: an existing Fast DDS XML profiles file");
+  }
+  (void)parse_log_level(o.log_level);  // throws naming the value
+}
+
+dds::ParticipantOptions participant_options(const ServiceOptions& o) {
+  dds::ParticipantOptions p;
+  p.profiles_file = o.profiles_file;
+  p.profile = o.profile;
+  p.domain_id = o.domain_id;
+  return p;
+}
+
+std::vector<std::string> common_args(const ServiceOptions& o) {
+  return {"--scenario",    o.scenario_file, "--mode",
+          o.mode,          "--domain",      std::to_string(o.domain_id),
+          "--profile",     o.profile,       "--profiles",
+          o.profiles_file, "--run-id",      std::to_string(o.run_id),
+          "--log-level",   o.log_level};
+}
+
+}  // namespace heli::runtime

@@ -1,0 +1,259 @@
+#include "controller_app.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "heli/dds/conversions.hpp"
+#include "heli/dds/topics.hpp"
+
+namespace heli::services {
+namespace {
+
+constexpr double kMinWaitS = 1e-4;  // WaitSet::wait needs a timeout > 0 [s]
+
+// The controller's decimation of the plant rate, as ClosedLoop::configure computes it.
+std::uint64_t whole_ratio(double base_hz, double rate_hz) {
+  const double r = base_hz / rate_hz;
+  const double rounded = std::round(r);
+  if (rounded < 1.0 || std::abs(r - rounded) > 1e-9 * r) {
+    throw std::invalid_argument("rates.controller_hz: got " + std::to_string(rate_hz) +
+                                ", accepted: a whole divisor of rates.plant_hz (" +
+                                std::to_string(base_hz) + ")");
+  }
+  return static_cast<std::uint64_t>(rounded);
+}
+
+}  // namespace
+
+ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
+                             const runtime::ServiceOptions& opts, const sim::RunInputs& inputs,
+                             std::shared_ptr<spdlog::logger> log)
+    : ws_(ws),
+      opts_(opts),
+      log_(std::move(log)),
+      heartbeat_(p, dds::ServiceId::kController),
+      mode_(p, ws, opts.run_id),
+      sample_reader_(p, dds::kTopicSensorSample, dds::kQosLoopStream),
+      reference_reader_(p, dds::kTopicAttitudeReference, dds::kQosLoopStream),
+      command_writer_(p, dds::kTopicActuatorCommand, dds::kQosLoopStream,
+                      dds::deadline_for_rate(inputs.scenario.controller_rate_hz)),
+      telemetry_writer_(p, dds::kTopicControllerTelemetry, dds::kQosLoopStream,
+                        dds::deadline_for_rate(inputs.scenario.controller_rate_hz)) {
+  ws_.attach(sample_reader_);
+  ws_.attach(reference_reader_);
+  const scenario::Scenario& sc = inputs.scenario;
+  dt_s_ = 1.0 / sc.plant_rate_hz;
+  controller_every_ = whole_ratio(sc.plant_rate_hz, sc.controller_rate_hz);
+  const double h = 1.0 / sc.controller_rate_hz;
+  if (std::abs(inputs.controller.h_s - h) > 1e-9 * h) {
+    throw std::invalid_argument("controller preset '" + inputs.controller.preset_name +
+                                "': h_s: got " + std::to_string(inputs.controller.h_s) +
+                                ", accepted: 1 / rates.controller_hz = " + std::to_string(h));
+  }
+  if (!inputs.sensors.attitude.enabled) {
+    throw std::invalid_argument(sc.sensors_file +
+                                ": attitude.enabled: got false, accepted: true (the ADRC "
+                                "measures the attitude through the AHRS)");
+  }
+  // The controller's own belief only (nominal file + mismatch): never the plant's parameters.
+  nominal_ = sim::make_nominal_model(inputs.nominal, sc.mismatch);
+  adrc_.configure(inputs.controller, nominal_, sim::input_limits(inputs.nominal));
+  trim_output_.u_rad = nominal_.trim_input_rad;
+  trim_output_.collective_rad = nominal_.trim_collective_rad;
+  trim_output_.input_valid = true;
+  output_ = trim_output_;
+  deadline_s_ = dds::deadline_for_rate(sc.plant_rate_hz);
+  log_->info("controller: preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
+             inputs.controller.preset_name, controller_every_, h,
+             kFailsafeDeadlines * deadline_s_ * 1e3);
+}
+
+void ControllerApp::answer(std::uint64_t k) noexcept {
+  if (k % controller_every_ == 0 && have_reference_) {
+    const sensors::SensorSample s = dds::from_msg(sample_);
+    if (!adrc_started_) {
+      // The controller cannot know the true trim: it starts from its first valid measurement.
+      adrc_.reset(s.attitude);
+      adrc_started_ = true;
+      log_->info("controller: ADRC reset to the first measured attitude at step {}", k);
+    }
+    control::AdrcInput in;
+    in.reference = dds::from_msg(reference_);
+    in.measured = s.attitude;
+    in.measured_rates_radps = s.gyro_radps;
+    in.dt_s = dt_s_ * static_cast<double>(controller_every_);  // as sim::ClosedLoop::step
+    output_ = adrc_.update(in);
+    ++counters_.updates;
+  }
+  dds::to_msg(output_, k, command_msg_);
+  command_msg_.sim_time_s(sample_.sim_time_s());
+  dds::stamp(command_msg_, ++command_seq_);
+  command_writer_.write(command_msg_);
+  dds::to_msg(output_, sample_.sim_time_s(), telemetry_msg_);
+  telemetry_msg_.step(k);
+  dds::stamp(telemetry_msg_, ++telemetry_seq_);
+  telemetry_writer_.write(telemetry_msg_);
+  answered_step_ = k;
+  have_answer_ = true;
+  ++counters_.commands;
+  periods_.tick(command_msg_.stamp_ns());
+  heartbeat_.counters().sim_time_s = sample_.sim_time_s();
+}
+
+void ControllerApp::republish() noexcept {
+  dds::stamp(command_msg_, ++command_seq_);
+  command_writer_.write(command_msg_);
+  dds::stamp(telemetry_msg_, ++telemetry_seq_);
+  telemetry_writer_.write(telemetry_msg_);
+  ++counters_.republished;
+}
+
+void ControllerApp::publish_hold() noexcept {
+  model::ActuatorCommand trim;
+  trim.collective_rad = nominal_.trim_collective_rad;
+  trim.pedal_rad = nominal_.trim_input_rad[0];
+  trim.lon_cyclic_rad = nominal_.trim_input_rad[1];
+  trim.lat_cyclic_rad = nominal_.trim_input_rad[2];
+  msg::ActuatorCommand m;
+  dds::to_msg(trim, answered_step_, dds::kCommandFlagFailsafeHold, m);
+  m.sim_time_s(have_sample_ ? sample_.sim_time_s() : 0.0);
+  dds::stamp(m, ++command_seq_);
+  command_writer_.write(m);
+  ++counters_.failsafe_commands;
+}
+
+void ControllerApp::try_answer_lockstep() noexcept {
+  if (!have_sample_ || !have_reference_ || sample_.step() != reference_.step()) return;
+  const std::uint64_t k = sample_.step();
+  if (have_answer_ && k == answered_step_) {
+    republish();  // the plant asked again for step k: same answer, the ADRC does not run twice
+  } else if (!have_answer_ || k > answered_step_) {
+    answer(k);
+  }
+}
+
+void ControllerApp::on_sample(bool lockstep) noexcept {
+  if (!dds::validate(scratch_sample_).ok()) {
+    ++counters_.rejected_samples;  // never flown
+    return;
+  }
+  if (last_sample_seq_ != 0 && scratch_sample_.seq() > last_sample_seq_ + 1) {
+    heartbeat_.counters().seq_gaps += scratch_sample_.seq() - last_sample_seq_ - 1;
+  }
+  last_sample_seq_ = scratch_sample_.seq();
+  sample_ = scratch_sample_;
+  have_sample_ = true;
+  if (lockstep) {
+    try_answer_lockstep();
+    return;
+  }
+  last_valid_sample_ns_ = dds::steady_now_ns();
+  if (holding_) {
+    holding_ = false;
+    heartbeat_.set_state(dds::ServiceState::kRunning);
+    heartbeat_.publish_now(&periods_);
+    log_->info("controller: sensor data back at step {}, failsafe hold released", sample_.step());
+  }
+  if (!have_answer_ || sample_.step() != answered_step_) answer(sample_.step());
+}
+
+void ControllerApp::on_reference(bool lockstep) noexcept {
+  if (!dds::validate(scratch_reference_).ok()) {
+    ++counters_.rejected_references;
+    return;
+  }
+  reference_ = scratch_reference_;
+  have_reference_ = true;
+  if (lockstep) try_answer_lockstep();
+}
+
+void ControllerApp::check_failsafe(std::int64_t now_ns) noexcept {
+  const double silent_s = static_cast<double>(now_ns - last_valid_sample_ns_) * 1e-9;
+  if (silent_s <= kFailsafeDeadlines * deadline_s_) return;
+  if (!holding_) {
+    holding_ = true;
+    ++counters_.failsafe_entries;
+    heartbeat_.set_state(dds::ServiceState::kHolding);
+    heartbeat_.publish_now(&periods_);
+    log_->warn("controller: FAILSAFE no valid sensor sample for {:.1f} ms: holding nominal trim",
+               silent_s * 1e3);
+  }
+  publish_hold();
+}
+
+bool ControllerApp::lifecycle() noexcept {
+  if (ws_.stop_requested()) {
+    log_->info("controller: stop signal received");
+    return false;
+  }
+  if (mode_.poll()) {
+    log_->info("controller: mode {} (clock {})", runtime::to_string(mode_.mode()),
+               runtime::to_string(mode_.clock()));
+    if (mode_.mode() == dds::Mode::kStop) return false;
+    if (mode_.mode() == dds::Mode::kRun && !running_) {
+      running_ = true;
+      last_valid_sample_ns_ = dds::steady_now_ns();  // the failsafe clock starts with the run
+      heartbeat_.set_state(dds::ServiceState::kRunning);
+      heartbeat_.publish_now(&periods_);
+      log_->info(
+          "controller: running; samples from {} writer(s), references from {}, commands to {} "
+          "reader(s), telemetry to {}",
+          sample_reader_.matched(), reference_reader_.matched(), command_writer_.matched(),
+          telemetry_writer_.matched());
+    }
+  }
+  return true;
+}
+
+int ControllerApp::run() {
+  heartbeat_.set_state(dds::ServiceState::kReady);
+  heartbeat_.publish_now();
+  log_->info("controller: ready on domain {} ({}), waiting for mode=run of run {}", opts_.domain_id,
+             opts_.profile, opts_.run_id);
+  for (;;) {
+    const std::int64_t now0 = dds::steady_now_ns();
+    double wait_s = heartbeat_.seconds_until_due(now0);
+    const bool realtime = running_ && mode_.clock() == dds::ClockMode::kRealtime;
+    if (realtime) wait_s = std::min(wait_s, deadline_s_);
+    ws_.wait(std::max(kMinWaitS, wait_s));
+    if (!lifecycle()) break;
+    ++heartbeat_.counters().loop_count;
+    const bool lockstep = mode_.clock() == dds::ClockMode::kLockstep;
+    // References first: in lockstep the pair of step k is then complete when its sample is seen.
+    while (reference_reader_.take_next(scratch_reference_)) {
+      if (running_) on_reference(lockstep);
+    }
+    while (sample_reader_.take_next(scratch_sample_)) {
+      if (running_) {
+        on_sample(lockstep);
+      } else {
+        ++counters_.before_run;
+      }
+    }
+    // Armed by the first valid sample: before it the loop is still filling (the plant holds its
+    // trim until the first command), and a sensor service that never starts is the
+    // supervisor's start-up timeout to report.
+    if (running_ && !lockstep && have_sample_) check_failsafe(dds::steady_now_ns());
+    heartbeat_.counters().rejected_inputs =
+        counters_.rejected_samples + counters_.rejected_references + adrc_.rejected_inputs();
+    heartbeat_.counters().deadline_missed = command_writer_.offered_deadline_missed();
+    heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
+  }
+  heartbeat_.set_state(dds::ServiceState::kStopping);
+  heartbeat_.publish_now(&periods_);
+  const runtime::PeriodSummary s = periods_.summary();
+  log_->info(
+      "controller: stopping at step {}; ADRC updates {}, commands {}, republished {}, rejected "
+      "samples {} references {} by ADRC {}, failsafe entries {} hold commands {}, before run {}, "
+      "seq gaps {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
+      answered_step_, counters_.updates, counters_.commands, counters_.republished,
+      counters_.rejected_samples, counters_.rejected_references, adrc_.rejected_inputs(),
+      counters_.failsafe_entries, counters_.failsafe_commands, counters_.before_run,
+      heartbeat_.counters().seq_gaps, s.p50_us, s.p99_us, s.max_us);
+  return runtime::kExitOk;
+}
+
+}  // namespace heli::services

@@ -1,0 +1,117 @@
+#pragma once
+// heli-controller: the three-channel ADRC (control::ThreeChannelAdrc) as a DDS service.
+//   lockstep: when it holds SensorSample(k) and AttitudeReference(k) of the same step k, it
+//             answers with ActuatorCommand(k) and ControllerTelemetry(k) (once per k: a repeated
+//             k re-publishes the cached answer, the ADRC does not run twice).
+//   realtime: on each new SensorSample, with the newest reference.
+// The ADRC runs on steps k % (plant_rate / controller_rate) == 0 and holds its output between.
+//
+// Configured like sim::ClosedLoop::configure, from the controller's own knowledge only: the
+// nominal helicopter file with the scenario's mismatch, its input limits and the preset. It
+// never reads the plant's true parameters, so it cannot know the true trim attitude: the ADRC is
+// reset to its FIRST VALID MEASURED attitude before its first update (ClosedLoop does the same
+// at step 0, so a lockstep run equals heli-sim). Before the first update it commands the
+// nominal trim.
+//
+// Failsafe (realtime, armed by the first valid sample): no valid SensorSample for more than
+// kFailsafeDeadlines deadlines ->
+// the nominal trim command with kCommandFlagFailsafeHold, heartbeat state holding, until
+// valid data returns. Invalid samples are counted and never flown.
+#include <spdlog/logger.h>
+
+#include <memory>
+
+#include "actuator_command.h"
+#include "actuator_commandPubSubTypes.h"
+#include "attitude_reference.h"
+#include "attitude_referencePubSubTypes.h"
+#include "controller_telemetry.h"
+#include "controller_telemetryPubSubTypes.h"
+#include "heli/control/adrc.hpp"
+#include "heli/dds/endpoint.hpp"
+#include "heli/dds/participant.hpp"
+#include "heli/dds/wait_set.hpp"
+#include "heli/runtime/heartbeat.hpp"
+#include "heli/runtime/loop_stats.hpp"
+#include "heli/runtime/mode_follower.hpp"
+#include "heli/runtime/options.hpp"
+#include "heli/sim/closed_loop.hpp"
+#include "sensor_sample.h"
+#include "sensor_samplePubSubTypes.h"
+
+namespace heli::services {
+
+/// Deadlines without a valid sample before the realtime failsafe holds trim (issue 3).
+constexpr double kFailsafeDeadlines = 5.0;
+
+struct ControllerCounters {
+  std::uint64_t updates{0};              ///< ADRC updates [-]
+  std::uint64_t commands{0};             ///< commands published (new steps) [-]
+  std::uint64_t republished{0};          ///< cached answers re-sent for a repeated step [-]
+  std::uint64_t rejected_samples{0};     ///< SensorSamples refused by validation [-]
+  std::uint64_t rejected_references{0};  ///< AttitudeReferences refused by validation [-]
+  std::uint64_t failsafe_entries{0};     ///< times the failsafe hold began [-]
+  std::uint64_t failsafe_commands{0};    ///< hold commands published [-]
+  std::uint64_t before_run{0};           ///< samples taken before mode=run, ignored [-]
+};
+
+class ControllerApp {
+ public:
+  /// Throws std::invalid_argument when the preset's h or the controller rate do not fit the
+  /// scenario (the same checks as ClosedLoop::configure), or a component refuses its parameters.
+  ControllerApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
+                const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
+
+  /// Runs until mode=stop or a stop signal; returns the exit code.
+  int run();
+
+ private:
+  bool lifecycle() noexcept;
+  void on_sample(bool lockstep) noexcept;
+  void on_reference(bool lockstep) noexcept;
+  void try_answer_lockstep() noexcept;
+  void answer(std::uint64_t k) noexcept;  // new step k from sample_ and reference_
+  void republish() noexcept;
+  void publish_hold() noexcept;
+  void check_failsafe(std::int64_t now_ns) noexcept;
+
+  dds::WaitSet& ws_;
+  runtime::ServiceOptions opts_;
+  std::shared_ptr<spdlog::logger> log_;
+  runtime::HeartbeatPublisher heartbeat_;
+  runtime::ModeFollower mode_;
+  dds::Reader<msg::SensorSample, msg::SensorSamplePubSubType> sample_reader_;
+  dds::Reader<msg::AttitudeReference, msg::AttitudeReferencePubSubType> reference_reader_;
+  dds::Writer<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_writer_;
+  dds::Writer<msg::ControllerTelemetry, msg::ControllerTelemetryPubSubType> telemetry_writer_;
+  runtime::LoopStats periods_;
+
+  control::ThreeChannelAdrc adrc_;
+  control::NominalModel nominal_;
+  control::AdrcOutput trim_output_{};
+  control::AdrcOutput output_{};
+  double dt_s_{0.001};  // plant step [s]
+  std::uint64_t controller_every_{1};
+  double deadline_s_{0.005};  // of the sensor stream [s]
+
+  msg::SensorSample scratch_sample_{};
+  msg::SensorSample sample_{};
+  msg::AttitudeReference scratch_reference_{};
+  msg::AttitudeReference reference_{};
+  msg::ActuatorCommand command_msg_{};
+  msg::ControllerTelemetry telemetry_msg_{};
+  bool have_sample_{false};
+  bool have_reference_{false};
+  bool have_answer_{false};
+  bool adrc_started_{false};
+  bool running_{false};
+  bool holding_{false};
+  std::uint64_t answered_step_{0};
+  std::uint64_t command_seq_{0};
+  std::uint64_t telemetry_seq_{0};
+  std::uint64_t last_sample_seq_{0};
+  std::int64_t last_valid_sample_ns_{0};
+  ControllerCounters counters_{};
+};
+
+}  // namespace heli::services

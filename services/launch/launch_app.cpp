@@ -1,0 +1,167 @@
+#include "launch_app.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "heli/runtime/logging.hpp"
+
+extern char** environ;
+
+namespace heli::launch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Poll period of the child watch: exit codes need no faster reaction.
+constexpr auto kPollPeriod = std::chrono::milliseconds(20);
+constexpr int kSignalExitBase = 128;  // shell convention: killed by signal N -> 128 + N
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+}
+
+struct Child {
+  std::string name;
+  pid_t pid{-1};
+  bool running{false};
+  int exit_code{0};
+};
+
+std::string default_bin_dir() {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : self.parent_path().string();
+}
+
+/// Starts `exe` with `args`, stdout and stderr to `log_file`. Returns the pid or -1.
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args,
+            const std::string& log_file) {
+  std::vector<std::string> argv_s;
+  argv_s.push_back(exe);
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log_file.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+/// Reaps `c` if it has exited; true when it is (now) not running.
+bool reap(Child& c, spdlog::logger& log) {
+  if (!c.running) return true;
+  int status = 0;
+  const pid_t r = waitpid(c.pid, &status, WNOHANG);
+  if (r != c.pid) return false;
+  c.running = false;
+  c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : kSignalExitBase + WTERMSIG(status);
+  (c.exit_code == 0 ? log.info("{} exited with code 0", c.name)
+                    : log.warn("{} exited with code {}", c.name, c.exit_code));
+  return true;
+}
+
+void signal_all(std::vector<Child>& children, int sig) {
+  for (Child& c : children) {
+    if (c.running) kill(c.pid, sig);
+  }
+}
+
+}  // namespace
+
+int run_launch(const LaunchOptions& o) {
+  const std::filesystem::path out(o.common.out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "heli-launch: --out %s: cannot create folder: %s\n",
+                 o.common.out_dir.c_str(), ec.message().c_str());
+    return runtime::kExitOutput;
+  }
+  auto log = runtime::make_logger("heli-launch", o.common.log_level, (out / "launch.log").string());
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  const std::string bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
+  const std::vector<std::string> common = runtime::common_args(o.common);
+  // The supervisor last in the list: its code is the run's verdict, checked first below.
+  std::vector<Child> children{{"plant"}, {"sensors"}, {"controller"}, {"supervisor"}};
+  for (Child& c : children) {
+    const std::string exe = (std::filesystem::path(bin) / ("heli-" + c.name)).string();
+    std::vector<std::string> args = common;
+    if (c.name == "supervisor") {
+      args.insert(args.end(), {"--out", out.string(), "--startup-timeout",
+                               std::to_string(o.startup_timeout_s)});
+      if (o.no_plots) args.emplace_back("--no-plots");
+    }
+    const std::string log_file = (out / (c.name + ".log")).string();
+    c.pid = spawn(exe, args, log_file);
+    if (c.pid < 0) {
+      log->error("could not start {}", exe);
+      signal_all(children, SIGTERM);
+      for (Child& r : children) {
+        if (r.running) waitpid(r.pid, nullptr, 0);
+      }
+      return runtime::kExitRuntime;
+    }
+    c.running = true;
+    log->info("started {} (pid {}), log {}", c.name, c.pid, log_file);
+  }
+  Child& supervisor = children.back();
+  bool forwarded = false;
+  std::optional<Clock::time_point> linger_start, term_sent;
+  while (true) {
+    bool all_done = true;
+    for (Child& c : children) all_done = reap(c, *log) && all_done;
+    if (all_done) break;
+    if (g_stop_signal != 0 && !forwarded) {
+      log->warn("signal {} received: stopping every service", static_cast<int>(g_stop_signal));
+      signal_all(children, SIGTERM);
+      forwarded = true;
+    }
+    if (!supervisor.running && !linger_start) linger_start = Clock::now();
+    const auto now = Clock::now();
+    if (linger_start && !term_sent &&
+        now - *linger_start > std::chrono::duration<double>(kLingerS)) {
+      log->warn("services still running {:.0f} s after the supervisor: SIGTERM", kLingerS);
+      signal_all(children, SIGTERM);
+      term_sent = now;
+    }
+    if (term_sent && now - *term_sent > std::chrono::duration<double>(kTermGraceS)) {
+      log->error("services still running {:.0f} s after SIGTERM: SIGKILL", kTermGraceS);
+      signal_all(children, SIGKILL);
+      term_sent = now + std::chrono::hours(1);  // once
+    }
+    std::this_thread::sleep_for(kPollPeriod);
+  }
+  int code = supervisor.exit_code;
+  for (const Child& c : children) {
+    if (code == 0 && c.exit_code != 0) code = c.exit_code;
+  }
+  log->info("results in {}/ (summary.json, timeseries.csv, <service>.log); exit code {}",
+            out.string(), code);
+  return code;
+}
+
+}  // namespace heli::launch

@@ -1,0 +1,27 @@
+#pragma once
+// heli-launch: runs one distributed run as four processes (posix_spawn), each with the same
+// common arguments and its stdout/stderr in OUT/<service>.log; waits for the supervisor, then up
+// to kLingerS for the others, then SIGTERM, then SIGKILL.
+#include <string>
+
+#include "heli/runtime/options.hpp"
+
+namespace heli::launch {
+
+struct LaunchOptions {
+  runtime::ServiceOptions common;  ///< the shared command line (resolved)
+  std::string bin_dir;             ///< folder of the heli-* binaries; "" = this binary's folder
+  double startup_timeout_s{30.0};  ///< [s] passed to heli-supervisor --startup-timeout
+  bool no_plots{false};            ///< passed to heli-supervisor
+};
+
+/// [s] the other services may take to exit after the supervisor (issue 3).
+constexpr double kLingerS = 10.0;
+/// [s] between SIGTERM and SIGKILL.
+constexpr double kTermGraceS = 3.0;
+
+/// Runs the four services; returns the supervisor's exit code if non-zero, else the first
+/// non-zero of plant, sensors, controller (128 + signal for a killed process), else 0.
+int run_launch(const LaunchOptions& o);
+
+}  // namespace heli::launch

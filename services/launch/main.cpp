@@ -1,0 +1,35 @@
+// heli-launch: thin main; the process handling lives in launch_app.cpp.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "launch_app.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "heli-launch: runs heli-plant, heli-sensors, heli-controller and heli-supervisor as four\n"
+      "processes on one DDS domain, each with the same common options; their output goes to\n"
+      "OUT/<service>.log and the supervisor's results to OUT/ (timeseries.csv, summary.json)."};
+  heli::launch::LaunchOptions o;
+  heli::runtime::add_common_options(app, o.common, /*with_out=*/true);
+  app.add_option("--bin-dir", o.bin_dir, "folder of the heli-* binaries (default: heli-launch's)");
+  app.add_option("--startup-timeout", o.startup_timeout_s,
+                 "[s] the supervisor's wait for the services' heartbeats (default 30)");
+  app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
+  app.footer(
+      "Exit code: the supervisor's if non-zero (3: failsafe, divergence or missed criterion),\n"
+      "else the first non-zero of plant, sensors, controller (128 + N: killed by signal N);\n"
+      "1 bad input; 2 a process could not be started.");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    heli::runtime::resolve(o.common);
+    if (!(o.startup_timeout_s > 0.0)) {
+      throw std::invalid_argument("--startup-timeout: got " + std::to_string(o.startup_timeout_s) +
+                                  ", accepted: > 0 [s]");
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "heli-launch: %s\n", e.what());
+    return heli::runtime::kExitConfig;
+  }
+  return heli::launch::run_launch(o);
+}

@@ -1,0 +1,240 @@
+#include "plant_app.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "heli/dds/conversions.hpp"
+#include "heli/dds/topics.hpp"
+#include "heli/model/dynamics.hpp"
+#include "heli/model/state.hpp"
+#include "heli/runtime/pacer.hpp"
+
+namespace heli::services {
+namespace {
+
+// The divergence rule of sim::ClosedLoop::step (closed_loop.cpp), so that the distributed run
+// ends where heli-sim's would: beyond 90 deg of roll or pitch attitude control is lost, and
+// body rates above 20 rad/s are far outside this airframe's envelope.
+constexpr double kDivergenceAngleRad = 90.0 * math::kRadPerDeg;
+constexpr double kDivergenceRateRadps = 20.0;
+// Shortest wait-set timeout [s] (WaitSet::wait needs > 0).
+constexpr double kMinWaitS = 1e-4;
+
+double seconds_since(std::int64_t then_ns, std::int64_t now_ns) {
+  return static_cast<double>(now_ns - then_ns) * 1e-9;
+}
+
+}  // namespace
+
+PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
+                   const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log)
+    : ws_(ws),
+      opts_(opts),
+      inputs_(inputs),
+      log_(std::move(log)),
+      heartbeat_(p, dds::ServiceId::kPlant),
+      mode_(p, ws, opts.run_id),
+      state_writer_(p, dds::kTopicPlantState, dds::kQosLoopStream,
+                    dds::deadline_for_rate(inputs.scenario.plant_rate_hz)),
+      command_reader_(p, dds::kTopicActuatorCommand, dds::kQosLoopStream) {
+  const scenario::Scenario& sc = inputs_.scenario;
+  ws_.attach(command_reader_);
+  dt_s_ = 1.0 / sc.plant_rate_hz;
+  plant_.configure(inputs_.plant);
+  trim_ = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);
+  if (!trim_.converged) {
+    throw std::runtime_error("plant: hover trim did not converge (residual " +
+                             std::to_string(trim_.max_residual) + ")");
+  }
+  plant_.reset(trim_.state);
+  disturbances_ = sim::make_disturbances(sc.disturbances);
+  disturbances_.reset();
+  command_ = trim_.command;  // held until the first valid command arrives
+  total_steps_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
+  env_ = disturbances_.at(runtime::step_time_s(0, dt_s_), dt_s_);
+  log_->info("plant: {} steps of {:.6f} s ({:.1f} s), hover trim collective {:.3f} deg",
+             total_steps_, dt_s_, sc.duration_s, math::rad_to_deg(trim_.command.collective_rad));
+}
+
+void PlantApp::publish_state() noexcept {
+  const model::StateVector& x = plant_.state();
+  dds::PlantExtras e;
+  e.sim_time_s = runtime::step_time_s(k_, dt_s_);
+  e.step = k_;
+  e.specific_force_body_mps2 = model::specific_force_body(inputs_.plant, x, env_);
+  e.disturbance_torque_body_nm = env_.torque_body_nm;
+  dds::to_msg(x, e, state_msg_);
+  dds::stamp(state_msg_, ++seq_);
+  state_writer_.write(state_msg_);
+  heartbeat_.counters().sim_time_s = e.sim_time_s;
+}
+
+void PlantApp::advance(const model::ActuatorCommand& u) noexcept {
+  plant_.step(u, env_, dt_s_);
+  ++k_;
+  ++counters_.steps;
+  const model::StateVector& x = plant_.state();
+  const char* reason = nullptr;
+  if (!plant_.finite()) {
+    reason = "plant state is not finite";
+  } else {
+    const math::Euler e = model::attitude_euler(x);
+    if (std::abs(e.roll_rad) > kDivergenceAngleRad || std::abs(e.pitch_rad) > kDivergenceAngleRad) {
+      reason = "roll or pitch beyond 90 deg";
+    } else if (model::rates(x).cwiseAbs().maxCoeff() > kDivergenceRateRadps) {
+      reason = "body rate beyond 20 rad/s";
+    }
+  }
+  if (reason != nullptr) {
+    log_->error("plant diverged at step {} (t = {:.3f} s): {}", k_, runtime::step_time_s(k_, dt_s_),
+                reason);
+    done_ = true;
+    heartbeat_.set_state(dds::ServiceState::kStopping);
+    heartbeat_.publish_now(&periods_);
+    return;
+  }
+  env_ = disturbances_.at(runtime::step_time_s(k_, dt_s_), dt_s_);
+  finish_if_done();
+}
+
+void PlantApp::finish_if_done() noexcept {
+  if (k_ < total_steps_ || done_) return;
+  done_ = true;
+  log_->info("plant: run complete, {} steps ({:.3f} s simulated)", k_,
+             runtime::step_time_s(k_, dt_s_));
+  heartbeat_.set_state(dds::ServiceState::kStopping);
+  heartbeat_.publish_now(&periods_);
+}
+
+bool PlantApp::take_commands(bool lockstep, model::ActuatorCommand& out) noexcept {
+  bool got = false;
+  while (command_reader_.take_next(command_msg_)) {
+    if (!dds::validate(command_msg_).ok()) {
+      ++counters_.rejected_commands;
+      continue;
+    }
+    if (last_command_seq_ != 0 && command_msg_.seq() > last_command_seq_ + 1) {
+      heartbeat_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
+    }
+    last_command_seq_ = command_msg_.seq();
+    if (lockstep && command_msg_.step() != k_) {
+      ++counters_.other_step;
+      continue;
+    }
+    out = dds::from_msg(command_msg_);
+    ++counters_.commands_applied;
+    got = true;
+  }
+  heartbeat_.counters().rejected_inputs = counters_.rejected_commands;
+  return got && !done_;
+}
+
+void PlantApp::heartbeat() noexcept {
+  heartbeat_.counters().deadline_missed = state_writer_.offered_deadline_missed();
+  heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
+}
+
+bool PlantApp::service_lifecycle() noexcept {
+  if (ws_.stop_requested()) {
+    log_->info("plant: stop signal received");
+    return false;
+  }
+  if (mode_.poll()) {
+    log_->info("plant: mode {} (clock {})", runtime::to_string(mode_.mode()),
+               runtime::to_string(mode_.clock()));
+    if (mode_.mode() == dds::Mode::kStop) return false;
+  }
+  return true;
+}
+
+int PlantApp::run() {
+  heartbeat_.set_state(dds::ServiceState::kReady);
+  heartbeat_.publish_now();
+  log_->info("plant: ready on domain {} ({}), waiting for mode=run of run {}", opts_.domain_id,
+             opts_.profile, opts_.run_id);
+  model::ActuatorCommand ignored;
+  while (!(mode_.received() && mode_.mode() == dds::Mode::kRun)) {
+    ws_.wait(std::max(kMinWaitS, heartbeat_.seconds_until_due(dds::steady_now_ns())));
+    if (!service_lifecycle()) return stop();
+    take_commands(false, ignored);  // nothing is flown before the run; keeps the wait-set idle
+    heartbeat();
+  }
+  if (mode_.clock() != opts_.clock) {
+    log_->warn("plant: started with --mode {} but the supervisor runs {}; following the supervisor",
+               opts_.mode, runtime::to_string(mode_.clock()));
+  }
+  heartbeat_.set_state(dds::ServiceState::kRunning);
+  heartbeat_.publish_now();
+  log_->info("plant: running ({}), state matched by {} reader(s), commands from {} writer(s)",
+             runtime::to_string(mode_.clock()), state_writer_.matched(), command_reader_.matched());
+  const int rc = mode_.clock() == dds::ClockMode::kLockstep ? run_lockstep() : run_realtime();
+  (void)rc;
+  return stop();
+}
+
+int PlantApp::run_lockstep() {
+  publish_state();
+  std::int64_t last_pub_ns = dds::steady_now_ns();
+  periods_.tick(last_pub_ns);
+  model::ActuatorCommand u;
+  for (;;) {
+    const std::int64_t now0 = dds::steady_now_ns();
+    const double wait_s = std::min(kRetransmitTimeoutS - seconds_since(last_pub_ns, now0),
+                                   heartbeat_.seconds_until_due(now0));
+    ws_.wait(std::max(kMinWaitS, wait_s));
+    if (!service_lifecycle()) break;
+    ++heartbeat_.counters().loop_count;
+    if (take_commands(true, u)) {
+      advance(u);
+      publish_state();
+      last_pub_ns = dds::steady_now_ns();
+      periods_.tick(last_pub_ns);
+    } else if (seconds_since(last_pub_ns, dds::steady_now_ns()) >= kRetransmitTimeoutS) {
+      publish_state();  // lost on the way (best effort) or not yet answered: send it again
+      last_pub_ns = dds::steady_now_ns();
+      if (!done_) ++counters_.retransmits;
+    }
+    heartbeat();
+  }
+  return runtime::kExitOk;
+}
+
+int PlantApp::run_realtime() {
+  runtime::Pacer pacer(inputs_.scenario.plant_rate_hz);
+  publish_state();
+  pacer.start();
+  model::ActuatorCommand u;
+  for (;;) {
+    pacer.wait_next();
+    if (!service_lifecycle()) break;
+    ++heartbeat_.counters().loop_count;
+    periods_.tick(dds::steady_now_ns());
+    if (take_commands(false, u)) command_ = u;  // the newest valid command; else the last holds
+    if (!done_) {
+      advance(command_);
+      publish_state();
+    }
+    heartbeat();
+  }
+  log_->info("plant: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
+             pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
+  return runtime::kExitOk;
+}
+
+int PlantApp::stop() noexcept {
+  heartbeat_.set_state(dds::ServiceState::kStopping);
+  heartbeat_.publish_now(&periods_);
+  const runtime::PeriodSummary s = periods_.summary();
+  log_->info(
+      "plant: stopping at step {}; steps {}, retransmits {}, commands applied {}, rejected {}, "
+      "other step {}, seq gaps {}, offered deadline missed {}, period p50 {:.1f} us p99 {:.1f} us "
+      "max {:.1f} us",
+      k_, counters_.steps, counters_.retransmits, counters_.commands_applied,
+      counters_.rejected_commands, counters_.other_step, heartbeat_.counters().seq_gaps,
+      state_writer_.offered_deadline_missed(), s.p50_us, s.p99_us, s.max_us);
+  return runtime::kExitOk;
+}
+
+}  // namespace heli::services

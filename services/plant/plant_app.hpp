@@ -1,0 +1,93 @@
+#pragma once
+// heli-plant: the "true" helicopter as a DDS service. Publishes PlantState(k) for the state x_k
+// (k = 0: the hover trim), applies ActuatorCommands and integrates one RK4 step per k under the
+// scenario's disturbances, in the order of sim::ClosedLoop::step (environment of step k computed
+// once, used for the specific force of PlantState(k) and for the step itself).
+//   lockstep: steps k only once the ActuatorCommand with step == k arrived; re-publishes
+//             PlantState(k) when none came within kRetransmitTimeoutS.
+//   realtime: a Pacer at plant_rate_hz; each tick applies the newest valid command.
+#include <spdlog/logger.h>
+
+#include <memory>
+
+#include "actuator_command.h"
+#include "actuator_commandPubSubTypes.h"
+#include "heli/dds/endpoint.hpp"
+#include "heli/dds/participant.hpp"
+#include "heli/dds/wait_set.hpp"
+#include "heli/model/disturbance.hpp"
+#include "heli/model/plant.hpp"
+#include "heli/model/trim.hpp"
+#include "heli/runtime/heartbeat.hpp"
+#include "heli/runtime/loop_stats.hpp"
+#include "heli/runtime/mode_follower.hpp"
+#include "heli/runtime/options.hpp"
+#include "heli/sim/closed_loop.hpp"
+#include "plant_state.h"
+#include "plant_statePubSubTypes.h"
+
+namespace heli::services {
+
+/// Lockstep: PlantState(k) is sent again when no command for step k came within this [s]
+/// (the loop topics are best effort: a lost sample must not stall the run; issue 3 protocol).
+constexpr double kRetransmitTimeoutS = 0.050;
+
+struct PlantCounters {
+  std::uint64_t steps{0};              ///< RK4 steps done [-]
+  std::uint64_t retransmits{0};        ///< PlantState(k) sent again (lockstep) [-]
+  std::uint64_t rejected_commands{0};  ///< commands refused by validation [-]
+  std::uint64_t other_step{0};         ///< lockstep commands for another step, ignored [-]
+  std::uint64_t commands_applied{0};   ///< valid commands taken [-]
+};
+
+class PlantApp {
+ public:
+  /// Configures the plant exactly as sim::ClosedLoop::configure does (trim at the scenario's
+  /// initial yaw, disturbances reset). Throws on bad inputs.
+  PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
+           const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
+
+  /// Runs until mode=stop or a stop signal; returns the exit code.
+  int run();
+
+  const PlantCounters& counters() const noexcept { return counters_; }
+
+ private:
+  void publish_state() noexcept;
+  void advance(const model::ActuatorCommand& u) noexcept;
+  void finish_if_done() noexcept;
+  bool take_commands(bool lockstep, model::ActuatorCommand& out) noexcept;
+  int run_lockstep();
+  int run_realtime();
+  int stop() noexcept;
+  bool service_lifecycle() noexcept;  // false: leave the loop (stop)
+  void heartbeat() noexcept;
+
+  dds::WaitSet& ws_;
+  runtime::ServiceOptions opts_;
+  sim::RunInputs inputs_;
+  std::shared_ptr<spdlog::logger> log_;
+  runtime::HeartbeatPublisher heartbeat_;
+  runtime::ModeFollower mode_;
+  dds::Writer<msg::PlantState, msg::PlantStatePubSubType> state_writer_;
+  dds::Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_reader_;
+  runtime::LoopStats periods_;
+
+  model::Plant plant_;
+  model::TrimResult trim_;
+  model::DisturbanceSet disturbances_;
+  model::Environment env_{};  // of step k_, computed once per step
+  model::ActuatorCommand command_{};
+  msg::PlantState state_msg_{};
+  msg::ActuatorCommand command_msg_{};
+  double dt_s_{0.001};
+  std::uint64_t k_{0};
+  std::uint64_t total_steps_{0};
+  std::uint64_t seq_{0};
+  std::uint64_t last_command_seq_{0};
+  bool done_{false};
+  bool stop_{false};
+  PlantCounters counters_{};
+};
+
+}  // namespace heli::services

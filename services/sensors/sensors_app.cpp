@@ -1,0 +1,117 @@
+#include "sensors_app.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "heli/dds/conversions.hpp"
+#include "heli/dds/topics.hpp"
+
+namespace heli::services {
+namespace {
+constexpr double kMinWaitS = 1e-4;  // WaitSet::wait needs a timeout > 0 [s]
+}  // namespace
+
+SensorsApp::SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
+                       const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log)
+    : ws_(ws),
+      opts_(opts),
+      log_(std::move(log)),
+      heartbeat_(p, dds::ServiceId::kSensors),
+      mode_(p, ws, opts.run_id),
+      state_reader_(p, dds::kTopicPlantState, dds::kQosLoopStream),
+      sample_writer_(p, dds::kTopicSensorSample, dds::kQosLoopStream,
+                     dds::deadline_for_rate(inputs.scenario.plant_rate_hz)) {
+  ws_.attach(state_reader_);
+  const scenario::Scenario& sc = inputs.scenario;
+  suite_.configure(sim::scale_noise(inputs.sensors, sc.sensor_noise_scale), sc.plant_rate_hz);
+  suite_.reset();
+  log_->info("sensors: base rate {:.0f} Hz, noise scale {}, seed {}", sc.plant_rate_hz,
+             sc.sensor_noise_scale, inputs.sensors.seed);
+}
+
+void SensorsApp::on_state(const msg::PlantState& m) noexcept {
+  if (!dds::validate(m).ok()) {
+    ++counters_.rejected;
+    return;
+  }
+  if (last_state_seq_ != 0 && m.seq() > last_state_seq_ + 1) {
+    heartbeat_.counters().seq_gaps += m.seq() - last_state_seq_ - 1;
+  }
+  last_state_seq_ = m.seq();
+  const std::uint64_t k = m.step();
+  if (have_sample_ && k == last_step_) {
+    // The plant sent step k again: answer with the same sample (the RNG must not advance twice).
+    dds::stamp(sample_msg_, ++seq_);
+    sample_writer_.write(sample_msg_);
+    ++counters_.republished;
+    return;
+  }
+  if (have_sample_ && k < last_step_) {
+    ++counters_.stale;
+    return;
+  }
+  const sensors::SensorSample s = suite_.update(dds::truth_from_msg(m));
+  dds::to_msg(s, sample_msg_);
+  sample_msg_.step(k);
+  dds::stamp(sample_msg_, ++seq_);
+  sample_writer_.write(sample_msg_);
+  last_step_ = k;
+  have_sample_ = true;
+  ++counters_.samples;
+  periods_.tick(sample_msg_.stamp_ns());
+  heartbeat_.counters().sim_time_s = m.sim_time_s();
+}
+
+bool SensorsApp::lifecycle() noexcept {
+  if (ws_.stop_requested()) {
+    log_->info("sensors: stop signal received");
+    return false;
+  }
+  if (mode_.poll()) {
+    log_->info("sensors: mode {} (clock {})", runtime::to_string(mode_.mode()),
+               runtime::to_string(mode_.clock()));
+    if (mode_.mode() == dds::Mode::kStop) return false;
+    if (mode_.mode() == dds::Mode::kRun && !running_) {
+      running_ = true;
+      heartbeat_.set_state(dds::ServiceState::kRunning);
+      heartbeat_.publish_now(&periods_);
+      log_->info("sensors: running; plant state from {} writer(s), samples to {} reader(s)",
+                 state_reader_.matched(), sample_writer_.matched());
+    }
+  }
+  return true;
+}
+
+int SensorsApp::run() {
+  heartbeat_.set_state(dds::ServiceState::kReady);
+  heartbeat_.publish_now();
+  log_->info("sensors: ready on domain {} ({}), waiting for mode=run of run {}", opts_.domain_id,
+             opts_.profile, opts_.run_id);
+  for (;;) {
+    ws_.wait(std::max(kMinWaitS, heartbeat_.seconds_until_due(dds::steady_now_ns())));
+    if (!lifecycle()) break;
+    ++heartbeat_.counters().loop_count;
+    while (state_reader_.take_next(state_msg_)) {
+      if (running_) {
+        on_state(state_msg_);
+      } else {
+        ++counters_.before_run;  // nothing is sampled before the run (the plant re-sends)
+      }
+    }
+    heartbeat_.counters().rejected_inputs = counters_.rejected;
+    heartbeat_.counters().deadline_missed = sample_writer_.offered_deadline_missed();
+    heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
+  }
+  heartbeat_.set_state(dds::ServiceState::kStopping);
+  heartbeat_.publish_now(&periods_);
+  const runtime::PeriodSummary s = periods_.summary();
+  log_->info(
+      "sensors: stopping at step {}; samples {}, republished {}, rejected {}, stale {}, before "
+      "run {}, seq gaps {}, sensor dropouts {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
+      last_step_, counters_.samples, counters_.republished, counters_.rejected, counters_.stale,
+      counters_.before_run, heartbeat_.counters().seq_gaps, suite_.dropped_count(), s.p50_us,
+      s.p99_us, s.max_us);
+  return runtime::kExitOk;
+}
+
+}  // namespace heli::services

@@ -1,0 +1,67 @@
+#pragma once
+// heli-sensors: the IMU / AHRS emulation (sensors::SensorSuite) as a DDS service. On each
+// PlantState(k) it samples the truth once and publishes SensorSample(k); a PlantState(k) seen
+// again (the plant's lockstep retransmission) re-publishes the cached SensorSample(k) without
+// advancing the suite, so the noise RNG draws exactly once per step, as in sim::ClosedLoop.
+#include <spdlog/logger.h>
+
+#include <memory>
+
+#include "heli/dds/endpoint.hpp"
+#include "heli/dds/participant.hpp"
+#include "heli/dds/wait_set.hpp"
+#include "heli/runtime/heartbeat.hpp"
+#include "heli/runtime/loop_stats.hpp"
+#include "heli/runtime/mode_follower.hpp"
+#include "heli/runtime/options.hpp"
+#include "heli/sensors/sensor_suite.hpp"
+#include "heli/sim/closed_loop.hpp"
+#include "plant_state.h"
+#include "plant_statePubSubTypes.h"
+#include "sensor_sample.h"
+#include "sensor_samplePubSubTypes.h"
+
+namespace heli::services {
+
+struct SensorsCounters {
+  std::uint64_t samples{0};      ///< new samples computed and published [-]
+  std::uint64_t republished{0};  ///< cached samples sent again for a repeated step [-]
+  std::uint64_t rejected{0};     ///< PlantStates refused by validation [-]
+  std::uint64_t stale{0};        ///< PlantStates older than the last step, ignored [-]
+  std::uint64_t before_run{0};   ///< PlantStates taken before mode=run, ignored [-]
+};
+
+class SensorsApp {
+ public:
+  /// Configures the suite as sim::ClosedLoop::configure does (noise scaled by the scenario's
+  /// sensor_noise_scale, base rate = plant_rate_hz, reset). Throws on bad inputs.
+  SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
+             const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
+
+  /// Runs until mode=stop or a stop signal; returns the exit code.
+  int run();
+
+ private:
+  void on_state(const msg::PlantState& m) noexcept;
+  bool lifecycle() noexcept;
+
+  dds::WaitSet& ws_;
+  runtime::ServiceOptions opts_;
+  std::shared_ptr<spdlog::logger> log_;
+  runtime::HeartbeatPublisher heartbeat_;
+  runtime::ModeFollower mode_;
+  dds::Reader<msg::PlantState, msg::PlantStatePubSubType> state_reader_;
+  dds::Writer<msg::SensorSample, msg::SensorSamplePubSubType> sample_writer_;
+  runtime::LoopStats periods_;
+  sensors::SensorSuite suite_;
+  msg::PlantState state_msg_{};
+  msg::SensorSample sample_msg_{};
+  std::uint64_t last_step_{0};
+  bool have_sample_{false};
+  bool running_{false};
+  std::uint64_t seq_{0};
+  std::uint64_t last_state_seq_{0};
+  SensorsCounters counters_{};
+};
+
+}  // namespace heli::services

@@ -1,0 +1,35 @@
+// heli-supervisor: thin main; the run lives in supervisor_app.cpp.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "supervisor_app.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "heli-supervisor: starts, watches and records a distributed run of heli-plant,\n"
+      "heli-sensors and heli-controller over DDS. Waits for their heartbeats, arms, runs\n"
+      "(publishing the attitude reference of every plant step), stops, and writes\n"
+      "OUT/timeseries.csv (SI units), OUT/summary.json (metrics in deg and s, plus a 'timing'\n"
+      "object in us), OUT/supervisor.log and plots."};
+  heli::supervisor::SupervisorOptions o;
+  heli::runtime::add_common_options(app, o.common, /*with_out=*/true);
+  app.add_option("--startup-timeout", o.startup_timeout_s,
+                 "[s] wait for the three services' heartbeats (default 30)");
+  app.add_option("--match-timeout", o.match_timeout_s,
+                 "[s] wait for the loop topics to match after arm (default 5)");
+  app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
+  app.footer(
+      "Exit codes: 0 run completed and met the scenario's criteria; 1 bad input; 2 a service\n"
+      "did not start or a topic did not match (the message names it); 3 failsafe stop,\n"
+      "divergence or a missed criterion; 4 results could not be written.");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    heli::runtime::resolve(o.common);
+    heli::supervisor::validate(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "heli-supervisor: %s\n", e.what());
+    return heli::runtime::kExitConfig;
+  }
+  return heli::supervisor::run_supervisor(o);
+}

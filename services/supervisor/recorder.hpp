@@ -1,0 +1,115 @@
+#pragma once
+// The supervisor's recording of a distributed run: one sim::Row per recorded plant step k,
+// assembled from the five loop topics of step k (PlantState, AttitudeReference,
+// ControllerTelemetry, ActuatorCommand, SensorSample), plus the timing of each loop topic.
+// A row is complete only when all five parts of its step arrived; only complete rows reach the
+// CSV and the summary (in lockstep they all arrive; in realtime a lost sample leaves its row out
+// and counts it). Everything is preallocated in the constructor: the on_*() calls allocate nothing.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "actuator_command.h"
+#include "attitude_reference.h"
+#include "controller_telemetry.h"
+#include "heli/math/rotation.hpp"
+#include "heli/sim/closed_loop.hpp"
+#include "plant_state.h"
+#include "sensor_sample.h"
+
+namespace heli::supervisor {
+
+/// The loop topics the supervisor reads, in the order of TopicTiming arrays.
+enum class LoopTopic : std::uint8_t {
+  kPlantState = 0,
+  kSensorSample,
+  kActuatorCommand,
+  kControllerTelemetry,
+};
+constexpr std::size_t kLoopTopicCount = 4;
+const char* to_string(LoopTopic t) noexcept;
+
+/// Arrival statistics of one loop topic as the supervisor saw it.
+struct TopicTiming {
+  std::uint64_t samples{0};          ///< valid samples taken [-]
+  std::uint64_t duplicates{0};       ///< samples of a step already recorded (retransmits) [-]
+  std::uint64_t invalid{0};          ///< samples refused by dds::validate [-]
+  std::uint64_t out_of_range{0};     ///< samples with a step beyond the run [-]
+  std::uint64_t seq_gaps{0};         ///< publication seq numbers never seen [-]
+  std::uint64_t deadline_missed{0};  ///< requested-deadline-missed total of the reader [-]
+  std::vector<double> periods_us;    ///< publisher stamp_ns deltas between new steps [us]
+  std::uint64_t last_seq{0};
+  std::int64_t last_stamp_ns{-1};
+  bool any{false};
+};
+
+/// p50 / p99 / max of a list of periods [us]; zeros when empty.
+struct PeriodFigures {
+  double p50_us{0.0}, p99_us{0.0}, max_us{0.0};
+};
+PeriodFigures period_figures(const std::vector<double>& periods_us);
+
+class Recorder {
+ public:
+  /// total_steps plant steps (rows 0 .. total_steps-1 exist, PlantState(total_steps) ends the
+  /// run), a row every record_every steps, dt_s = 1 / plant_rate_hz [s].
+  Recorder(std::uint64_t total_steps, std::uint64_t record_every, double dt_s);
+
+  // Each returns true when the sample was new (a step not seen before on that topic) and valid;
+  // the caller has already validated it (invalid ones go to count_invalid()).
+  bool on_plant_state(const msg::PlantState& m) noexcept;
+  bool on_reference(std::uint64_t step, const math::Euler& reference) noexcept;
+  bool on_telemetry(const msg::ControllerTelemetry& m) noexcept;
+  bool on_command(const msg::ActuatorCommand& m) noexcept;
+  bool on_sensor(const msg::SensorSample& m) noexcept;
+  void count_invalid(LoopTopic t) noexcept { ++timing_[index(t)].invalid; }
+  void set_deadline_missed(LoopTopic t, std::uint64_t n) noexcept {
+    timing_[index(t)].deadline_missed = n;
+  }
+
+  /// The complete rows with k < end_step, in step order (allocates: end of run only).
+  std::vector<sim::Row> complete_rows(std::uint64_t end_step) const;
+  /// Recorded steps below end_step that missed at least one part.
+  std::uint64_t incomplete_rows(std::uint64_t end_step) const noexcept;
+
+  /// Highest plant step seen in a PlantState (0 before any).
+  std::uint64_t plant_step() const noexcept { return plant_step_; }
+  bool plant_seen() const noexcept { return plant_seen_; }
+  /// Sensor values lost by the sensor suite (dropped_mask bits of new steps), as heli-sim counts
+  /// SensorSuite::dropped_count().
+  std::uint64_t sensor_dropouts() const noexcept { return sensor_dropouts_; }
+  /// Commands of a controller step flagged input-rejected (the ADRC held its output).
+  std::uint64_t rejected_controller_inputs(std::uint64_t controller_every) const noexcept;
+
+  const TopicTiming& timing(LoopTopic t) const noexcept { return timing_[index(t)]; }
+  std::uint64_t total_steps() const noexcept { return total_steps_; }
+
+ private:
+  static constexpr std::uint8_t kPartPlant = 1U << 0U;
+  static constexpr std::uint8_t kPartReference = 1U << 1U;
+  static constexpr std::uint8_t kPartTelemetry = 1U << 2U;
+  static constexpr std::uint8_t kPartCommand = 1U << 3U;
+  static constexpr std::uint8_t kPartSensor = 1U << 4U;
+  static constexpr std::uint8_t kPartsAll =
+      kPartPlant | kPartReference | kPartTelemetry | kPartCommand | kPartSensor;
+
+  static std::size_t index(LoopTopic t) noexcept { return static_cast<std::size_t>(t); }
+  /// Marks `part` of step k; false if it was already there (a duplicate).
+  bool claim(std::uint64_t k, std::uint8_t part) noexcept;
+  void note_arrival(LoopTopic t, std::uint64_t seq, std::int64_t stamp_ns, bool fresh) noexcept;
+  bool recorded(std::uint64_t k) const noexcept { return k % record_every_ == 0; }
+
+  std::uint64_t total_steps_;
+  std::uint64_t record_every_;
+  double dt_s_;
+  std::vector<sim::Row> rows_;          ///< index k, size total_steps
+  std::vector<std::uint8_t> parts_;     ///< index k, size total_steps + 1 (the end marker)
+  std::vector<std::uint8_t> rejected_;  ///< index k: command flagged input-rejected
+  std::array<TopicTiming, kLoopTopicCount> timing_{};
+  std::uint64_t plant_step_{0};
+  bool plant_seen_{false};
+  std::uint64_t sensor_dropouts_{0};
+};
+
+}  // namespace heli::supervisor

@@ -1,0 +1,655 @@
+#include "supervisor_app.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "actuator_commandPubSubTypes.h"
+#include "attitude_referencePubSubTypes.h"
+#include "controller_telemetryPubSubTypes.h"
+#include "heli/config/run_yaml.hpp"
+#include "heli/dds/codes.hpp"
+#include "heli/dds/conversions.hpp"
+#include "heli/dds/endpoint.hpp"
+#include "heli/dds/participant.hpp"
+#include "heli/dds/topics.hpp"
+#include "heli/dds/wait_set.hpp"
+#include "heli/model/trim.hpp"
+#include "heli/report/report.hpp"
+#include "heli/runtime/heartbeat.hpp"
+#include "heli/runtime/logging.hpp"
+#include "heli/runtime/mode_follower.hpp"
+#include "heli/scenario/reference.hpp"
+#include "heli/sim/summary.hpp"
+#include "plant_statePubSubTypes.h"
+#include "recorder.hpp"
+#include "run_statusPubSubTypes.h"
+#include "sensor_samplePubSubTypes.h"
+
+namespace heli::supervisor {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+using PlantReader = dds::Reader<msg::PlantState, msg::PlantStatePubSubType>;
+using SensorReader = dds::Reader<msg::SensorSample, msg::SensorSamplePubSubType>;
+using CommandReader = dds::Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType>;
+using TelemetryReader = dds::Reader<msg::ControllerTelemetry, msg::ControllerTelemetryPubSubType>;
+using ReferenceWriter = dds::Writer<msg::AttitudeReference, msg::AttitudeReferencePubSubType>;
+using RunStatusWriter = dds::Writer<msg::RunStatus, msg::RunStatusPubSubType>;
+
+/// The supervisor's own reader QoS for the loop topics: loop_stream's best effort, but a history
+/// of kRecordDepth and no data-sharing. With depth 1 a SensorSample(k) not yet taken could be
+/// replaced by SensorSample(k+1) (the controller -> plant -> sensors chain does not wait for
+/// the supervisor), and a data-sharing reader only points into the writer's depth-1 pool.
+constexpr const char* kQosRecord = "heli_supervisor_record";
+constexpr int kRecordDepth = 64;
+const std::string kRecordProfileXml = std::string(
+                                          R"(<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
+<data_reader profile_name=")") + kQosRecord +
+                                      R"(">
+<topic><historyQos><kind>KEEP_LAST</kind><depth>)" +
+                                      std::to_string(kRecordDepth) +
+                                      R"(</depth></historyQos></topic>
+<qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability>
+<data_sharing><kind>OFF</kind></data_sharing></qos>
+</data_reader></profiles></dds>)";
+
+/// Wait-set slice while waiting for data [s]: bounds the reaction time of the heartbeat watch.
+constexpr double kWaitSliceS = 0.01;
+/// After the end marker PlantState(total_steps), samples of the last step may still be on the
+/// way (realtime: the plant does not wait for them) [s].
+constexpr double kEndLingerS = 0.1;
+/// After the plant's heartbeat says stopping, how long its last PlantState may take [s]
+/// (lockstep re-sends it every 50 ms).
+constexpr double kPlantStopGraceS = 0.5;
+/// How long the stop command may take to be acknowledged by the services [s].
+constexpr double kStopAckS = 2.0;
+/// Divergence limits, as sim::ClosedLoop judges a run: roll or pitch beyond 90 deg, a body rate
+/// beyond 20 rad/s.
+constexpr double kDivergenceAngleRad = 90.0 * math::kRadPerDeg;
+constexpr double kDivergenceRateRadps = 20.0;
+
+constexpr std::array<dds::ServiceId, 3> kWatched{dds::ServiceId::kPlant, dds::ServiceId::kSensors,
+                                                 dds::ServiceId::kController};
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+struct Watch {
+  dds::ServiceId id{};
+  std::unique_ptr<runtime::HeartbeatReader> reader;
+  bool seen{false};
+  Clock::time_point last{};
+  msg::Heartbeat last_msg{};
+  std::uint64_t rejected{0};
+  std::uint64_t not_alive_baseline{0};
+};
+
+class Supervisor {
+ public:
+  explicit Supervisor(const SupervisorOptions& o) : o_(o) {}
+  int run();
+
+ private:
+  void setup();
+  void poll_heartbeats();
+  void heartbeat_tick();
+  void publish_mode(dds::Mode m);
+  void publish_status(dds::RunState s, dds::Failsafe f);
+  bool wait_for_services();
+  bool wait_for_matches();
+  /// The run loop; returns the exit code the run deserves so far.
+  void run_loop();
+  void drain_loop_topics();
+  void on_plant_state(const msg::PlantState& m);
+  std::optional<std::string> watch_failure();
+  void stop_services();
+  int write_outputs();
+  nlohmann::json timing_json() const;
+
+  SupervisorOptions o_;
+  std::shared_ptr<spdlog::logger> log_;
+  sim::RunInputs inputs_;
+  scenario::ReferenceGenerator references_;
+  double dt_s_{0.001};
+  std::uint64_t total_steps_{0};
+  std::uint64_t controller_every_{1};
+  std::uint64_t record_every_{1};
+
+  std::unique_ptr<dds::WaitSet> ws_;
+  std::unique_ptr<dds::StopSignals> signals_;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<runtime::HeartbeatPublisher> heartbeat_;
+  std::unique_ptr<runtime::ModeWriter> mode_writer_;
+  std::unique_ptr<RunStatusWriter> status_writer_;
+  std::unique_ptr<ReferenceWriter> reference_writer_;
+  std::unique_ptr<PlantReader> plant_reader_;
+  std::unique_ptr<SensorReader> sensor_reader_;
+  std::unique_ptr<CommandReader> command_reader_;
+  std::unique_ptr<TelemetryReader> telemetry_reader_;
+  std::array<Watch, 3> watches_{};
+  std::unique_ptr<Recorder> recorder_;
+
+  msg::PlantState plant_msg_{};
+  msg::SensorSample sensor_msg_{};
+  msg::ActuatorCommand command_msg_{};
+  msg::ControllerTelemetry telemetry_msg_{};
+  msg::AttitudeReference reference_msg_{};
+  std::optional<std::uint64_t> last_reference_step_;
+  std::uint64_t mode_seq_{0}, status_seq_{0}, reference_seq_{0};
+
+  // Outcome.
+  sim::RunStatus status_{sim::RunStatus::kRunning};
+  std::string divergence_reason_;
+  double divergence_time_s_{0.0};
+  std::uint64_t end_step_{0};
+  bool finished_{false};
+  bool failsafe_{false};
+  bool interrupted_{false};
+  std::string failsafe_reason_;
+  Clock::time_point run_start_{};
+  std::optional<Clock::time_point> plant_stopping_seen_;
+  double wall_time_s_{0.0};
+};
+
+void Supervisor::setup() {
+  const std::filesystem::path out(o_.common.out_dir);
+  std::filesystem::create_directories(out);
+  log_ = runtime::make_logger("heli-supervisor", o_.common.log_level,
+                              (out / "supervisor.log").string());
+  inputs_ = config::load_run_inputs(o_.common.scenario_file);
+  const scenario::Scenario& sc = inputs_.scenario;
+  scenario::validate(sc);
+  dt_s_ = 1.0 / sc.plant_rate_hz;
+  total_steps_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
+  controller_every_ =
+      static_cast<std::uint64_t>(std::llround(sc.plant_rate_hz / sc.controller_rate_hz));
+  record_every_ = static_cast<std::uint64_t>(std::llround(sc.plant_rate_hz / sc.record_rate_hz));
+  // The references are relative to the hover trim attitude, as in sim::ClosedLoop::configure.
+  const model::TrimResult trim = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);
+  if (!trim.converged) throw std::runtime_error("plant: hover trim did not converge");
+  references_ = scenario::ReferenceGenerator(sc.references, trim.attitude);
+  recorder_ = std::make_unique<Recorder>(total_steps_, record_every_, dt_s_);
+  log_->info("scenario '{}' ({}): {:.1f} s = {} plant steps at {:.0f} Hz, clock {}, run id {}",
+             sc.name, o_.common.scenario_file, sc.duration_s, total_steps_, sc.plant_rate_hz,
+             runtime::to_string(o_.common.clock), o_.common.run_id);
+
+  ws_ = std::make_unique<dds::WaitSet>();
+  signals_ = std::make_unique<dds::StopSignals>(*ws_);  // before the participant (wait_set.hpp)
+  participant_ = std::make_unique<dds::Participant>(runtime::participant_options(o_.common));
+  log_->info("DDS participant: domain {}, profile '{}' ({})", participant_->domain_id(),
+             participant_->profile(), o_.common.profiles_file);
+  if (!dds::reader_profile_exists(kQosRecord)) {
+    if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_string(
+            kRecordProfileXml.c_str(), kRecordProfileXml.size()) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("could not load the supervisor's reader profile");
+    }
+  }
+  heartbeat_ =
+      std::make_unique<runtime::HeartbeatPublisher>(*participant_, dds::ServiceId::kSupervisor);
+  mode_writer_ = std::make_unique<runtime::ModeWriter>(*participant_, dds::kTopicModeCommand,
+                                                       dds::kQosLatched);
+  status_writer_ =
+      std::make_unique<RunStatusWriter>(*participant_, dds::kTopicRunStatus, dds::kQosLatched);
+  reference_writer_ = std::make_unique<ReferenceWriter>(
+      *participant_, dds::kTopicAttitudeReference, dds::kQosLoopStream,
+      dds::deadline_for_rate(dds::kAttitudeReferenceRateHz));
+  // Reader deadlines only in realtime: lockstep is not paced, its gaps are not misses.
+  const bool rt = o_.common.clock == dds::ClockMode::kRealtime;
+  auto dl = [rt](double rate) {
+    return rt ? std::optional<double>(dds::deadline_for_rate(rate)) : std::nullopt;
+  };
+  plant_reader_ = std::make_unique<PlantReader>(*participant_, dds::kTopicPlantState, kQosRecord,
+                                                dl(dds::kPlantStateRateHz));
+  sensor_reader_ = std::make_unique<SensorReader>(*participant_, dds::kTopicSensorSample,
+                                                  kQosRecord, dl(dds::kSensorSampleRateHz));
+  command_reader_ = std::make_unique<CommandReader>(*participant_, dds::kTopicActuatorCommand,
+                                                    kQosRecord, dl(dds::kActuatorCommandRateHz));
+  telemetry_reader_ =
+      std::make_unique<TelemetryReader>(*participant_, dds::kTopicControllerTelemetry, kQosRecord,
+                                        dl(dds::kControllerTelemetryRateHz));
+  ws_->attach(*plant_reader_);
+  ws_->attach(*sensor_reader_);
+  ws_->attach(*command_reader_);
+  ws_->attach(*telemetry_reader_);
+  for (std::size_t i = 0; i < kWatched.size(); ++i) {
+    watches_[i].id = kWatched[i];
+    // One reader per heartbeat topic (notes/fastdds-2.9.md, pitfall 5).
+    watches_[i].reader = std::make_unique<runtime::HeartbeatReader>(
+        *participant_, runtime::heartbeat_topic(kWatched[i]), dds::kQosHeartbeat);
+    ws_->attach(*watches_[i].reader);
+  }
+  heartbeat_->set_state(dds::ServiceState::kReady);
+  heartbeat_->publish_now();
+}
+
+void Supervisor::poll_heartbeats() {
+  msg::Heartbeat hb;
+  for (Watch& w : watches_) {
+    while (w.reader->take_next(hb)) {
+      if (!dds::validate(hb).ok() || hb.service() != static_cast<std::uint8_t>(w.id)) {
+        ++w.rejected;
+        continue;
+      }
+      if (!w.seen) log_->info("heartbeat of {} received", runtime::to_string(w.id));
+      w.seen = true;
+      w.last = Clock::now();
+      w.last_msg = hb;
+    }
+  }
+}
+
+void Supervisor::heartbeat_tick() {
+  runtime::HeartbeatCounters& c = heartbeat_->counters();
+  c.sim_time_s = static_cast<double>(recorder_->plant_step()) * dt_s_;
+  c.loop_count += 1;
+  heartbeat_->publish_if_due(dds::steady_now_ns());
+}
+
+void Supervisor::publish_mode(dds::Mode m) {
+  msg::ModeCommand cmd;
+  cmd.sim_time_s(static_cast<double>(recorder_->plant_step()) * dt_s_);
+  cmd.mode(static_cast<std::uint8_t>(m));
+  cmd.clock(static_cast<std::uint8_t>(o_.common.clock));
+  cmd.run_id(o_.common.run_id);
+  dds::stamp(cmd, ++mode_seq_);
+  mode_writer_->write(cmd);
+  log_->info("mode -> {} (clock {}, run id {})", runtime::to_string(m),
+             runtime::to_string(o_.common.clock), o_.common.run_id);
+}
+
+void Supervisor::publish_status(dds::RunState s, dds::Failsafe f) {
+  msg::RunStatus st;
+  st.sim_time_s(static_cast<double>(recorder_->plant_step()) * dt_s_);
+  st.state(static_cast<std::uint8_t>(s));
+  st.failsafe(static_cast<std::uint8_t>(f));
+  st.steps(recorder_->plant_step());
+  dds::stamp(st, ++status_seq_);
+  status_writer_->write(st);
+}
+
+bool Supervisor::wait_for_services() {
+  const auto start = Clock::now();
+  while (seconds_since(start) < o_.startup_timeout_s) {
+    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
+      interrupted_ = true;
+      return false;
+    }
+    poll_heartbeats();
+    heartbeat_tick();
+    bool all = true;
+    for (const Watch& w : watches_) all = all && w.seen;
+    if (all) return true;
+  }
+  std::string missing;
+  for (const Watch& w : watches_) {
+    if (!w.seen) missing += std::string(missing.empty() ? "" : ", ") + runtime::to_string(w.id);
+  }
+  log_->error("start-up timeout after {:.1f} s: no heartbeat from {}", o_.startup_timeout_s,
+              missing);
+  return false;
+}
+
+bool Supervisor::wait_for_matches() {
+  struct Need {
+    const char* what;
+    std::function<bool()> ok;
+  };
+  const std::vector<Need> needs{
+      {"mode_command writer (3 services)", [this] { return mode_writer_->matched() >= 3; }},
+      {"attitude_reference writer (controller)",
+       [this] { return reference_writer_->matched() >= 1; }},
+      {"plant_state reader (plant)", [this] { return plant_reader_->matched() >= 1; }},
+      {"sensor_sample reader (sensors)", [this] { return sensor_reader_->matched() >= 1; }},
+      {"actuator_command reader (controller)", [this] { return command_reader_->matched() >= 1; }},
+      {"controller_telemetry reader (controller)",
+       [this] { return telemetry_reader_->matched() >= 1; }},
+  };
+  const auto start = Clock::now();
+  while (true) {
+    bool all = true;
+    for (const Need& n : needs) all = all && n.ok();
+    if (all) {
+      log_->info("all loop topics matched after {:.3f} s", seconds_since(start));
+      return true;
+    }
+    if (seconds_since(start) > o_.match_timeout_s) break;
+    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
+      interrupted_ = true;
+      return false;
+    }
+    poll_heartbeats();
+    drain_loop_topics();  // nothing should flow yet; keeps the wait-set from spinning
+    heartbeat_tick();
+  }
+  for (const Need& n : needs) {
+    if (!n.ok()) log_->error("not matched after {:.1f} s: {}", o_.match_timeout_s, n.what);
+  }
+  log_->error(
+      "incompatible QoS seen: plant_state {}, sensor_sample {}, actuator_command {}, "
+      "controller_telemetry {}, attitude_reference {}",
+      plant_reader_->counters().incompatible_qos.load(),
+      sensor_reader_->counters().incompatible_qos.load(),
+      command_reader_->counters().incompatible_qos.load(),
+      telemetry_reader_->counters().incompatible_qos.load(),
+      reference_writer_->counters().incompatible_qos.load());
+  return false;
+}
+
+void Supervisor::on_plant_state(const msg::PlantState& m) {
+  const std::uint64_t k = m.step();
+  const bool fresh = recorder_->on_plant_state(m);
+  if (k > total_steps_) return;
+  // Idempotent: a retransmitted PlantState(k) gets the cached reference of step k again.
+  if (!last_reference_step_ || *last_reference_step_ != k) {
+    const double t = runtime::step_time_s(k, dt_s_);
+    const math::Euler ref = references_.at(t);
+    dds::to_msg(ref, t, reference_msg_);
+    reference_msg_.step(k);
+    recorder_->on_reference(k, ref);
+    last_reference_step_ = k;
+  }
+  dds::stamp(reference_msg_, ++reference_seq_);
+  reference_writer_->write(reference_msg_);
+  if (!fresh) return;
+  const math::Vec3 w(m.rates_body_radps()[0], m.rates_body_radps()[1], m.rates_body_radps()[2]);
+  if (std::abs(m.euler_rad()[0]) > kDivergenceAngleRad ||
+      std::abs(m.euler_rad()[1]) > kDivergenceAngleRad) {
+    status_ = sim::RunStatus::kDiverged;
+    divergence_reason_ = "roll or pitch beyond 90 deg";
+  } else if (w.cwiseAbs().maxCoeff() > kDivergenceRateRadps) {
+    status_ = sim::RunStatus::kDiverged;
+    divergence_reason_ = "body rate beyond 20 rad/s";
+  }
+  if (status_ == sim::RunStatus::kDiverged) {
+    divergence_time_s_ = runtime::step_time_s(k, dt_s_);
+    end_step_ = k;
+    finished_ = true;
+    log_->error("run diverged at t = {:.3f} s: {}", divergence_time_s_, divergence_reason_);
+  } else if (k == total_steps_) {
+    end_step_ = k;
+    finished_ = true;
+  }
+}
+
+void Supervisor::drain_loop_topics() {
+  // Sensors, commands and telemetry first: taking the plant state publishes the next reference,
+  // which lets the loop run on.
+  while (sensor_reader_->take_next(sensor_msg_)) {
+    dds::validate(sensor_msg_).ok() ? static_cast<void>(recorder_->on_sensor(sensor_msg_))
+                                    : recorder_->count_invalid(LoopTopic::kSensorSample);
+  }
+  while (command_reader_->take_next(command_msg_)) {
+    dds::validate(command_msg_).ok() ? static_cast<void>(recorder_->on_command(command_msg_))
+                                     : recorder_->count_invalid(LoopTopic::kActuatorCommand);
+  }
+  while (telemetry_reader_->take_next(telemetry_msg_)) {
+    dds::validate(telemetry_msg_).ok() ? static_cast<void>(recorder_->on_telemetry(telemetry_msg_))
+                                       : recorder_->count_invalid(LoopTopic::kControllerTelemetry);
+  }
+  while (plant_reader_->take_next(plant_msg_)) {
+    if (!dds::validate(plant_msg_).ok()) {
+      recorder_->count_invalid(LoopTopic::kPlantState);
+      continue;
+    }
+    on_plant_state(plant_msg_);
+  }
+}
+
+std::optional<std::string> Supervisor::watch_failure() {
+  for (const Watch& w : watches_) {
+    if (w.reader->liveliness_not_alive() > w.not_alive_baseline) {
+      return std::string(runtime::to_string(w.id)) + ": heartbeat liveliness lost";
+    }
+    const double silent = seconds_since(w.last);
+    if (silent > kHeartbeatSilenceS) {
+      return std::string(runtime::to_string(w.id)) + ": no heartbeat for " +
+             std::to_string(silent) + " s";
+    }
+  }
+  return std::nullopt;
+}
+
+void Supervisor::run_loop() {
+  run_start_ = Clock::now();
+  for (Watch& w : watches_) w.not_alive_baseline = w.reader->liveliness_not_alive();
+  std::optional<Clock::time_point> end_seen;
+  while (true) {
+    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
+      interrupted_ = true;
+      log_->warn("stop signal received: stopping the run at step {}", recorder_->plant_step());
+      break;
+    }
+    drain_loop_topics();
+    poll_heartbeats();
+    heartbeat_tick();
+    if (finished_) {
+      if (!end_seen) end_seen = Clock::now();
+      if (status_ == sim::RunStatus::kDiverged || seconds_since(*end_seen) > kEndLingerS ||
+          recorder_->incomplete_rows(end_step_) == 0) {
+        break;
+      }
+      continue;
+    }
+    const Watch& plant = watches_[0];
+    // The plant reports stopping as soon as it has taken its last step, possibly before its last
+    // PlantState reaches us (and lockstep re-sends it): a grace period before calling it early.
+    if (plant.last_msg.state() == static_cast<std::uint8_t>(dds::ServiceState::kStopping) &&
+        !plant_stopping_seen_) {
+      plant_stopping_seen_ = Clock::now();
+    }
+    if (plant_stopping_seen_ && seconds_since(*plant_stopping_seen_) > kPlantStopGraceS) {
+      log_->error("the plant stopped at step {} before the end ({})", recorder_->plant_step(),
+                  total_steps_);
+      status_ = sim::RunStatus::kDiverged;
+      divergence_reason_ = "the plant service stopped before the end of the run";
+      end_step_ = recorder_->plant_step();
+      divergence_time_s_ = runtime::step_time_s(end_step_, dt_s_);
+      break;
+    }
+    if (auto why = watch_failure()) {
+      failsafe_ = true;
+      failsafe_reason_ = *why;
+      log_->error("FAILSAFE stop at step {}: {}", recorder_->plant_step(), failsafe_reason_);
+      break;
+    }
+  }
+  wall_time_s_ = seconds_since(run_start_);
+  if (!finished_ && status_ != sim::RunStatus::kDiverged) end_step_ = recorder_->plant_step();
+  for (LoopTopic t : {LoopTopic::kPlantState, LoopTopic::kSensorSample, LoopTopic::kActuatorCommand,
+                      LoopTopic::kControllerTelemetry}) {
+    std::uint64_t n = 0;
+    switch (t) {
+      case LoopTopic::kPlantState:
+        n = plant_reader_->requested_deadline_missed();
+        break;
+      case LoopTopic::kSensorSample:
+        n = sensor_reader_->requested_deadline_missed();
+        break;
+      case LoopTopic::kActuatorCommand:
+        n = command_reader_->requested_deadline_missed();
+        break;
+      case LoopTopic::kControllerTelemetry:
+        n = telemetry_reader_->requested_deadline_missed();
+        break;
+    }
+    recorder_->set_deadline_missed(t, n);
+  }
+}
+
+void Supervisor::stop_services() {
+  publish_mode(dds::Mode::kStop);
+  heartbeat_->set_state(dds::ServiceState::kStopping);
+  heartbeat_->publish_now();
+  // The stop is latched and reliable; give it the time to be acknowledged before the participant
+  // goes (a deleted writer delivers nothing more).
+  mode_writer_->native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kStopAckS));
+}
+
+nlohmann::json Supervisor::timing_json() const {
+  nlohmann::json j;
+  j["clock"] = runtime::to_string(o_.common.clock);
+  j["wall_time_s"] = wall_time_s_;
+  j["steps"] = end_step_;
+  j["steps_per_wall_s"] = wall_time_s_ > 0 ? static_cast<double>(end_step_) / wall_time_s_ : 0.0;
+  j["incomplete_rows"] = recorder_->incomplete_rows(end_step_);
+  nlohmann::json topics = nlohmann::json::object();
+  for (LoopTopic t : {LoopTopic::kPlantState, LoopTopic::kSensorSample, LoopTopic::kActuatorCommand,
+                      LoopTopic::kControllerTelemetry}) {
+    const TopicTiming& tt = recorder_->timing(t);
+    const PeriodFigures f = period_figures(tt.periods_us);
+    topics[to_string(t)] = {
+        {"samples", tt.samples},     {"duplicates", tt.duplicates},
+        {"invalid", tt.invalid},     {"out_of_range", tt.out_of_range},
+        {"seq_gaps", tt.seq_gaps},   {"requested_deadline_missed", tt.deadline_missed},
+        {"period_p50_us", f.p50_us}, {"period_p99_us", f.p99_us},
+        {"period_max_us", f.max_us}};
+  }
+  j["topics"] = topics;
+  nlohmann::json services = nlohmann::json::object();
+  for (const Watch& w : watches_) {
+    const msg::Heartbeat& h = w.last_msg;
+    services[runtime::to_string(w.id)] = {
+        {"loop_count", h.loop_count()},           {"deadline_missed", h.deadline_missed()},
+        {"rejected_inputs", h.rejected_inputs()}, {"seq_gaps", h.seq_gaps()},
+        {"period_p50_us", h.period_p50_us()},     {"period_p99_us", h.period_p99_us()},
+        {"period_max_us", h.period_max_us()},     {"heartbeats_rejected", w.rejected}};
+  }
+  j["services"] = services;
+  return j;
+}
+
+int Supervisor::write_outputs() {
+  const std::filesystem::path out(o_.common.out_dir);
+  const std::vector<sim::Row> rows = recorder_->complete_rows(end_step_);
+  sim::RunOutcome oc;
+  oc.status = (status_ == sim::RunStatus::kDiverged) ? sim::RunStatus::kDiverged
+              : finished_                            ? sim::RunStatus::kCompleted
+                                                     : sim::RunStatus::kRunning;
+  oc.divergence_reason = failsafe_      ? "failsafe: " + failsafe_reason_
+                         : interrupted_ ? std::string("interrupted by a stop signal")
+                                        : divergence_reason_;
+  oc.divergence_time_s =
+      failsafe_ || interrupted_ ? runtime::step_time_s(end_step_, dt_s_) : divergence_time_s_;
+  oc.steps = end_step_;
+  oc.rejected_controller_inputs = recorder_->rejected_controller_inputs(controller_every_);
+  oc.sensor_dropouts = recorder_->sensor_dropouts();
+  oc.wall_time_s = wall_time_s_;
+  const sim::RunSummary summary =
+      sim::summarise(inputs_.scenario, inputs_.controller.preset_name, rows, oc);
+  const std::uint64_t incomplete = recorder_->incomplete_rows(end_step_);
+  log_->info(
+      "recorded {} complete rows, {} incomplete (left out), {} plant steps in {:.3f} s "
+      "wall",
+      rows.size(), incomplete, end_step_, wall_time_s_);
+  for (LoopTopic t : {LoopTopic::kPlantState, LoopTopic::kSensorSample, LoopTopic::kActuatorCommand,
+                      LoopTopic::kControllerTelemetry}) {
+    const TopicTiming& tt = recorder_->timing(t);
+    const PeriodFigures f = period_figures(tt.periods_us);
+    log_->info(
+        "{}: {} samples, {} duplicates, {} invalid, {} seq gaps, {} deadline missed, "
+        "period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
+        to_string(t), tt.samples, tt.duplicates, tt.invalid, tt.seq_gaps, tt.deadline_missed,
+        f.p50_us, f.p99_us, f.max_us);
+  }
+  try {
+    report::write_csv((out / "timeseries.csv").string(), rows);
+    nlohmann::json j = report::summary_to_json(summary);
+    if (failsafe_ || interrupted_ || !finished_) {
+      // summarise() knows completed and diverged only; a stopped run says why it stopped.
+      j["status"] = "aborted";
+      j["abort_reason"] = oc.divergence_reason;
+    }
+    j["timing"] = timing_json();
+    report::write_json((out / "summary.json").string(), j);
+  } catch (const std::exception& e) {
+    log_->error("{}", e.what());
+    return runtime::kExitOutput;
+  }
+  for (const auto& cr : summary.criteria) {
+    (cr.pass ? log_->info("criterion {}.{} <= {}: {:.4g} pass", cr.criterion.channel,
+                          cr.criterion.metric, cr.criterion.max, cr.value)
+             : log_->warn("criterion {}.{} <= {}: {:.4g} FAIL", cr.criterion.channel,
+                          cr.criterion.metric, cr.criterion.max, cr.value));
+  }
+  if (!o_.no_plots && !rows.empty()) {
+    std::string err;
+    if (report::write_plots(out.string(), err) != 0) log_->warn("plots not written: {}", err);
+  }
+  log_->info("results in {}/ (timeseries.csv, summary.json, supervisor.log)", out.string());
+  if (failsafe_ || interrupted_ || !finished_) return runtime::kExitFailsafe;
+  return summary.pass ? runtime::kExitOk : runtime::kExitFailsafe;
+}
+
+int Supervisor::run() {
+  try {
+    setup();
+  } catch (const std::exception& e) {
+    if (log_) {
+      log_->error("{}", e.what());
+    } else {
+      std::fprintf(stderr, "heli-supervisor: %s\n", e.what());
+    }
+    return runtime::kExitConfig;
+  }
+  if (!wait_for_services()) {
+    stop_services();
+    publish_status(dds::RunState::kAborted, dds::Failsafe::kStop);
+    return interrupted_ ? runtime::kExitFailsafe : runtime::kExitRuntime;
+  }
+  publish_mode(dds::Mode::kArm);
+  if (!wait_for_matches()) {
+    stop_services();
+    publish_status(dds::RunState::kAborted, dds::Failsafe::kStop);
+    return interrupted_ ? runtime::kExitFailsafe : runtime::kExitRuntime;
+  }
+  heartbeat_->set_state(dds::ServiceState::kRunning);
+  heartbeat_->publish_now();
+  publish_status(dds::RunState::kRunning, dds::Failsafe::kNone);
+  publish_mode(dds::Mode::kRun);
+  run_loop();
+  const dds::RunState rs = failsafe_ || interrupted_              ? dds::RunState::kAborted
+                           : status_ == sim::RunStatus::kDiverged ? dds::RunState::kDiverged
+                                                                  : dds::RunState::kCompleted;
+  publish_status(rs, failsafe_ ? dds::Failsafe::kStop : dds::Failsafe::kNone);
+  stop_services();
+  return write_outputs();
+}
+
+}  // namespace
+
+void validate(const SupervisorOptions& o) {
+  if (!std::isfinite(o.startup_timeout_s) || o.startup_timeout_s <= 0.0) {
+    throw std::invalid_argument("--startup-timeout: got " + std::to_string(o.startup_timeout_s) +
+                                ", accepted: > 0 [s]");
+  }
+  if (!std::isfinite(o.match_timeout_s) || o.match_timeout_s <= 0.0) {
+    throw std::invalid_argument("--match-timeout: got " + std::to_string(o.match_timeout_s) +
+                                ", accepted: > 0 [s]");
+  }
+  if (o.common.out_dir.empty()) {
+    throw std::invalid_argument("--out: got '', accepted: a folder path");
+  }
+}
+
+int run_supervisor(const SupervisorOptions& o) {
+  Supervisor s(o);
+  return s.run();
+}
+
+}  // namespace heli::supervisor

@@ -1,0 +1,9 @@
+# Distributed runs: heli-launch starts the four service processes. Domain ids 140-149 (this
+# folder and service.supervisor.smoke): integration.distributed.lockstep_paper uses 141.
+heli_add_test(integration.distributed.lockstep_paper SOURCES test_lockstep_paper.cpp
+              LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_integration_distributed_lockstep_paper heli-launch heli-supervisor heli-plant
+                 heli-sensors heli-controller heli-sim)
+set_tests_properties(integration.distributed.lockstep_paper PROPERTIES RESOURCE_LOCK heli_dev_shm)
+
+heli_dds_sanitizer_env()

@@ -1,0 +1,119 @@
+// service.supervisor.smoke: heli-supervisor alone on its domain (140). With no plant, sensors or
+// controller it must give up after --startup-timeout, exit 2 (kExitRuntime) with a message naming
+// every missing service, and leave no DDS files in /dev/shm. Asserts codes and text only; the
+// timeout is a property of the binary, not something the test measures.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+const std::string kSupervisor = std::string(HELI_BIN_DIR) + "/heli-supervisor";
+const std::string kScenario = std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml";
+constexpr const char* kDomain = "140";
+constexpr int kExitConfig = 1;   // heli::runtime::kExitConfig
+constexpr int kExitRuntime = 2;  // heli::runtime::kExitRuntime
+
+std::set<std::string> dds_shm_files() {
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0 ||
+        name.rfind("fast_datasharing_", 0) == 0) {
+      files.insert(name);
+    }
+  }
+  return files;
+}
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Runs heli-supervisor with `args`, stdout and stderr into `output`; returns its exit code
+/// (128 + signal if killed, -1 if it could not be started).
+int run_supervisor(std::vector<std::string> args, const std::filesystem::path& output) {
+  args.insert(args.begin(), kSupervisor);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, kSupervisor.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("heli_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(SupervisorSmoke, GivenNoOtherService_WhenStartupTimeoutPasses_ThenExitsNonZeroNamingAll) {
+  // GIVEN an empty domain and a 2 s start-up timeout
+  const auto dir = temp_dir("supervisor_smoke");
+  const auto before = dds_shm_files();
+  // WHEN the supervisor runs alone
+  const int code = run_supervisor({"--scenario", kScenario, "--domain", kDomain, "--out",
+                                   (dir / "out").string(), "--startup-timeout", "2"},
+                                  dir / "output.txt");
+  // THEN it exits with the start-up failure code, naming the three missing services
+  EXPECT_EQ(code, kExitRuntime);
+  const std::string output = read_file(dir / "output.txt");
+  EXPECT_NE(output.find("start-up timeout"), std::string::npos) << output;
+  const auto line_start = output.find("no heartbeat from");
+  ASSERT_NE(line_start, std::string::npos) << output;
+  const std::string line = output.substr(line_start, output.find('\n', line_start) - line_start);
+  EXPECT_NE(line.find("plant"), std::string::npos) << line;
+  EXPECT_NE(line.find("sensors"), std::string::npos) << line;
+  EXPECT_NE(line.find("controller"), std::string::npos) << line;
+  // ... and the same in its own log file, with nothing left in /dev/shm
+  EXPECT_NE(read_file(dir / "out" / "supervisor.log").find("no heartbeat from"), std::string::npos);
+  const auto after = dds_shm_files();
+  for (const std::string& f : after) {
+    EXPECT_TRUE(before.count(f) == 1U) << "left in /dev/shm: " << f;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SupervisorSmoke, GivenNegativeStartupTimeout_WhenStarted_ThenExitsOneNamingTheOption) {
+  // GIVEN a start-up timeout that is not > 0
+  const auto dir = temp_dir("supervisor_badarg");
+  // WHEN the supervisor starts
+  const int code = run_supervisor({"--scenario", kScenario, "--domain", kDomain, "--out",
+                                   (dir / "out").string(), "--startup-timeout", "-1"},
+                                  dir / "output.txt");
+  // THEN it refuses with the configuration code and names the option and what is accepted
+  EXPECT_EQ(code, kExitConfig);
+  const std::string output = read_file(dir / "output.txt");
+  EXPECT_NE(output.find("--startup-timeout"), std::string::npos) << output;
+  EXPECT_NE(output.find("accepted"), std::string::npos) << output;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,21 @@
+// service.sensors.smoke: heli-sensors starts, announces itself (heartbeat, state ready), stops
+// cleanly on SIGTERM (exit 0, no Fast DDS file left in /dev/shm). DDS domain 131.
+#include <gtest/gtest.h>
+
+#include "smoke.hpp"
+
+namespace heli::test {
+namespace {
+
+constexpr int kDomain = 131;
+
+TEST(SensorsSmoke, GivenSensorsStarted_WhenSigterm_ThenHeartbeatSeenExitZeroAndNoShmLeft) {
+  // GIVEN heli-sensors started on its own domain with the paper scenario and no other service
+  // WHEN its heartbeat has been seen and it then gets SIGTERM
+  const SmokeResult r = run_smoke("heli-sensors", dds::ServiceId::kSensors, kDomain);
+  // THEN it announced itself as ready, exited 0 and left no shared-memory files behind
+  expect_clean_smoke(r, dds::ServiceId::kSensors);
+}
+
+}  // namespace
+}  // namespace heli::test
