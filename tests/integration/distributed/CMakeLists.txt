@@ -6,4 +6,11 @@ add_dependencies(test_integration_distributed_lockstep_paper heli-launch heli-su
                  heli-sensors heli-controller heli-sim)
 set_tests_properties(integration.distributed.lockstep_paper PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
+# Faults (domains 150-159): a service SIGKILLed mid-run, bad input, a realtime run's timing.
+heli_add_test(integration.distributed.faults SOURCES test_faults.cpp
+              LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_integration_distributed_faults heli-launch heli-supervisor heli-plant
+                 heli-sensors heli-controller)
+set_tests_properties(integration.distributed.faults PROPERTIES RESOURCE_LOCK heli_dev_shm)
+
 heli_dds_sanitizer_env()

@@ -1,0 +1,398 @@
+// integration.distributed.faults: heli-launch under faults (domains 150-159). A service killed
+// with SIGKILL mid-run must end in the supervisor's failsafe (exit 3, status "aborted", the lost
+// service named); in realtime the controller must hold the nominal trim when its sensor data
+// stops; bad input must be refused with exit 1 naming what is wrong; a clean realtime run must
+// fill summary.json's timing section.
+//
+// Nothing here asserts on timing: the waits are safety nets (a broken service fails the test
+// instead of hanging it), and the "run is under way" points are read from the services' logs.
+//
+// /dev/shm: a process that exits cleanly deletes its Fast DDS files, so after the clean tests no
+// new file of ours may be left. The machine is shared with other test runs, so "ours" excludes
+// files a live process holds and port files of other domains (see left_behind()). A SIGKILLed
+// process cannot clean up: after those tests exactly the new files of ours are removed and
+// nothing is asserted on them.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBin = std::string(HELI_BIN_DIR);
+const std::string kDeploy = std::string(HELI_DEPLOY_DIR);
+const std::string kPaper = kDeploy + "/scenarios/paper.yaml";
+
+// Safety nets only (see the header comment).
+constexpr std::chrono::seconds kUnderWayTimeout{30};  // the brief's poll limit for "run under way"
+constexpr std::chrono::seconds kLaunchTimeout{240};   // a whole heli-launch run on a loaded machine
+constexpr std::chrono::milliseconds kPollPeriod{20};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool contains(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
+
+/// paper.yaml with `from` replaced by `to` and its relative config paths made absolute, written
+/// into `dir`.
+fs::path paper_variant(const fs::path& dir, const std::string& name, const std::string& from,
+                       const std::string& to) {
+  std::string text = slurp(kPaper);
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  const std::string rel = "../config/";
+  const std::string abs = kDeploy + "/config/";
+  for (auto p = text.find(rel); p != std::string::npos; p = text.find(rel, p + abs.size())) {
+    text.replace(p, rel.size(), abs);
+  }
+  const fs::path path = dir / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// Starts heli-launch with `args`, its stdout+stderr to `out`; -1 on failure.
+pid_t spawn_launch(std::vector<std::string> args, const fs::path& out) {
+  const std::string exe = kBin + "/heli-launch";
+  args.insert(args.begin(), exe);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+/// The exit code (128 + N when killed by signal N). After `timeout` heli-launch gets SIGTERM
+/// (it forwards it to its services), then SIGKILL; returns -1 then.
+int wait_launch(pid_t pid, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0) return -1;
+    if (std::chrono::steady_clock::now() > end) {
+      kill(pid, SIGTERM);
+      std::this_thread::sleep_for(std::chrono::seconds(15));
+      if (waitpid(pid, &status, WNOHANG) != pid) {
+        kill(pid, SIGKILL);
+        waitpid(pid, &status, 0);
+      }
+      return -1;
+    }
+    std::this_thread::sleep_for(kPollPeriod);
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run_launch(const std::vector<std::string>& args, const fs::path& out) {
+  const pid_t pid = spawn_launch(args, out);
+  return pid < 0 ? -1 : wait_launch(pid, kLaunchTimeout);
+}
+
+/// Polls `file` until it contains `what`; false after `timeout` or if `pid` has exited.
+bool wait_for_text(const fs::path& file, const std::string& what, pid_t launch_pid,
+                   std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (contains(slurp(file), what)) return true;
+    if (kill(launch_pid, 0) != 0) return false;
+    std::this_thread::sleep_for(kPollPeriod);
+  }
+  return false;
+}
+
+/// The pid heli-launch logged for `service` ("started controller (pid N)"), if any.
+std::optional<pid_t> service_pid(const fs::path& launch_log, const std::string& service) {
+  const std::string text = slurp(launch_log);
+  const std::regex re("started " + service + " \\(pid ([0-9]+)\\)");
+  std::smatch m;
+  if (!std::regex_search(text, m, re)) return std::nullopt;
+  return static_cast<pid_t>(std::stol(m[1].str()));
+}
+
+/// SIGKILLs `pid` only if it still is heli-<service> (guards against a reused pid).
+bool kill_service(pid_t pid, const std::string& service) {
+  std::string comm = slurp("/proc/" + std::to_string(pid) + "/comm");
+  while (!comm.empty() && comm.back() == '\n') comm.pop_back();
+  // /proc/<pid>/comm is cut at 15 characters: "heli-controller" just fits.
+  if (comm != ("heli-" + service).substr(0, 15)) return false;
+  return kill(pid, SIGKILL) == 0;
+}
+
+/// Fast DDS files in /dev/shm: port segments, their locks and semaphores, data-sharing pools.
+std::set<std::string> dds_shm_files() {
+  std::set<std::string> files;
+  for (const auto& entry : fs::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0 ||
+        name.rfind("fast_datasharing_", 0) == 0) {
+      files.insert(name);
+    }
+  }
+  return files;
+}
+
+/// The /dev/shm files some live process has mapped or open (other runs on this machine).
+std::set<std::string> held_shm_files() {
+  std::set<std::string> held;
+  std::error_code ec;
+  for (const auto& proc : fs::directory_iterator("/proc", ec)) {
+    const std::string pid = proc.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream maps(slurp(proc.path() / "maps"));
+    for (std::string line; std::getline(maps, line);) {
+      const auto p = line.find("/dev/shm/");
+      if (p != std::string::npos) held.insert(line.substr(p + 9));
+    }
+    std::error_code fd_ec;
+    for (const auto& fd : fs::directory_iterator(proc.path() / "fd", fd_ec)) {
+      std::error_code link_ec;
+      const std::string target = fs::read_symlink(fd.path(), link_ec).string();
+      if (!link_ec && target.rfind("/dev/shm/", 0) == 0) held.insert(target.substr(9));
+    }
+  }
+  return held;
+}
+
+// RTPS well-known ports (RTPS 2.2 §9.6.1.1, Fast DDS defaults): port = PB + DG * domain + offset
+// with the offsets below DG; the SHM transport names its port files after these numbers.
+constexpr long kPortBase = 7400;
+constexpr long kDomainGain = 250;
+constexpr long kFirstDomain = 150;  // this file's domains: 150-159
+constexpr long kLastDomain = 159;
+
+/// For a port file (fastrtps_port<N>..., sem.fastrtps_port<N>_mutex) its domain, else nullopt.
+std::optional<long> port_file_domain(const std::string& name) {
+  static const std::regex re("^(sem\\.)?fastrtps_port([0-9]+)");
+  std::smatch m;
+  if (!std::regex_search(name, m, re)) return std::nullopt;
+  return (std::stol(m[2].str()) - kPortBase) / kDomainGain;
+}
+
+/// Files that appeared since `before`, that no live process holds, and that can be this file's:
+/// port files of domains 150-159, and unheld segments / data-sharing pools (a live one is always
+/// mapped by its owner). Port files of other domains belong to other runs on this machine: their
+/// semaphores are not held between uses, so they are never taken for ours.
+std::vector<std::string> left_behind(const std::set<std::string>& before) {
+  const std::set<std::string> held = held_shm_files();
+  std::vector<std::string> out;
+  for (const std::string& f : dds_shm_files()) {
+    if (before.count(f) != 0U || held.count(f) != 0U) continue;
+    const std::optional<long> domain = port_file_domain(f);
+    if (domain && (*domain < kFirstDomain || *domain > kLastDomain)) continue;
+    out.push_back(f);
+  }
+  return out;
+}
+
+class DistributedFaults : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("heli_faults_" + std::string(info->name()) + "_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    shm_before_ = dds_shm_files();
+  }
+
+  void TearDown() override {
+    const std::vector<std::string> left = left_behind(shm_before_);
+    if (killed_) {
+      // The SIGKILLed service could not delete its files: remove exactly the new, unheld ones.
+      for (const std::string& f : left) fs::remove(fs::path("/dev/shm") / f);
+    } else {
+      std::string names;
+      for (const std::string& f : left) names += f + " ";
+      EXPECT_TRUE(left.empty()) << "left in /dev/shm: " << names;
+    }
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  /// Everything the run wrote, for failure messages.
+  std::string logs() const {
+    std::string all;
+    for (const char* f : {"launch.txt", "out/launch.log", "out/supervisor.log", "out/plant.log",
+                          "out/sensors.log", "out/controller.log"}) {
+      all += std::string("--- ") + f + "\n" + slurp(dir_ / f);
+    }
+    return all;
+  }
+
+  fs::path dir_;
+  std::set<std::string> shm_before_;
+  bool killed_{false};
+};
+
+TEST_F(DistributedFaults, GivenControllerKilledMidRun_WhenRunning_ThenSupervisorFailsafeAndExit3) {
+  // GIVEN heli-launch running the paper scenario in lockstep
+  const fs::path out = dir_ / "out";
+  const pid_t launch = spawn_launch({"--scenario", kPaper, "--mode", "lockstep", "--domain", "150",
+                                     "--out", out.string(), "--no-plots"},
+                                    dir_ / "launch.txt");
+  ASSERT_GT(launch, 0);
+  const bool under_way =
+      wait_for_text(out / "supervisor.log", "mode -> run", launch, kUnderWayTimeout);
+  const std::optional<pid_t> controller = service_pid(out / "launch.log", "controller");
+
+  // WHEN the controller is killed with SIGKILL once the run is under way
+  const bool killed = under_way && controller && kill_service(*controller, "controller");
+  killed_ = killed;
+  if (!killed) kill(launch, SIGTERM);
+  const int code = wait_launch(launch, kLaunchTimeout);
+  ASSERT_TRUE(under_way) << logs();
+  ASSERT_TRUE(controller.has_value()) << logs();
+  ASSERT_TRUE(killed) << "heli-controller (pid " << *controller << ") not killed\n" << logs();
+
+  // THEN the supervisor stops the run in failsafe naming the controller, and the launch exits 3
+  EXPECT_EQ(code, 3) << logs();
+  const std::string sup = slurp(out / "supervisor.log");
+  EXPECT_TRUE(contains(sup, "FAILSAFE")) << sup;
+  EXPECT_TRUE(std::regex_search(sup, std::regex("FAILSAFE[^\n]*controller"))) << sup;
+  EXPECT_TRUE(contains(slurp(out / "launch.log"), "controller exited with code 137"))  // 128 + 9
+      << logs();
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary.at("status"), "aborted");
+  EXPECT_TRUE(contains(summary.at("abort_reason").get<std::string>(), "controller"))
+      << summary.dump(2);
+}
+
+TEST_F(DistributedFaults,
+       GivenSensorsKilledMidRun_WhenRealtime_ThenControllerHoldsAndSupervisorReportsLoss) {
+  // GIVEN heli-launch running a 10 s copy of the paper scenario in realtime, the controller
+  // flying on sensor data (it logs its ADRC reset at its first valid sample)
+  const fs::path scenario =
+      paper_variant(dir_, "paper_10s.yaml", "duration_s: 20.0", "duration_s: 10.0");
+  const fs::path out = dir_ / "out";
+  const pid_t launch = spawn_launch({"--scenario", scenario.string(), "--mode", "realtime",
+                                     "--domain", "151", "--out", out.string(), "--no-plots"},
+                                    dir_ / "launch.txt");
+  ASSERT_GT(launch, 0);
+  const bool under_way =
+      wait_for_text(out / "supervisor.log", "mode -> run", launch, kUnderWayTimeout) &&
+      wait_for_text(out / "controller.log", "ADRC reset to the first measured attitude", launch,
+                    kUnderWayTimeout);
+  const std::optional<pid_t> sensors = service_pid(out / "launch.log", "sensors");
+
+  // WHEN the sensors service is killed with SIGKILL
+  const bool killed = under_way && sensors && kill_service(*sensors, "sensors");
+  killed_ = killed;
+  if (!killed) kill(launch, SIGTERM);
+  const int code = wait_launch(launch, kLaunchTimeout);
+  ASSERT_TRUE(under_way) << logs();
+  ASSERT_TRUE(sensors.has_value()) << logs();
+  ASSERT_TRUE(killed) << "heli-sensors (pid " << *sensors << ") not killed\n" << logs();
+
+  // THEN the launch fails, the supervisor names the sensors as lost, and the controller held
+  // the nominal trim (its failsafe) rather than flying without data
+  EXPECT_NE(code, 0) << logs();
+  EXPECT_EQ(code, 3) << logs();
+  const std::string sup = slurp(out / "supervisor.log");
+  EXPECT_TRUE(std::regex_search(sup, std::regex("FAILSAFE[^\n]*sensors"))) << sup;
+  const std::string ctl = slurp(out / "controller.log");
+  EXPECT_TRUE(contains(ctl, "FAILSAFE no valid sensor sample")) << ctl;
+  EXPECT_TRUE(contains(ctl, "holding nominal trim")) << ctl;
+  EXPECT_FALSE(contains(ctl, "failsafe hold released")) << "no sensor data can come back\n" << ctl;
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary.at("status"), "aborted");
+}
+
+TEST_F(DistributedFaults, GivenMalformedProfile_WhenLaunched_ThenExit1NamingProfile) {
+  // GIVEN a participant profile that profiles.xml does not define
+  // WHEN heli-launch is started with it
+  const int code = run_launch({"--scenario", kPaper, "--domain", "152", "--profile", "nonexistent",
+                               "--out", (dir_ / "out").string(), "--no-plots"},
+                              dir_ / "launch.txt");
+  // THEN it refuses before starting anything: exit 1 naming the option, the value and the
+  // profiles that exist
+  const std::string text = slurp(dir_ / "launch.txt");
+  EXPECT_EQ(code, 1) << text;
+  EXPECT_TRUE(contains(text, "--profile")) << text;
+  EXPECT_TRUE(contains(text, "nonexistent")) << text;
+  EXPECT_TRUE(contains(text, "shm")) << text;
+  EXPECT_TRUE(contains(text, "udp_loopback")) << text;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "supervisor.log")) << "no service may have started";
+}
+
+TEST_F(DistributedFaults, GivenScenarioWithTypoKey_WhenLaunched_ThenExit1NamingKey) {
+  // GIVEN the paper scenario with "duration_s" misspelt
+  const fs::path scenario =
+      paper_variant(dir_, "paper_typo.yaml", "duration_s: 20.0", "duraton_s: 20.0");
+  const fs::path out = dir_ / "out";
+  // WHEN heli-launch runs it
+  const int code = run_launch(
+      {"--scenario", scenario.string(), "--domain", "153", "--out", out.string(), "--no-plots"},
+      dir_ / "launch.txt");
+  // THEN it exits 1 and the supervisor's log names the file and the unknown key
+  EXPECT_EQ(code, 1) << logs();
+  const std::string sup = slurp(out / "supervisor.log");
+  EXPECT_TRUE(contains(sup, "duraton_s: unknown field")) << logs();
+  EXPECT_TRUE(contains(sup, scenario.string())) << logs();
+  EXPECT_FALSE(fs::exists(out / "summary.json")) << logs();
+}
+
+TEST_F(DistributedFaults, GivenRealtimeRun_WhenCompleted_ThenTimingSectionFilled) {
+  // GIVEN a 3 s copy of the paper scenario
+  const fs::path scenario =
+      paper_variant(dir_, "paper_3s.yaml", "duration_s: 20.0", "duration_s: 3.0");
+  const fs::path out = dir_ / "out";
+  // WHEN heli-launch runs it in realtime
+  const int code = run_launch({"--scenario", scenario.string(), "--mode", "realtime", "--domain",
+                               "154", "--out", out.string(), "--no-plots"},
+                              dir_ / "launch.txt");
+  // THEN the run completed (exit 3 is accepted: a loaded machine may miss a criterion) and the
+  // timing section has samples and ordered period percentiles for every loop topic
+  EXPECT_TRUE(code == 0 || code == 3) << "exit " << code << "\n" << logs();
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary.at("status"), "completed") << summary.dump(2);
+  const nlohmann::json& timing = summary.at("timing");
+  EXPECT_EQ(timing.at("clock"), "realtime");
+  const nlohmann::json& topics = timing.at("topics");
+  ASSERT_TRUE(topics.is_object());
+  EXPECT_EQ(topics.size(), 4U) << topics.dump(2);
+  for (auto it = topics.begin(); it != topics.end(); ++it) {
+    const nlohmann::json& t = it.value();
+    EXPECT_GT(t.at("samples").get<std::uint64_t>(), 0U) << it.key();
+    const double p50 = t.at("period_p50_us").get<double>();
+    const double p99 = t.at("period_p99_us").get<double>();
+    const double max = t.at("period_max_us").get<double>();
+    EXPECT_GT(p50, 0.0) << it.key();
+    EXPECT_LE(p50, p99) << it.key();
+    EXPECT_LE(p99, max) << it.key();
+  }
+}
+
+}  // namespace
