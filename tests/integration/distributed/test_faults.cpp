@@ -24,7 +24,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -131,13 +130,31 @@ bool wait_for_text(const fs::path& file, const std::string& what, pid_t launch_p
   return false;
 }
 
+/// True if one line of `text` holds `first` and, after it, `second`.
+bool line_with_both(const std::string& text, const std::string& first, const std::string& second) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    const auto at = line.find(first);
+    if (at != std::string::npos && line.find(second, at) != std::string::npos) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
 /// The pid heli-launch logged for `service` ("started controller (pid N)"), if any.
 std::optional<pid_t> service_pid(const fs::path& launch_log, const std::string& service) {
   const std::string text = slurp(launch_log);
-  const std::regex re("started " + service + " \\(pid ([0-9]+)\\)");
-  std::smatch m;
-  if (!std::regex_search(text, m, re)) return std::nullopt;
-  return static_cast<pid_t>(std::stol(m[1].str()));
+  // Plain string search: <regex> trips GCC 12's -Wmaybe-uninitialized under the sanitizers.
+  const std::string key = "started " + service + " (pid ";
+  const auto at = text.find(key);
+  if (at == std::string::npos) return std::nullopt;
+  const std::size_t begin = at + key.size();
+  const std::size_t end = text.find_first_not_of("0123456789", begin);
+  if (end == begin || end == std::string::npos) return std::nullopt;
+  return static_cast<pid_t>(std::stol(text.substr(begin, end - begin)));
 }
 
 /// SIGKILLs `pid` only if it still is heli-<service> (guards against a reused pid).
@@ -193,10 +210,14 @@ constexpr long kLastDomain = 159;
 
 /// For a port file (fastrtps_port<N>..., sem.fastrtps_port<N>_mutex) its domain, else nullopt.
 std::optional<long> port_file_domain(const std::string& name) {
-  static const std::regex re("^(sem\\.)?fastrtps_port([0-9]+)");
-  std::smatch m;
-  if (!std::regex_search(name, m, re)) return std::nullopt;
-  return (std::stol(m[2].str()) - kPortBase) / kDomainGain;
+  std::string rest = name;
+  if (rest.rfind("sem.", 0) == 0) rest = rest.substr(4);
+  const std::string prefix = "fastrtps_port";
+  if (rest.rfind(prefix, 0) != 0) return std::nullopt;
+  const std::size_t end = rest.find_first_not_of("0123456789", prefix.size());
+  const std::size_t len = (end == std::string::npos ? rest.size() : end) - prefix.size();
+  if (len == 0) return std::nullopt;
+  return (std::stol(rest.substr(prefix.size(), len)) - kPortBase) / kDomainGain;
 }
 
 /// Files that appeared since `before`, that no live process holds, and that can be this file's:
@@ -278,7 +299,7 @@ TEST_F(DistributedFaults, GivenControllerKilledMidRun_WhenRunning_ThenSupervisor
   EXPECT_EQ(code, 3) << logs();
   const std::string sup = slurp(out / "supervisor.log");
   EXPECT_TRUE(contains(sup, "FAILSAFE")) << sup;
-  EXPECT_TRUE(std::regex_search(sup, std::regex("FAILSAFE[^\n]*controller"))) << sup;
+  EXPECT_TRUE(line_with_both(sup, "FAILSAFE", "controller")) << sup;
   EXPECT_TRUE(contains(slurp(out / "launch.log"), "controller exited with code 137"))  // 128 + 9
       << logs();
   ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
@@ -319,7 +340,7 @@ TEST_F(DistributedFaults,
   EXPECT_NE(code, 0) << logs();
   EXPECT_EQ(code, 3) << logs();
   const std::string sup = slurp(out / "supervisor.log");
-  EXPECT_TRUE(std::regex_search(sup, std::regex("FAILSAFE[^\n]*sensors"))) << sup;
+  EXPECT_TRUE(line_with_both(sup, "FAILSAFE", "sensors")) << sup;
   const std::string ctl = slurp(out / "controller.log");
   EXPECT_TRUE(contains(ctl, "FAILSAFE no valid sensor sample")) << ctl;
   EXPECT_TRUE(contains(ctl, "holding nominal trim")) << ctl;
