@@ -14,11 +14,6 @@
 namespace heli::services {
 namespace {
 
-// The divergence rule of sim::ClosedLoop::step (closed_loop.cpp), so that the distributed run
-// ends where heli-sim's would: beyond 90 deg of roll or pitch attitude control is lost, and
-// body rates above 20 rad/s are far outside this airframe's envelope.
-constexpr double kDivergenceAngleRad = 90.0 * math::kRadPerDeg;
-constexpr double kDivergenceRateRadps = 20.0;
 // Shortest wait-set timeout [s] (WaitSet::wait needs > 0).
 constexpr double kMinWaitS = 1e-4;
 
@@ -80,12 +75,7 @@ void PlantApp::advance(const model::ActuatorCommand& u) noexcept {
   if (!plant_.finite()) {
     reason = "plant state is not finite";
   } else {
-    const math::Euler e = model::attitude_euler(x);
-    if (std::abs(e.roll_rad) > kDivergenceAngleRad || std::abs(e.pitch_rad) > kDivergenceAngleRad) {
-      reason = "roll or pitch beyond 90 deg";
-    } else if (model::rates(x).cwiseAbs().maxCoeff() > kDivergenceRateRadps) {
-      reason = "body rate beyond 20 rad/s";
-    }
+    reason = sim::divergence_reason(model::attitude_euler(x), model::rates(x));
   }
   if (reason != nullptr) {
     log_->error("plant diverged at step {} (t = {:.3f} s): {}", k_, runtime::step_time_s(k_, dt_s_),

@@ -78,10 +78,6 @@ constexpr double kEndLingerS = 0.1;
 constexpr double kPlantStopGraceS = 0.5;
 /// How long the stop command may take to be acknowledged by the services [s].
 constexpr double kStopAckS = 2.0;
-/// Divergence limits, as sim::ClosedLoop judges a run: roll or pitch beyond 90 deg, a body rate
-/// beyond 20 rad/s.
-constexpr double kDivergenceAngleRad = 90.0 * math::kRadPerDeg;
-constexpr double kDivergenceRateRadps = 20.0;
 
 constexpr std::array<dds::ServiceId, 3> kWatched{dds::ServiceId::kPlant, dds::ServiceId::kSensors,
                                                  dds::ServiceId::kController};
@@ -368,13 +364,10 @@ void Supervisor::on_plant_state(const msg::PlantState& m) {
   reference_writer_->write(reference_msg_);
   if (!fresh) return;
   const math::Vec3 w(m.rates_body_radps()[0], m.rates_body_radps()[1], m.rates_body_radps()[2]);
-  if (std::abs(m.euler_rad()[0]) > kDivergenceAngleRad ||
-      std::abs(m.euler_rad()[1]) > kDivergenceAngleRad) {
+  const math::Euler e{m.euler_rad()[0], m.euler_rad()[1], m.euler_rad()[2]};
+  if (const char* why = sim::divergence_reason(e, w)) {
     status_ = sim::RunStatus::kDiverged;
-    divergence_reason_ = "roll or pitch beyond 90 deg";
-  } else if (w.cwiseAbs().maxCoeff() > kDivergenceRateRadps) {
-    status_ = sim::RunStatus::kDiverged;
-    divergence_reason_ = "body rate beyond 20 rad/s";
+    divergence_reason_ = why;
   }
   if (status_ == sim::RunStatus::kDiverged) {
     divergence_time_s_ = runtime::step_time_s(k, dt_s_);

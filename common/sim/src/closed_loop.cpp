@@ -29,6 +29,18 @@ Vec3a euler_array(const math::Euler& e) {
 
 }  // namespace
 
+const char* divergence_reason(const math::Euler& attitude,
+                              const math::Vec3& rates_body_radps) noexcept {
+  if (std::abs(attitude.roll_rad) > kDivergenceAngleRad ||
+      std::abs(attitude.pitch_rad) > kDivergenceAngleRad) {
+    return "roll or pitch beyond 90 deg";
+  }
+  if (rates_body_radps.cwiseAbs().maxCoeff() > kDivergenceRateRadps) {
+    return "body rate beyond 20 rad/s";
+  }
+  return nullptr;
+}
+
 const char* to_string(RunStatus s) noexcept {
   switch (s) {
     case RunStatus::kNotStarted:
@@ -231,13 +243,9 @@ bool ClosedLoop::step() noexcept {
     diverge("plant state is not finite");
     return false;
   }
-  const math::Euler e = math::euler_from_quat(model::attitude(xn));
-  if (std::abs(e.roll_rad) > kDivergenceAngleRad || std::abs(e.pitch_rad) > kDivergenceAngleRad) {
-    diverge("roll or pitch beyond 90 deg");
-    return false;
-  }
-  if (model::rates(xn).cwiseAbs().maxCoeff() > kDivergenceRateRadps) {
-    diverge("body rate beyond 20 rad/s");
+  if (const char* why =
+          sim::divergence_reason(math::euler_from_quat(model::attitude(xn)), model::rates(xn))) {
+    diverge(why);
     return false;
   }
   return true;

@@ -47,6 +47,11 @@ struct Row {
 };
 
 enum class RunStatus { kNotStarted, kRunning, kCompleted, kDiverged };
+
+/// The one divergence rule of every run, in-process or distributed: nullptr while the attitude
+/// [rad] and body rates [rad/s] are flyable, else why the run must stop (a static string).
+const char* divergence_reason(const math::Euler& attitude,
+                              const math::Vec3& rates_body_radps) noexcept;
 const char* to_string(RunStatus s) noexcept;
 
 class ClosedLoop {
