@@ -1,6 +1,7 @@
 # Pure libraries: none of them links Fast DDS.
 add_subdirectory(math)       # heli_math: rotations, quaternions, RK4
 add_subdirectory(model)      # heli_model: helicopter parameters, forces, dynamics, trim, disturbances
+add_subdirectory(linear_hover)  # heli_linear_hover: the independent linear hover model (HIL proof)
 add_subdirectory(control)    # heli_control: fhan, fal, TD, ESO, NLSEF, three-channel ADRC
 add_subdirectory(sensors)    # heli_sensors: IMU / AHRS emulation with noise
 add_subdirectory(metrics)    # heli_metrics: step metrics, RMS, percentiles

@@ -37,6 +37,7 @@ heli_target_warnings(heli_test_counting_allocator)
 
 add_subdirectory(unit/math)
 add_subdirectory(unit/model)
+add_subdirectory(unit/linear_hover)
 add_subdirectory(unit/control)
 add_subdirectory(unit/sensors)
 add_subdirectory(unit/metrics)

@@ -8,3 +8,6 @@ heli_add_test(unit.config.control_yaml SOURCES test_control_yaml.cpp LIBS heli_c
 
 # unit.config.model_yaml: helicopter parameter loader and the shipped X-Cell 60 file.
 heli_add_test(unit.config.model_yaml SOURCES test_model_yaml.cpp LIBS heli_config)
+# unit.config.linear_hover_yaml: the independent linear hover model's file, cross-checked
+# against the nonlinear model's hover linearisation.
+heli_add_test(unit.config.linear_hover_yaml SOURCES test_linear_hover_yaml.cpp LIBS heli_config)
