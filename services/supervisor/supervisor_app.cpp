@@ -78,6 +78,9 @@ constexpr double kEndLingerS = 0.1;
 constexpr double kPlantStopGraceS = 0.5;
 /// How long the stop command may take to be acknowledged by the services [s].
 constexpr double kStopAckS = 2.0;
+/// Shortest gap between two deadline-missed log lines of one topic [s]: a stalled 1 kHz stream
+/// misses its 5 ms deadline 200 times a second, one line each would drown the log.
+constexpr double kDeadlineLogIntervalS = 1.0;
 
 constexpr std::array<dds::ServiceId, 3> kWatched{dds::ServiceId::kPlant, dds::ServiceId::kSensors,
                                                  dds::ServiceId::kController};
@@ -93,7 +96,24 @@ struct Watch {
   Clock::time_point last{};
   msg::Heartbeat last_msg{};
   std::uint64_t rejected{0};
-  std::uint64_t not_alive_baseline{0};
+  // Liveliness changes as poll_heartbeats() last saw (and logged) them: the failsafe acts on
+  // these, so that every liveliness stop is preceded by its log line.
+  std::uint64_t alive_seen{0};
+  std::uint64_t not_alive_seen{0};
+  std::uint64_t not_alive_baseline{0};  ///< not_alive_seen at run start
+  std::uint64_t not_alive_at_end{0};    ///< not_alive_seen at run end
+};
+
+/// The requested-deadline-missed total of one loop topic's reader, as last logged.
+struct DeadlineLog {
+  DeadlineLog() = default;
+  DeadlineLog(LoopTopic t, const char* name, const dds::ReaderCounters& c)
+      : topic(t), dds_topic(name), counters(&c) {}
+  LoopTopic topic{};
+  const char* dds_topic{""};
+  const dds::ReaderCounters* counters{nullptr};
+  std::uint64_t logged{0};
+  std::optional<Clock::time_point> logged_at;
 };
 
 class Supervisor {
@@ -104,6 +124,9 @@ class Supervisor {
  private:
   void setup();
   void poll_heartbeats();
+  void log_liveliness(Watch& w);
+  /// Logs the loop topics whose deadline-missed total grew; `flush` ignores the rate limit.
+  void log_deadline_misses(bool flush);
   void heartbeat_tick();
   void publish_mode(dds::Mode m);
   void publish_status(dds::RunState s, dds::Failsafe f);
@@ -139,6 +162,7 @@ class Supervisor {
   std::unique_ptr<CommandReader> command_reader_;
   std::unique_ptr<TelemetryReader> telemetry_reader_;
   std::array<Watch, 3> watches_{};
+  std::array<DeadlineLog, kLoopTopicCount> deadline_logs_{};
   std::unique_ptr<Recorder> recorder_;
 
   msg::PlantState plant_msg_{};
@@ -223,6 +247,13 @@ void Supervisor::setup() {
   ws_->attach(*sensor_reader_);
   ws_->attach(*command_reader_);
   ws_->attach(*telemetry_reader_);
+  deadline_logs_ = {
+      DeadlineLog(LoopTopic::kPlantState, dds::kTopicPlantState, plant_reader_->counters()),
+      DeadlineLog(LoopTopic::kSensorSample, dds::kTopicSensorSample, sensor_reader_->counters()),
+      DeadlineLog(LoopTopic::kActuatorCommand, dds::kTopicActuatorCommand,
+                  command_reader_->counters()),
+      DeadlineLog(LoopTopic::kControllerTelemetry, dds::kTopicControllerTelemetry,
+                  telemetry_reader_->counters())};
   for (std::size_t i = 0; i < kWatched.size(); ++i) {
     watches_[i].id = kWatched[i];
     // One reader per heartbeat topic (notes/fastdds-2.9.md, pitfall 5).
@@ -234,9 +265,38 @@ void Supervisor::setup() {
   heartbeat_->publish_now();
 }
 
+void Supervisor::log_liveliness(Watch& w) {
+  const std::uint64_t alive = w.reader->liveliness_alive();
+  const std::uint64_t not_alive = w.reader->liveliness_not_alive();
+  if (not_alive > w.not_alive_seen) {
+    log_->error("heartbeat of {}: liveliness lost ({} time(s) since start)",
+                runtime::to_string(w.id), not_alive);
+  }
+  // The first alive change is the service coming up; only one after a loss is a regain.
+  if (alive > w.alive_seen && w.not_alive_seen > 0) {
+    log_->info("heartbeat of {}: liveliness regained", runtime::to_string(w.id));
+  }
+  w.alive_seen = alive;
+  w.not_alive_seen = not_alive;
+}
+
+void Supervisor::log_deadline_misses(bool flush) {
+  const Clock::time_point now = Clock::now();
+  const auto interval = std::chrono::duration<double>(kDeadlineLogIntervalS);
+  for (DeadlineLog& d : deadline_logs_) {
+    const std::uint64_t total = d.counters->requested_deadline_missed.load();
+    if (total <= d.logged) continue;
+    if (!flush && d.logged_at && now - *d.logged_at < interval) continue;
+    log_->warn("deadline missed on {}: {} total", d.dds_topic, total);
+    d.logged = total;
+    d.logged_at = now;
+  }
+}
+
 void Supervisor::poll_heartbeats() {
   msg::Heartbeat hb;
   for (Watch& w : watches_) {
+    log_liveliness(w);
     while (w.reader->take_next(hb)) {
       if (!dds::validate(hb).ok() || hb.service() != static_cast<std::uint8_t>(w.id)) {
         ++w.rejected;
@@ -406,7 +466,7 @@ void Supervisor::drain_loop_topics() {
 
 std::optional<std::string> Supervisor::watch_failure() {
   for (const Watch& w : watches_) {
-    if (w.reader->liveliness_not_alive() > w.not_alive_baseline) {
+    if (w.not_alive_seen > w.not_alive_baseline) {
       return std::string(runtime::to_string(w.id)) + ": heartbeat liveliness lost";
     }
     const double silent = seconds_since(w.last);
@@ -420,7 +480,10 @@ std::optional<std::string> Supervisor::watch_failure() {
 
 void Supervisor::run_loop() {
   run_start_ = Clock::now();
-  for (Watch& w : watches_) w.not_alive_baseline = w.reader->liveliness_not_alive();
+  poll_heartbeats();
+  for (Watch& w : watches_) w.not_alive_baseline = w.not_alive_seen;
+  // Misses before the run (deadlines start with the first sample) are not the run's.
+  for (DeadlineLog& d : deadline_logs_) d.logged = d.counters->requested_deadline_missed.load();
   std::optional<Clock::time_point> end_seen;
   while (true) {
     if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
@@ -430,6 +493,7 @@ void Supervisor::run_loop() {
     }
     drain_loop_topics();
     poll_heartbeats();
+    log_deadline_misses(/*flush=*/false);
     heartbeat_tick();
     if (finished_) {
       if (!end_seen) end_seen = Clock::now();
@@ -464,25 +528,12 @@ void Supervisor::run_loop() {
   }
   wall_time_s_ = seconds_since(run_start_);
   if (!finished_ && status_ != sim::RunStatus::kDiverged) end_step_ = recorder_->plant_step();
-  for (LoopTopic t : {LoopTopic::kPlantState, LoopTopic::kSensorSample, LoopTopic::kActuatorCommand,
-                      LoopTopic::kControllerTelemetry}) {
-    std::uint64_t n = 0;
-    switch (t) {
-      case LoopTopic::kPlantState:
-        n = plant_reader_->requested_deadline_missed();
-        break;
-      case LoopTopic::kSensorSample:
-        n = sensor_reader_->requested_deadline_missed();
-        break;
-      case LoopTopic::kActuatorCommand:
-        n = command_reader_->requested_deadline_missed();
-        break;
-      case LoopTopic::kControllerTelemetry:
-        n = telemetry_reader_->requested_deadline_missed();
-        break;
-    }
-    recorder_->set_deadline_missed(t, n);
+  // The rate limit may have held back the last growth: the log ends on the final totals.
+  log_deadline_misses(/*flush=*/true);
+  for (const DeadlineLog& d : deadline_logs_) {
+    recorder_->set_deadline_missed(d.topic, d.logged);
   }
+  for (Watch& w : watches_) w.not_alive_at_end = w.not_alive_seen;
 }
 
 void Supervisor::stop_services() {
@@ -518,10 +569,15 @@ nlohmann::json Supervisor::timing_json() const {
   for (const Watch& w : watches_) {
     const msg::Heartbeat& h = w.last_msg;
     services[runtime::to_string(w.id)] = {
-        {"loop_count", h.loop_count()},           {"deadline_missed", h.deadline_missed()},
-        {"rejected_inputs", h.rejected_inputs()}, {"seq_gaps", h.seq_gaps()},
-        {"period_p50_us", h.period_p50_us()},     {"period_p99_us", h.period_p99_us()},
-        {"period_max_us", h.period_max_us()},     {"heartbeats_rejected", w.rejected}};
+        {"loop_count", h.loop_count()},
+        {"deadline_missed", h.deadline_missed()},
+        {"rejected_inputs", h.rejected_inputs()},
+        {"seq_gaps", h.seq_gaps()},
+        {"period_p50_us", h.period_p50_us()},
+        {"period_p99_us", h.period_p99_us()},
+        {"period_max_us", h.period_max_us()},
+        {"heartbeats_rejected", w.rejected},
+        {"liveliness_lost", w.not_alive_at_end - w.not_alive_baseline}};
   }
   j["services"] = services;
   return j;

@@ -5,6 +5,8 @@
 // five loop topics into sim::Row's, stops the run and writes timeseries.csv, summary.json (with a
 // "timing" object) and plots. Failsafe: a heartbeat lost (liveliness) or silent for
 // kHeartbeatSilenceS during the run stops the run (RunStatus failsafe = stop, exit 3).
+// Logged as they happen: every liveliness change of a watched heartbeat (lost: error, regained:
+// info) and, at most once a second per topic, a loop topic's growing deadline-missed total.
 #include <array>
 #include <cstdint>
 #include <memory>

@@ -39,6 +39,8 @@ namespace fs = std::filesystem;
 const std::string kBin = std::string(HELI_BIN_DIR);
 const std::string kDeploy = std::string(HELI_DEPLOY_DIR);
 const std::string kPaper = kDeploy + "/scenarios/paper.yaml";
+// heli::dds::kTopicSensorSample (this test links no heli library).
+const std::string kTopicSensorSample = "heli/sensor_sample";
 
 // Safety nets only (see the header comment).
 constexpr std::chrono::seconds kUnderWayTimeout{30};  // the brief's poll limit for "run under way"
@@ -348,6 +350,25 @@ TEST_F(DistributedFaults,
   ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
   const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary.at("status"), "aborted");
+  // ... the supervisor's sensor_sample reader (realtime deadline 5 ms) missed its deadline while
+  // the run went on until the heartbeat watch stopped it, and said so in its log
+  const nlohmann::json& timing = summary.at("timing");
+  const int missed =
+      timing.at("topics").at("sensor_sample").at("requested_deadline_missed").get<int>();
+  EXPECT_GE(missed, 1) << timing.dump(2);
+  // (the last such line carries the final total, whatever the once-a-second limit held back)
+  EXPECT_TRUE(contains(
+      sup, "deadline missed on " + kTopicSensorSample + ": " + std::to_string(missed) + " total"))
+      << sup;
+  // ... and it reported the lost heartbeat: its liveliness (0.5 s lease), or, should the lease
+  // report come late, the silence backstop that then stops the run
+  const bool liveliness_lost = line_with_both(sup, "heartbeat of sensors", "liveliness lost");
+  EXPECT_TRUE(liveliness_lost || line_with_both(sup, "FAILSAFE", "sensors: no heartbeat")) << sup;
+  const nlohmann::json& services = timing.at("services");
+  EXPECT_EQ(services.at("sensors").at("liveliness_lost").get<int>() >= 1, liveliness_lost)
+      << services.dump(2);
+  EXPECT_EQ(services.at("plant").at("liveliness_lost").get<int>(), 0) << services.dump(2);
+  EXPECT_EQ(services.at("controller").at("liveliness_lost").get<int>(), 0) << services.dump(2);
 }
 
 TEST_F(DistributedFaults, GivenMalformedProfile_WhenLaunched_ThenExit1NamingProfile) {
