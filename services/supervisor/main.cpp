@@ -22,7 +22,11 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 run completed and met the scenario's criteria; 1 bad input; 2 a service\n"
       "did not start or a topic did not match (the message names it); 3 failsafe stop,\n"
-      "divergence or a missed criterion; 4 results could not be written.");
+      "divergence or a missed criterion, or stopped by a signal; 4 results could not be\n"
+      "written (also: --out cannot be created; checked before anything starts).\n"
+      "SIGINT/SIGTERM during the run: the supervisor stops the services and writes what it\n"
+      "recorded so far (timeseries.csv, summary.json with status \"aborted\" and an\n"
+      "abort_reason naming the stop signal), then exits 3.");
   CLI11_PARSE(app, argc, argv);
   try {
     heli::runtime::resolve(o.common);

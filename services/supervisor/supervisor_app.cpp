@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
 #include <functional>
@@ -12,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -189,7 +191,6 @@ class Supervisor {
 
 void Supervisor::setup() {
   const std::filesystem::path out(o_.common.out_dir);
-  std::filesystem::create_directories(out);
   log_ = runtime::make_logger("heli-supervisor", o_.common.log_level,
                               (out / "supervisor.log").string());
   inputs_ = config::load_run_inputs(o_.common.scenario_file);
@@ -488,6 +489,8 @@ void Supervisor::run_loop() {
   while (true) {
     if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
       interrupted_ = true;
+      // What has already arrived is part of the recording that write_outputs() keeps.
+      drain_loop_topics();
       log_->warn("stop signal received: stopping the run at step {}", recorder_->plant_step());
       break;
     }
@@ -646,6 +649,17 @@ int Supervisor::write_outputs() {
 }
 
 int Supervisor::run() {
+  // Before any DDS entity exists: a run whose results could not be written is not started.
+  std::error_code ec;
+  std::filesystem::create_directories(o_.common.out_dir, ec);
+  if (!ec && !std::filesystem::is_directory(o_.common.out_dir)) {
+    ec = std::make_error_code(std::errc::not_a_directory);
+  }
+  if (ec) {
+    std::fprintf(stderr, "heli-supervisor: --out %s: cannot create folder: %s\n",
+                 o_.common.out_dir.c_str(), ec.message().c_str());
+    return runtime::kExitOutput;
+  }
   try {
     setup();
   } catch (const std::exception& e) {

@@ -1,7 +1,8 @@
 // service.supervisor.smoke: heli-supervisor alone on its domain (140). With no plant, sensors or
 // controller it must give up after --startup-timeout, exit 2 (kExitRuntime) with a message naming
-// every missing service, and leave no DDS files in /dev/shm. Asserts codes and text only; the
-// timeout is a property of the binary, not something the test measures.
+// every missing service, and leave no DDS files in /dev/shm. Bad input is refused before any DDS
+// entity: a bad option with exit 1, an --out that cannot be created with exit 4. Asserts codes and
+// text only; the timeout is a property of the binary, not something the test measures.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -14,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 extern char** environ;
@@ -25,6 +27,7 @@ const std::string kScenario = std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.y
 constexpr const char* kDomain = "140";
 constexpr int kExitConfig = 1;   // heli::runtime::kExitConfig
 constexpr int kExitRuntime = 2;  // heli::runtime::kExitRuntime
+constexpr int kExitOutput = 4;   // heli::runtime::kExitOutput
 
 std::set<std::string> dds_shm_files() {
   std::set<std::string> files;
@@ -113,6 +116,28 @@ TEST(SupervisorSmoke, GivenNegativeStartupTimeout_WhenStarted_ThenExitsOneNaming
   const std::string output = read_file(dir / "output.txt");
   EXPECT_NE(output.find("--startup-timeout"), std::string::npos) << output;
   EXPECT_NE(output.find("accepted"), std::string::npos) << output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SupervisorSmoke, GivenOutUnderARegularFile_WhenStarted_ThenExits4NamingOutPathAndOsError) {
+  // GIVEN an output folder that cannot exist: its parent is a regular file
+  const auto dir = temp_dir("supervisor_badout");
+  std::ofstream(dir / "file") << "not a folder\n";
+  const std::string out = (dir / "file" / "out").string();
+  // WHEN the supervisor starts with it
+  const int code = run_supervisor(
+      {"--scenario", kScenario, "--domain", kDomain, "--out", out, "--startup-timeout", "2"},
+      dir / "output.txt");
+  // THEN it exits with the output code, naming the option, the path and the OS error, and
+  // stopped before its DDS participant (whose creation it would log) and its log file
+  EXPECT_EQ(code, kExitOutput);
+  const std::string output = read_file(dir / "output.txt");
+  EXPECT_NE(output.find("--out " + out), std::string::npos) << output;
+  EXPECT_NE(output.find(std::make_error_code(std::errc::not_a_directory).message()),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(output.find("DDS participant"), std::string::npos) << output;
+  EXPECT_EQ(output.find("start-up timeout"), std::string::npos) << output;
   std::filesystem::remove_all(dir);
 }
 

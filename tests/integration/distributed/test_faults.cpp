@@ -1,8 +1,9 @@
 // integration.distributed.faults: heli-launch under faults (domains 150-159). A service killed
 // with SIGKILL mid-run must end in the supervisor's failsafe (exit 3, status "aborted", the lost
 // service named); in realtime the controller must hold the nominal trim when its sensor data
-// stops; bad input must be refused with exit 1 naming what is wrong; a clean realtime run must
-// fill summary.json's timing section.
+// stops; a SIGTERM to the supervisor must stop the run with exit 3 and keep what was recorded;
+// bad input must be refused with exit 1 naming what is wrong; a clean realtime run must fill
+// summary.json's timing section.
 //
 // Nothing here asserts on timing: the waits are safety nets (a broken service fails the test
 // instead of hanging it), and the "run is under way" points are read from the services' logs.
@@ -46,6 +47,9 @@ const std::string kTopicSensorSample = "heli/sensor_sample";
 constexpr std::chrono::seconds kUnderWayTimeout{30};  // the brief's poll limit for "run under way"
 constexpr std::chrono::seconds kLaunchTimeout{240};   // a whole heli-launch run on a loaded machine
 constexpr std::chrono::milliseconds kPollPeriod{20};
+// How long a realtime run records before the supervisor is stopped: not asserted on, it only lets
+// the recording grow past its first rows (the run it interrupts has 9 s more).
+constexpr std::chrono::seconds kRecordBeforeStop{1};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -159,13 +163,13 @@ std::optional<pid_t> service_pid(const fs::path& launch_log, const std::string& 
   return static_cast<pid_t>(std::stol(text.substr(begin, end - begin)));
 }
 
-/// SIGKILLs `pid` only if it still is heli-<service> (guards against a reused pid).
-bool kill_service(pid_t pid, const std::string& service) {
+/// Sends `sig` to `pid` only if it still is heli-<service> (guards against a reused pid).
+bool kill_service(pid_t pid, const std::string& service, int sig = SIGKILL) {
   std::string comm = slurp("/proc/" + std::to_string(pid) + "/comm");
   while (!comm.empty() && comm.back() == '\n') comm.pop_back();
   // /proc/<pid>/comm is cut at 15 characters: "heli-controller" just fits.
   if (comm != ("heli-" + service).substr(0, 15)) return false;
-  return kill(pid, SIGKILL) == 0;
+  return kill(pid, sig) == 0;
 }
 
 /// Fast DDS files in /dev/shm: port segments, their locks and semaphores, data-sharing pools.
@@ -262,6 +266,44 @@ class DistributedFaults : public ::testing::Test {
     if (!HasFailure()) fs::remove_all(dir_);
   }
 
+  /// Starts heli-launch on a 10 s copy of the paper scenario in realtime on `domain`, writing to
+  /// `out`; -1 on failure.
+  pid_t spawn_realtime_flight(const std::string& domain, const fs::path& out) const {
+    const fs::path scenario =
+        paper_variant(dir_, "paper_10s.yaml", "duration_s: 20.0", "duration_s: 10.0");
+    return spawn_launch({"--scenario", scenario.string(), "--mode", "realtime", "--domain", domain,
+                         "--out", out.string(), "--no-plots"},
+                        dir_ / "launch.txt");
+  }
+
+  /// Waits until the run is under way and the controller flies on sensor data (it logs its ADRC
+  /// reset at its first valid sample); false if that never came.
+  static bool flight_under_way(const fs::path& out, pid_t launch) {
+    return wait_for_text(out / "supervisor.log", "mode -> run", launch, kUnderWayTimeout) &&
+           wait_for_text(out / "controller.log", "ADRC reset to the first measured attitude",
+                         launch, kUnderWayTimeout);
+  }
+
+  /// What signal_mid_run() did.
+  struct MidRun {
+    std::optional<pid_t> pid;  ///< the service's pid as heli-launch logged it
+    bool sent{false};          ///< the signal reached it
+    int code{-1};              ///< heli-launch's exit code
+  };
+
+  /// The WHEN of the mid-run tests: sends `sig` to heli-<service> if the run got under way (else
+  /// SIGTERM to the launch, so that nothing hangs), then waits for heli-launch's exit code.
+  MidRun signal_mid_run(pid_t launch, bool under_way, const fs::path& out,
+                        const std::string& service, int sig) {
+    MidRun r;
+    r.pid = service_pid(out / "launch.log", service);
+    r.sent = under_way && r.pid && kill_service(*r.pid, service, sig);
+    if (sig == SIGKILL) killed_ = r.sent;
+    if (!r.sent) kill(launch, SIGTERM);
+    r.code = wait_launch(launch, kLaunchTimeout);
+    return r;
+  }
+
   /// Everything the run wrote, for failure messages.
   std::string logs() const {
     std::string all;
@@ -286,19 +328,15 @@ TEST_F(DistributedFaults, GivenControllerKilledMidRun_WhenRunning_ThenSupervisor
   ASSERT_GT(launch, 0);
   const bool under_way =
       wait_for_text(out / "supervisor.log", "mode -> run", launch, kUnderWayTimeout);
-  const std::optional<pid_t> controller = service_pid(out / "launch.log", "controller");
 
   // WHEN the controller is killed with SIGKILL once the run is under way
-  const bool killed = under_way && controller && kill_service(*controller, "controller");
-  killed_ = killed;
-  if (!killed) kill(launch, SIGTERM);
-  const int code = wait_launch(launch, kLaunchTimeout);
+  const MidRun r = signal_mid_run(launch, under_way, out, "controller", SIGKILL);
   ASSERT_TRUE(under_way) << logs();
-  ASSERT_TRUE(controller.has_value()) << logs();
-  ASSERT_TRUE(killed) << "heli-controller (pid " << *controller << ") not killed\n" << logs();
+  ASSERT_TRUE(r.pid.has_value()) << logs();
+  ASSERT_TRUE(r.sent) << "heli-controller (pid " << *r.pid << ") not killed\n" << logs();
 
   // THEN the supervisor stops the run in failsafe naming the controller, and the launch exits 3
-  EXPECT_EQ(code, 3) << logs();
+  EXPECT_EQ(r.code, 3) << logs();
   const std::string sup = slurp(out / "supervisor.log");
   EXPECT_TRUE(contains(sup, "FAILSAFE")) << sup;
   EXPECT_TRUE(line_with_both(sup, "FAILSAFE", "controller")) << sup;
@@ -314,33 +352,22 @@ TEST_F(DistributedFaults, GivenControllerKilledMidRun_WhenRunning_ThenSupervisor
 TEST_F(DistributedFaults,
        GivenSensorsKilledMidRun_WhenRealtime_ThenControllerHoldsAndSupervisorReportsLoss) {
   // GIVEN heli-launch running a 10 s copy of the paper scenario in realtime, the controller
-  // flying on sensor data (it logs its ADRC reset at its first valid sample)
-  const fs::path scenario =
-      paper_variant(dir_, "paper_10s.yaml", "duration_s: 20.0", "duration_s: 10.0");
+  // flying on sensor data
   const fs::path out = dir_ / "out";
-  const pid_t launch = spawn_launch({"--scenario", scenario.string(), "--mode", "realtime",
-                                     "--domain", "151", "--out", out.string(), "--no-plots"},
-                                    dir_ / "launch.txt");
+  const pid_t launch = spawn_realtime_flight("151", out);
   ASSERT_GT(launch, 0);
-  const bool under_way =
-      wait_for_text(out / "supervisor.log", "mode -> run", launch, kUnderWayTimeout) &&
-      wait_for_text(out / "controller.log", "ADRC reset to the first measured attitude", launch,
-                    kUnderWayTimeout);
-  const std::optional<pid_t> sensors = service_pid(out / "launch.log", "sensors");
+  const bool under_way = flight_under_way(out, launch);
 
   // WHEN the sensors service is killed with SIGKILL
-  const bool killed = under_way && sensors && kill_service(*sensors, "sensors");
-  killed_ = killed;
-  if (!killed) kill(launch, SIGTERM);
-  const int code = wait_launch(launch, kLaunchTimeout);
+  const MidRun r = signal_mid_run(launch, under_way, out, "sensors", SIGKILL);
   ASSERT_TRUE(under_way) << logs();
-  ASSERT_TRUE(sensors.has_value()) << logs();
-  ASSERT_TRUE(killed) << "heli-sensors (pid " << *sensors << ") not killed\n" << logs();
+  ASSERT_TRUE(r.pid.has_value()) << logs();
+  ASSERT_TRUE(r.sent) << "heli-sensors (pid " << *r.pid << ") not killed\n" << logs();
 
   // THEN the launch fails, the supervisor names the sensors as lost, and the controller held
   // the nominal trim (its failsafe) rather than flying without data
-  EXPECT_NE(code, 0) << logs();
-  EXPECT_EQ(code, 3) << logs();
+  EXPECT_NE(r.code, 0) << logs();
+  EXPECT_EQ(r.code, 3) << logs();
   const std::string sup = slurp(out / "supervisor.log");
   EXPECT_TRUE(line_with_both(sup, "FAILSAFE", "sensors")) << sup;
   const std::string ctl = slurp(out / "controller.log");
@@ -369,6 +396,42 @@ TEST_F(DistributedFaults,
       << services.dump(2);
   EXPECT_EQ(services.at("plant").at("liveliness_lost").get<int>(), 0) << services.dump(2);
   EXPECT_EQ(services.at("controller").at("liveliness_lost").get<int>(), 0) << services.dump(2);
+}
+
+TEST_F(DistributedFaults, GivenSupervisorSigtermMidRun_WhenRealtime_ThenExit3AndRecordingWritten) {
+  // GIVEN heli-launch running a 10 s copy of the paper scenario in realtime, the controller
+  // flying on sensor data
+  const fs::path out = dir_ / "out";
+  const pid_t launch = spawn_realtime_flight("155", out);
+  ASSERT_GT(launch, 0);
+  const bool under_way = flight_under_way(out, launch);
+  if (under_way) std::this_thread::sleep_for(kRecordBeforeStop);
+
+  // WHEN the supervisor alone gets SIGTERM (an operator's stop)
+  const MidRun r = signal_mid_run(launch, under_way, out, "supervisor", SIGTERM);
+  ASSERT_TRUE(under_way) << logs();
+  ASSERT_TRUE(r.pid.has_value()) << logs();
+  ASSERT_TRUE(r.sent) << "heli-supervisor (pid " << *r.pid << ") not signalled\n" << logs();
+
+  // THEN it stops the services cleanly and exits 3 (the launch passes its code on) ...
+  EXPECT_EQ(r.code, 3) << logs();
+  EXPECT_TRUE(contains(slurp(out / "supervisor.log"), "stop signal received")) << logs();
+  const std::string launch_log = slurp(out / "launch.log");
+  for (const char* service : {"plant", "sensors", "controller"}) {
+    EXPECT_TRUE(contains(launch_log, std::string(service) + " exited with code 0")) << launch_log;
+  }
+  // ... and keeps what it had recorded: an aborted summary saying why, and the rows so far
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary.at("status"), "aborted") << summary.dump(2);
+  EXPECT_TRUE(contains(summary.at("abort_reason").get<std::string>(), "stop signal"))
+      << summary.dump(2);
+  EXPECT_GT(summary.at("steps").get<std::uint64_t>(), 0U) << summary.dump(2);
+  ASSERT_TRUE(fs::exists(out / "timeseries.csv")) << logs();
+  std::ifstream csv(out / "timeseries.csv");
+  std::size_t lines = 0;
+  for (std::string line; std::getline(csv, line);) lines += line.empty() ? 0U : 1U;
+  EXPECT_GE(lines, 2U) << "a header and at least one recorded row";
 }
 
 TEST_F(DistributedFaults, GivenMalformedProfile_WhenLaunched_ThenExit1NamingProfile) {
