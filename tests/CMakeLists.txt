@@ -47,6 +47,7 @@ add_subdirectory(unit/sim)
 add_subdirectory(integration)
 if(HELI_BUILD_SERVICES)
   add_subdirectory(unit/dds)         # heli_dds: conversions, profiles (Fast DDS)
+  add_subdirectory(unit/runtime)     # heli_runtime: loop statistics, pacer, logging, options
   add_subdirectory(integration/dds)  # two-process publish/subscribe on udp_loopback and shm
   add_subdirectory(integration/distributed)  # heli-launch runs vs heli-sim
   add_subdirectory(service)          # service binaries: smoke tests (heartbeat, SIGTERM, /dev/shm)

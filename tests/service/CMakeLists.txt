@@ -22,9 +22,6 @@ target_include_directories(test_service_controller_failsafe PRIVATE ${CMAKE_CURR
 add_dependencies(test_service_controller_failsafe heli-controller)
 set_tests_properties(service.controller.failsafe PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
-# heli_runtime's pure parts: loop statistics, pacer, option validation (no DDS traffic).
-heli_add_test(service.runtime SOURCES test_runtime.cpp LIBS heli_runtime)
-
 # Helper B: heli-supervisor tests (service.supervisor.smoke).
 include(${CMAKE_CURRENT_SOURCE_DIR}/supervisor.cmake)
 
