@@ -193,7 +193,7 @@ void Supervisor::setup() {
   const std::filesystem::path out(o_.common.out_dir);
   log_ = runtime::make_logger("heli-supervisor", o_.common.log_level,
                               (out / "supervisor.log").string());
-  inputs_ = config::load_run_inputs(o_.common.scenario_file);
+  inputs_ = config::load_run_inputs(o_.common.scenario_file, o_.common.preset_file);
   const scenario::Scenario& sc = inputs_.scenario;
   scenario::validate(sc);
   dt_s_ = 1.0 / sc.plant_rate_hz;
@@ -209,6 +209,8 @@ void Supervisor::setup() {
   log_->info("scenario '{}' ({}): {:.1f} s = {} plant steps at {:.0f} Hz, clock {}, run id {}",
              sc.name, o_.common.scenario_file, sc.duration_s, total_steps_, sc.plant_rate_hz,
              runtime::to_string(o_.common.clock), o_.common.run_id);
+  log_->info("controller preset '{}' ({}{})", inputs_.controller.preset_name,
+             inputs_.scenario.controller_file, o_.common.preset.empty() ? "" : ", from --preset");
 
   ws_ = std::make_unique<dds::WaitSet>();
   signals_ = std::make_unique<dds::StopSignals>(*ws_);  // before the participant (wait_set.hpp)

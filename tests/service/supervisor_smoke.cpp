@@ -1,8 +1,9 @@
 // service.supervisor.smoke: heli-supervisor alone on its domain (140). With no plant, sensors or
 // controller it must give up after --startup-timeout, exit 2 (kExitRuntime) with a message naming
 // every missing service, and leave no DDS files in /dev/shm. Bad input is refused before any DDS
-// entity: a bad option with exit 1, an --out that cannot be created with exit 4. Asserts codes and
-// text only; the timeout is a property of the binary, not something the test measures.
+// entity: a bad option (--startup-timeout, --preset) with exit 1, an --out that cannot be created
+// with exit 4. Asserts codes and text only; the timeout is a property of the binary, not something
+// the test measures.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -77,6 +78,25 @@ std::filesystem::path temp_dir(const std::string& name) {
   return dir;
 }
 
+struct Outcome {
+  int code{-1};
+  std::string output;  ///< stdout and stderr
+};
+
+/// Runs the supervisor on the paper scenario with an --out in a fresh folder `name` and the
+/// `extra` options; the folder is removed afterwards.
+Outcome run_with(const std::string& name, std::vector<std::string> extra) {
+  const auto dir = temp_dir(name);
+  std::vector<std::string> args{"--scenario", kScenario, "--domain",
+                                kDomain,      "--out",   (dir / "out").string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  Outcome r;
+  r.code = run_supervisor(args, dir / "output.txt");
+  r.output = read_file(dir / "output.txt");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
 TEST(SupervisorSmoke, GivenNoOtherService_WhenStartupTimeoutPasses_ThenExitsNonZeroNamingAll) {
   // GIVEN an empty domain and a 2 s start-up timeout
   const auto dir = temp_dir("supervisor_smoke");
@@ -106,17 +126,24 @@ TEST(SupervisorSmoke, GivenNoOtherService_WhenStartupTimeoutPasses_ThenExitsNonZ
 
 TEST(SupervisorSmoke, GivenNegativeStartupTimeout_WhenStarted_ThenExitsOneNamingTheOption) {
   // GIVEN a start-up timeout that is not > 0
-  const auto dir = temp_dir("supervisor_badarg");
   // WHEN the supervisor starts
-  const int code = run_supervisor({"--scenario", kScenario, "--domain", kDomain, "--out",
-                                   (dir / "out").string(), "--startup-timeout", "-1"},
-                                  dir / "output.txt");
+  const Outcome r = run_with("supervisor_badarg", {"--startup-timeout", "-1"});
   // THEN it refuses with the configuration code and names the option and what is accepted
-  EXPECT_EQ(code, kExitConfig);
-  const std::string output = read_file(dir / "output.txt");
-  EXPECT_NE(output.find("--startup-timeout"), std::string::npos) << output;
-  EXPECT_NE(output.find("accepted"), std::string::npos) << output;
-  std::filesystem::remove_all(dir);
+  EXPECT_EQ(r.code, kExitConfig);
+  for (const char* what : {"--startup-timeout", "accepted"}) {
+    EXPECT_NE(r.output.find(what), std::string::npos) << what << "\n" << r.output;
+  }
+}
+
+TEST(SupervisorSmoke, GivenUnknownPreset_WhenStarted_ThenExitsOneNamingPresetValueAndNames) {
+  // GIVEN a --preset that is neither a file nor a preset name
+  // WHEN the supervisor starts
+  const Outcome r = run_with("supervisor_badpreset", {"--preset", "fancy"});
+  // THEN it refuses with the configuration code, naming the option, the value and the presets
+  EXPECT_EQ(r.code, kExitConfig);
+  for (const char* what : {"--preset", "fancy", "paper", "tuned"}) {
+    EXPECT_NE(r.output.find(what), std::string::npos) << what << "\n" << r.output;
+  }
 }
 
 TEST(SupervisorSmoke, GivenOutUnderARegularFile_WhenStarted_ThenExits4NamingOutPathAndOsError) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "heli/config/run_yaml.hpp"
 #include "heli/runtime/logging.hpp"
 
 namespace heli::runtime {
@@ -32,6 +33,9 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
   app.add_option("--scenario", o.scenario_file,
                  "scenario YAML (durations [s], rates [Hz]), e.g. deploy/scenarios/paper.yaml")
       ->required();
+  app.add_option("--preset", o.preset,
+                 "controller preset replacing the scenario's: a name (paper, tuned: "
+                 "deploy/config/controller/NAME.yaml) or a YAML file, as heli-sim --preset");
   app.add_option("--mode", o.mode,
                  "clock mode: lockstep (the plant steps when the command for its step arrived; "
                  "deterministic, faster than real time) or realtime (plant paced by steady_clock "
@@ -62,6 +66,14 @@ void resolve(ServiceOptions& o) {
   if (!std::filesystem::is_regular_file(o.scenario_file)) {
     throw std::invalid_argument("--scenario: got \"" + o.scenario_file +
                                 "\", accepted: an existing file");
+  }
+  o.preset_file.clear();
+  if (!o.preset.empty()) {
+    try {
+      o.preset_file = config::resolve_preset(o.preset);  // its message names --preset
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());
+    }
   }
   if (o.mode == "lockstep") {
     o.clock = dds::ClockMode::kLockstep;
@@ -99,11 +111,14 @@ dds::ParticipantOptions participant_options(const ServiceOptions& o) {
 }
 
 std::vector<std::string> common_args(const ServiceOptions& o) {
-  return {"--scenario",    o.scenario_file, "--mode",
-          o.mode,          "--domain",      std::to_string(o.domain_id),
-          "--profile",     o.profile,       "--profiles",
-          o.profiles_file, "--run-id",      std::to_string(o.run_id),
-          "--log-level",   o.log_level};
+  std::vector<std::string> args{"--scenario", o.scenario_file};
+  // The resolved file: every service flies the very preset the launcher checked, whatever its
+  // working directory.
+  if (!o.preset_file.empty()) args.insert(args.end(), {"--preset", o.preset_file});
+  args.insert(args.end(), {"--mode", o.mode, "--domain", std::to_string(o.domain_id), "--profile",
+                           o.profile, "--profiles", o.profiles_file, "--run-id",
+                           std::to_string(o.run_id), "--log-level", o.log_level});
+  return args;
 }
 
 }  // namespace heli::runtime

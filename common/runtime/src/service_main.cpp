@@ -32,7 +32,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   auto log = make_logger(spec.name, opts.log_level);
   sim::RunInputs inputs;
   try {
-    inputs = config::load_run_inputs(opts.scenario_file);
+    inputs = config::load_run_inputs(opts.scenario_file, opts.preset_file);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return kExitConfig;

@@ -2,8 +2,8 @@
 // with SIGKILL mid-run must end in the supervisor's failsafe (exit 3, status "aborted", the lost
 // service named); in realtime the controller must hold the nominal trim when its sensor data
 // stops; a SIGTERM to the supervisor must stop the run with exit 3 and keep what was recorded;
-// bad input must be refused with exit 1 naming what is wrong; a clean realtime run must fill
-// summary.json's timing section.
+// bad input must be refused with exit 1 naming what is wrong; --preset must reach the
+// controller; a clean realtime run must fill summary.json's timing section.
 //
 // Nothing here asserts on timing: the waits are safety nets (a broken service fails the test
 // instead of hanging it), and the "run is under way" points are read from the services' logs.
@@ -304,6 +304,15 @@ class DistributedFaults : public ::testing::Test {
     return r;
   }
 
+  /// The THEN of the bad-input tests: heli-launch exited 1 before starting any service, and its
+  /// output names every one of `what`.
+  void expect_refused_before_start(int code, const std::vector<std::string>& what) const {
+    const std::string text = slurp(dir_ / "launch.txt");
+    EXPECT_EQ(code, 1) << text;
+    for (const std::string& w : what) EXPECT_TRUE(contains(text, w)) << w << "\n" << text;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "supervisor.log")) << "no service may have started";
+  }
+
   /// Everything the run wrote, for failure messages.
   std::string logs() const {
     std::string all;
@@ -442,13 +451,38 @@ TEST_F(DistributedFaults, GivenMalformedProfile_WhenLaunched_ThenExit1NamingProf
                               dir_ / "launch.txt");
   // THEN it refuses before starting anything: exit 1 naming the option, the value and the
   // profiles that exist
-  const std::string text = slurp(dir_ / "launch.txt");
-  EXPECT_EQ(code, 1) << text;
-  EXPECT_TRUE(contains(text, "--profile")) << text;
-  EXPECT_TRUE(contains(text, "nonexistent")) << text;
-  EXPECT_TRUE(contains(text, "shm")) << text;
-  EXPECT_TRUE(contains(text, "udp_loopback")) << text;
-  EXPECT_FALSE(fs::exists(dir_ / "out" / "supervisor.log")) << "no service may have started";
+  expect_refused_before_start(code, {"--profile", "nonexistent", "shm", "udp_loopback"});
+}
+
+TEST_F(DistributedFaults, GivenUnknownPreset_WhenLaunched_ThenExit1NamingPresetAndTheNames) {
+  // GIVEN a controller preset that is neither a file nor one of deploy/config/controller/
+  // WHEN heli-launch is started with it
+  const int code = run_launch({"--scenario", kPaper, "--domain", "156", "--preset", "fancy",
+                               "--out", (dir_ / "out").string(), "--no-plots"},
+                              dir_ / "launch.txt");
+  // THEN it refuses before starting anything: exit 1 naming the option, the value and the
+  // presets that exist
+  expect_refused_before_start(code, {"--preset", "fancy", "paper", "tuned"});
+}
+
+TEST_F(DistributedFaults, GivenPresetPaper_WhenLaunched_ThenControllerAndSummaryFlyIt) {
+  // GIVEN a 2 s copy of the paper scenario, whose own controller is the tuned preset
+  const fs::path scenario =
+      paper_variant(dir_, "paper_2s.yaml", "duration_s: 20.0", "duration_s: 2.0");
+  ASSERT_TRUE(contains(slurp(scenario), "tuned.yaml")) << slurp(scenario);
+  const fs::path out = dir_ / "out";
+  // WHEN heli-launch runs it in lockstep with --preset paper
+  const int code = run_launch({"--scenario", scenario.string(), "--mode", "lockstep", "--domain",
+                               "157", "--preset", "paper", "--out", out.string(), "--no-plots"},
+                              dir_ / "launch.txt");
+  // THEN the controller flew the paper preset and the summary says so (exit 3 is accepted: the
+  // paper's gains limit-cycle and may miss the criteria)
+  EXPECT_TRUE(code == 0 || code == 3) << "exit " << code << "\n" << logs();
+  EXPECT_TRUE(contains(slurp(out / "controller.log"), "preset 'paper'")) << logs();
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary.at("preset"), "paper") << summary.dump(2);
+  EXPECT_EQ(summary.at("status"), "completed") << summary.dump(2);
 }
 
 TEST_F(DistributedFaults, GivenScenarioWithTypoKey_WhenLaunched_ThenExit1NamingKey) {

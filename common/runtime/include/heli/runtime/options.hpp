@@ -1,7 +1,7 @@
 #pragma once
 // The command line every service process shares (heli-plant, heli-sensors, heli-controller,
-// heli-supervisor, heli-launch): scenario, clock mode, DDS domain / profile / profiles file,
-// run id, log level and (supervisor, launch) the output folder.
+// heli-supervisor, heli-launch): scenario, controller preset override, clock mode, DDS domain /
+// profile / profiles file, run id, log level and (supervisor, launch) the output folder.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
@@ -29,6 +29,8 @@ constexpr const char* kDeployDirEnv = "HELI_DEPLOY_DIR";
 
 struct ServiceOptions {
   std::string scenario_file;                        ///< --scenario (required)
+  std::string preset;                               ///< --preset: name or file; "" = scenario's
+  std::string preset_file;                          ///< the preset's file, set by resolve()
   std::string mode{"lockstep"};                     ///< --mode: realtime | lockstep
   int domain_id{-1};                                ///< --domain; -1 = not given on the line
   std::string profile{dds::kProfileShm};            ///< --profile: shm | udp_loopback
@@ -39,21 +41,23 @@ struct ServiceOptions {
   dds::ClockMode clock{dds::ClockMode::kLockstep};  ///< resolved from mode by resolve()
 };
 
-/// Adds --scenario, --mode, --domain, --profile, --profiles, --run-id, --log-level to `app`
-/// (and --out, required, when with_out), bound to `o`. Call resolve() after parsing.
+/// Adds --scenario, --preset, --mode, --domain, --profile, --profiles, --run-id, --log-level to
+/// `app` (and --out, required, when with_out), bound to `o`. Call resolve() after parsing.
 void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out = false);
 
 /// Resolves the defaults (domain: --domain, else HELI_DOMAIN_ID, else kDefaultDomainId;
 /// profiles file: --profiles, else $HELI_DEPLOY_DIR/dds/profiles.xml, else the source tree's
-/// deploy/dds/profiles.xml) and validates every field. Throws std::invalid_argument naming the
-/// option, the value and what is accepted, e.g. "--domain: got 300, accepted: 0..232".
+/// deploy/dds/profiles.xml; preset_file: config::resolve_preset(preset)) and validates every
+/// field. Throws std::invalid_argument naming the option, the value and what is accepted, e.g.
+/// "--domain: got 300, accepted: 0..232".
 void resolve(ServiceOptions& o);
 
 /// The participant options of a resolved ServiceOptions.
 dds::ParticipantOptions participant_options(const ServiceOptions& o);
 
 /// The arguments that reproduce `o` on another service's command line (launcher use):
-/// --scenario, --mode, --domain, --profile, --profiles, --run-id, --log-level (no --out).
+/// --scenario, --preset (the resolved file, when one was given), --mode, --domain, --profile,
+/// --profiles, --run-id, --log-level (no --out).
 std::vector<std::string> common_args(const ServiceOptions& o);
 
 const char* to_string(dds::ClockMode c) noexcept;
