@@ -127,16 +127,7 @@ void PlantApp::heartbeat() noexcept {
 }
 
 bool PlantApp::service_lifecycle() noexcept {
-  if (ws_.stop_requested()) {
-    log_->info("plant: stop signal received");
-    return false;
-  }
-  if (mode_.poll()) {
-    log_->info("plant: mode {} (clock {})", runtime::to_string(mode_.mode()),
-               runtime::to_string(mode_.clock()));
-    if (mode_.mode() == dds::Mode::kStop) return false;
-  }
-  return true;
+  return mode_.keep_running(ws_, *log_, "plant");
 }
 
 int PlantApp::run() {

@@ -63,21 +63,14 @@ void SensorsApp::on_state(const msg::PlantState& m) noexcept {
 }
 
 bool SensorsApp::lifecycle() noexcept {
-  if (ws_.stop_requested()) {
-    log_->info("sensors: stop signal received");
-    return false;
-  }
-  if (mode_.poll()) {
-    log_->info("sensors: mode {} (clock {})", runtime::to_string(mode_.mode()),
-               runtime::to_string(mode_.clock()));
-    if (mode_.mode() == dds::Mode::kStop) return false;
-    if (mode_.mode() == dds::Mode::kRun && !running_) {
-      running_ = true;
-      heartbeat_.set_state(dds::ServiceState::kRunning);
-      heartbeat_.publish_now(&periods_);
-      log_->info("sensors: running; plant state from {} writer(s), samples to {} reader(s)",
-                 state_reader_.matched(), sample_writer_.matched());
-    }
+  bool changed = false;
+  if (!mode_.keep_running(ws_, *log_, "sensors", &changed)) return false;
+  if (changed && mode_.mode() == dds::Mode::kRun && !running_) {
+    running_ = true;
+    heartbeat_.set_state(dds::ServiceState::kRunning);
+    heartbeat_.publish_now(&periods_);
+    log_->info("sensors: running; plant state from {} writer(s), samples to {} reader(s)",
+               state_reader_.matched(), sample_writer_.matched());
   }
   return true;
 }

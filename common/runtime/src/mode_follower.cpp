@@ -2,6 +2,7 @@
 
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/topics.hpp"
+#include "heli/runtime/options.hpp"
 
 namespace heli::runtime {
 
@@ -46,6 +47,19 @@ bool ModeFollower::poll() noexcept {
     received_ = true;
   }
   return changed;
+}
+
+bool ModeFollower::keep_running(const dds::WaitSet& ws, spdlog::logger& log, const char* who,
+                                bool* changed) noexcept {
+  if (changed != nullptr) *changed = false;
+  if (ws.stop_requested()) {
+    log.info("{}: stop signal received", who);
+    return false;
+  }
+  if (!poll()) return true;
+  if (changed != nullptr) *changed = true;
+  log.info("{}: mode {} (clock {})", who, to_string(mode_), to_string(clock_));
+  return mode_ != dds::Mode::kStop;
 }
 
 }  // namespace heli::runtime

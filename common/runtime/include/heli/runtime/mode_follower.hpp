@@ -2,6 +2,8 @@
 // The services' side of the run lifecycle: reads the latched ModeCommand topic and keeps the
 // newest valid command of this process's run (commands with another run_id are ignored and
 // counted; invalid ones are rejected and counted).
+#include <spdlog/logger.h>
+
 #include <cstdint>
 #include <memory>
 
@@ -25,6 +27,12 @@ class ModeFollower {
 
   /// Takes every pending command. Returns true when the accepted mode changed.
   bool poll() noexcept;
+
+  /// The lifecycle check each service makes once per loop pass: false on a stop signal of `ws`
+  /// or mode=stop (both logged as `who`), else true; polls and logs mode changes. `changed`,
+  /// if given, says whether the mode changed in this call.
+  bool keep_running(const dds::WaitSet& ws, spdlog::logger& log, const char* who,
+                    bool* changed = nullptr) noexcept;
 
   dds::Mode mode() const noexcept { return mode_; }
   dds::ClockMode clock() const noexcept { return clock_; }
