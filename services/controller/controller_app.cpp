@@ -66,6 +66,7 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   trim_output_.input_valid = true;
   output_ = trim_output_;
   deadline_s_ = dds::deadline_for_rate(sc.plant_rate_hz);
+  last_step_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
   log_->info("controller: preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
              inputs.controller.preset_name, controller_every_, h,
              kFailsafeDeadlines * deadline_s_ * 1e3);
@@ -173,6 +174,9 @@ void ControllerApp::on_reference(bool lockstep) noexcept {
 void ControllerApp::check_failsafe(std::int64_t now_ns) noexcept {
   const double silent_s = static_cast<double>(now_ns - last_valid_sample_ns_) * 1e-9;
   if (silent_s <= kFailsafeDeadlines * deadline_s_) return;
+  // After the run's last step the plant stops publishing by design: silence is the end of the
+  // run, not a lost sensor stream.
+  if (have_answer_ && answered_step_ >= last_step_) return;
   if (!holding_) {
     holding_ = true;
     ++counters_.failsafe_entries;
@@ -185,25 +189,18 @@ void ControllerApp::check_failsafe(std::int64_t now_ns) noexcept {
 }
 
 bool ControllerApp::lifecycle() noexcept {
-  if (ws_.stop_requested()) {
-    log_->info("controller: stop signal received");
-    return false;
-  }
-  if (mode_.poll()) {
-    log_->info("controller: mode {} (clock {})", runtime::to_string(mode_.mode()),
-               runtime::to_string(mode_.clock()));
-    if (mode_.mode() == dds::Mode::kStop) return false;
-    if (mode_.mode() == dds::Mode::kRun && !running_) {
-      running_ = true;
-      last_valid_sample_ns_ = dds::steady_now_ns();  // the failsafe clock starts with the run
-      heartbeat_.set_state(dds::ServiceState::kRunning);
-      heartbeat_.publish_now(&periods_);
-      log_->info(
-          "controller: running; samples from {} writer(s), references from {}, commands to {} "
-          "reader(s), telemetry to {}",
-          sample_reader_.matched(), reference_reader_.matched(), command_writer_.matched(),
-          telemetry_writer_.matched());
-    }
+  bool changed = false;
+  if (!mode_.keep_running(ws_, *log_, "controller", &changed)) return false;
+  if (changed && mode_.mode() == dds::Mode::kRun && !running_) {
+    running_ = true;
+    last_valid_sample_ns_ = dds::steady_now_ns();  // the failsafe clock starts with the run
+    heartbeat_.set_state(dds::ServiceState::kRunning);
+    heartbeat_.publish_now(&periods_);
+    log_->info(
+        "controller: running; samples from {} writer(s), references from {}, commands to {} "
+        "reader(s), telemetry to {}",
+        sample_reader_.matched(), reference_reader_.matched(), command_writer_.matched(),
+        telemetry_writer_.matched());
   }
   return true;
 }

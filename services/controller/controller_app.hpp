@@ -107,6 +107,7 @@ class ControllerApp {
   bool running_{false};
   bool holding_{false};
   std::uint64_t answered_step_{0};
+  std::uint64_t last_step_{0};  // the scenario's last plant step (duration * plant rate) [-]
   std::uint64_t command_seq_{0};
   std::uint64_t telemetry_seq_{0};
   std::uint64_t last_sample_seq_{0};
