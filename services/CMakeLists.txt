@@ -5,6 +5,7 @@ endif()
 if(HELI_BUILD_SERVICES)
   # The DDS services (plant, sensors, controller, supervisor) arrive with the distributed issue.
   add_subdirectory(plant)       # heli-plant
+  add_subdirectory(plant_linear)  # heli-plant-linear: independent plant proving the HIL contract
   add_subdirectory(sensors)     # heli-sensors
   add_subdirectory(controller)  # heli-controller
   add_subdirectory(supervisor)  # heli-supervisor: lifecycle, failsafe watch, recorder

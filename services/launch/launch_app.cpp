@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -87,6 +88,21 @@ void signal_all(std::vector<Child>& children, int sig) {
 
 }  // namespace
 
+std::string plant_executable(const std::string& plant, const std::string& bin_dir) {
+  const std::filesystem::path exe = plant.find('/') != std::string::npos
+                                        ? std::filesystem::path(plant)
+                                        : std::filesystem::path(bin_dir) / plant;
+  std::error_code ec;
+  if (plant.empty() || !std::filesystem::is_regular_file(exe, ec) ||
+      access(exe.c_str(), X_OK) != 0) {
+    throw std::invalid_argument("--plant: got '" + plant + "' (" + exe.string() +
+                                "), accepted: an executable serving the plant contract, e.g. "
+                                "heli-plant or heli-plant-linear in " +
+                                bin_dir + ", or a path");
+  }
+  return exe.string();
+}
+
 int run_launch(const LaunchOptions& o) {
   const std::filesystem::path out(o.common.out_dir);
   std::error_code ec;
@@ -104,18 +120,29 @@ int run_launch(const LaunchOptions& o) {
   sigaction(SIGTERM, &sa, nullptr);
 
   const std::string bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
+  std::string plant_exe;
+  try {
+    plant_exe = plant_executable(o.plant, bin);
+  } catch (const std::invalid_argument& e) {
+    log->error("{}", e.what());
+    return runtime::kExitConfig;
+  }
   const std::vector<std::string> common = runtime::common_args(o.common);
   // The supervisor last in the list: its code is the run's verdict, checked first below.
   std::vector<Child> children{{"plant"}, {"sensors"}, {"controller"}, {"supervisor"}};
   for (Child& c : children) {
-    const std::string exe = (std::filesystem::path(bin) / ("heli-" + c.name)).string();
+    const std::string exe =
+        c.name == "plant" ? plant_exe : (std::filesystem::path(bin) / ("heli-" + c.name)).string();
     std::vector<std::string> args = common;
     if (c.name == "supervisor") {
       args.insert(args.end(), {"--out", out.string(), "--startup-timeout",
                                std::to_string(o.startup_timeout_s)});
       if (o.no_plots) args.emplace_back("--no-plots");
     }
-    const std::string log_file = (out / (c.name + ".log")).string();
+    // The supervisor writes OUT/supervisor.log itself; two writers on one file garble it, so
+    // its console (the same lines, plus anything printed before its log exists) goes aside.
+    const std::string log_file =
+        (out / (c.name == "supervisor" ? "supervisor.console.log" : c.name + ".log")).string();
     c.pid = spawn(exe, args, log_file);
     if (c.pid < 0) {
       log->error("could not start {}", exe);
@@ -126,7 +153,7 @@ int run_launch(const LaunchOptions& o) {
       return runtime::kExitRuntime;
     }
     c.running = true;
-    log->info("started {} (pid {}), log {}", c.name, c.pid, log_file);
+    log->info("started {} (pid {}, {}), log {}", c.name, c.pid, exe, log_file);
   }
   Child& supervisor = children.back();
   bool forwarded = false;

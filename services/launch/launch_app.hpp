@@ -1,6 +1,7 @@
 #pragma once
 // heli-launch: runs one distributed run as four processes (posix_spawn), each with the same
-// common arguments and its stdout/stderr in OUT/<service>.log; waits for the supervisor, then up
+// common arguments and its stdout/stderr in OUT/<service>.log (the supervisor writes that file
+// itself; its console goes to OUT/supervisor.console.log); waits for the supervisor, then up
 // to kLingerS for the others, then SIGTERM, then SIGKILL.
 #include <string>
 
@@ -13,7 +14,15 @@ struct LaunchOptions {
   std::string bin_dir;             ///< folder of the heli-* binaries; "" = this binary's folder
   double startup_timeout_s{30.0};  ///< [s] passed to heli-supervisor --startup-timeout
   bool no_plots{false};            ///< passed to heli-supervisor
+  /// The plant process: a program name in bin_dir (heli-plant, heli-plant-linear) or a path to
+  /// any program that serves the plant contract (docs/hil-contract.md), e.g. a hardware bridge.
+  /// It gets the common arguments like the other services.
+  std::string plant{"heli-plant"};
 };
+
+/// The program run as the plant: `plant` itself if it names a path (contains '/'), else
+/// bin_dir/plant. Throws std::invalid_argument naming --plant if it is not an executable file.
+std::string plant_executable(const std::string& plant, const std::string& bin_dir);
 
 /// [s] the other services may take to exit after the supervisor (issue 3).
 constexpr double kLingerS = 10.0;

@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
   app.add_option("--startup-timeout", o.startup_timeout_s,
                  "[s] the supervisor's wait for the services' heartbeats (default 30)");
   app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
+  app.add_option("--plant", o.plant,
+                 "the plant process: heli-plant (default), heli-plant-linear (independent linear\n"
+                 "hover model, realtime only) or the path of a hardware bridge serving\n"
+                 "docs/hil-contract.md");
   app.footer(
       "Exit code: the supervisor's if non-zero (3: failsafe, divergence or missed criterion),\n"
       "else the first non-zero of plant, sensors, controller (128 + N: killed by signal N);\n"

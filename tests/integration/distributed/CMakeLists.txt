@@ -13,4 +13,11 @@ add_dependencies(test_integration_distributed_faults heli-launch heli-supervisor
                  heli-sensors heli-controller)
 set_tests_properties(integration.distributed.faults PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
+# The plant replaced (domains 142-144): heli-plant-linear with the unchanged other services.
+heli_add_test(integration.distributed.hil_linear_plant SOURCES test_hil_linear_plant.cpp
+              LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_integration_distributed_hil_linear_plant heli-launch heli-supervisor
+                 heli-plant-linear heli-sensors heli-controller)
+set_tests_properties(integration.distributed.hil_linear_plant PROPERTIES RESOURCE_LOCK heli_dev_shm)
+
 heli_dds_sanitizer_env()

@@ -13,12 +13,7 @@
 // files a live process holds and port files of other domains (see left_behind()). A SIGKILLed
 // process cannot clean up: after those tests exactly the new files of ours are removed and
 // nothing is asserted on them.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -31,34 +26,22 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "launch_process.hpp"
 
+namespace heli::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBin = std::string(HELI_BIN_DIR);
-const std::string kDeploy = std::string(HELI_DEPLOY_DIR);
 const std::string kPaper = kDeploy + "/scenarios/paper.yaml";
 // heli::dds::kTopicSensorSample (this test links no heli library).
 const std::string kTopicSensorSample = "heli/sensor_sample";
 
 // Safety nets only (see the header comment).
 constexpr std::chrono::seconds kUnderWayTimeout{30};  // the brief's poll limit for "run under way"
-constexpr std::chrono::seconds kLaunchTimeout{240};   // a whole heli-launch run on a loaded machine
-constexpr std::chrono::milliseconds kPollPeriod{20};
 // How long a realtime run records before the supervisor is stopped: not asserted on, it only lets
 // the recording grow past its first rows (the run it interrupts has 9 s more).
 constexpr std::chrono::seconds kRecordBeforeStop{1};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-bool contains(const std::string& text, const std::string& what) {
-  return text.find(what) != std::string::npos;
-}
 
 /// paper.yaml with `from` replaced by `to` and its relative config paths made absolute, written
 /// into `dir`.
@@ -76,64 +59,6 @@ fs::path paper_variant(const fs::path& dir, const std::string& name, const std::
   const fs::path path = dir / name;
   std::ofstream(path) << text;
   return path;
-}
-
-/// Starts heli-launch with `args`, its stdout+stderr to `out`; -1 on failure.
-pid_t spawn_launch(std::vector<std::string> args, const fs::path& out) {
-  const std::string exe = kBin + "/heli-launch";
-  args.insert(args.begin(), exe);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
-/// The exit code (128 + N when killed by signal N). After `timeout` heli-launch gets SIGTERM
-/// (it forwards it to its services), then SIGKILL; returns -1 then.
-int wait_launch(pid_t pid, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  for (;;) {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) break;
-    if (r < 0) return -1;
-    if (std::chrono::steady_clock::now() > end) {
-      kill(pid, SIGTERM);
-      std::this_thread::sleep_for(std::chrono::seconds(15));
-      if (waitpid(pid, &status, WNOHANG) != pid) {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-      }
-      return -1;
-    }
-    std::this_thread::sleep_for(kPollPeriod);
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-int run_launch(const std::vector<std::string>& args, const fs::path& out) {
-  const pid_t pid = spawn_launch(args, out);
-  return pid < 0 ? -1 : wait_launch(pid, kLaunchTimeout);
-}
-
-/// Polls `file` until it contains `what`; false after `timeout` or if `pid` has exited.
-bool wait_for_text(const fs::path& file, const std::string& what, pid_t launch_pid,
-                   std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (contains(slurp(file), what)) return true;
-    if (kill(launch_pid, 0) != 0) return false;
-    std::this_thread::sleep_for(kPollPeriod);
-  }
-  return false;
 }
 
 /// True if one line of `text` holds `first` and, after it, `second`.
@@ -535,3 +460,4 @@ TEST_F(DistributedFaults, GivenRealtimeRun_WhenCompleted_ThenTimingSectionFilled
 }
 
 }  // namespace
+}  // namespace heli::test

@@ -8,11 +8,7 @@
 // doubles unchanged. Measured: the two timeseries.csv are byte-identical, so the tightest
 // tolerance holds: kTolerance = 0 (exact equality, tighter than the 1e-6), and the CSVs
 // are compared byte for byte.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,43 +18,19 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "launch_process.hpp"
 
+namespace heli::test {
 namespace {
 
-const std::string kBin = std::string(HELI_BIN_DIR);
-const std::string kScenario = std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml";
+const std::string kScenario = kDeploy + "/scenarios/paper.yaml";
 constexpr const char* kDomain = "141";
 constexpr double kTolerance = 0.0;
 constexpr const char* kChannels[] = {"roll", "pitch", "yaw"};
 
-int run(const std::string& exe, std::vector<std::string> args, const std::filesystem::path& out) {
-  args.insert(args.begin(), exe);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 nlohmann::json load(const std::filesystem::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // Compares two JSON values recursively: numbers within kTolerance, everything else equal.
@@ -107,17 +79,17 @@ TEST(DistributedLockstep, GivenPaperScenario_WhenRunAsFourProcesses_ThenMetricsE
   std::filesystem::create_directories(dir);
   const auto sim_out = dir / "sim";
   const auto dist_out = dir / "distributed";
-  ASSERT_EQ(run(kBin + "/heli-sim",
-                {"--scenario", kScenario, "--out", sim_out.string(), "--no-plots", "-q"},
-                dir / "sim.txt"),
+  ASSERT_EQ(run_program(kBin + "/heli-sim",
+                        {"--scenario", kScenario, "--out", sim_out.string(), "--no-plots", "-q"},
+                        dir / "sim.txt"),
             0)
       << slurp(dir / "sim.txt");
 
   // WHEN heli-launch runs it in lockstep as four processes
-  const int code = run(kBin + "/heli-launch",
-                       {"--scenario", kScenario, "--mode", "lockstep", "--domain", kDomain, "--out",
-                        dist_out.string(), "--no-plots"},
-                       dir / "launch.txt");
+  const int code = run_program(kBin + "/heli-launch",
+                               {"--scenario", kScenario, "--mode", "lockstep", "--domain", kDomain,
+                                "--out", dist_out.string(), "--no-plots"},
+                               dir / "launch.txt");
 
   // THEN it succeeds, every row was recorded, and the per-channel metrics equal heli-sim's
   ASSERT_EQ(code, 0) << slurp(dir / "launch.txt") << slurp(dist_out / "supervisor.log");
@@ -138,3 +110,4 @@ TEST(DistributedLockstep, GivenPaperScenario_WhenRunAsFourProcesses_ThenMetricsE
 }
 
 }  // namespace
+}  // namespace heli::test

@@ -1,0 +1,175 @@
+#include "linear_plant_app.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "heli/dds/codes.hpp"
+#include "heli/dds/conversions.hpp"
+#include "heli/dds/topics.hpp"
+#include "heli/runtime/pacer.hpp"
+
+namespace heli::services {
+namespace {
+
+// Shortest wait-set timeout [s] (WaitSet::wait needs > 0).
+constexpr double kMinWaitS = 1e-4;
+
+}  // namespace
+
+LinearPlantApp::LinearPlantApp(dds::Participant& p, dds::WaitSet& ws,
+                               const runtime::ServiceOptions& opts, const sim::RunInputs& inputs,
+                               const linear_hover::Params& model,
+                               std::shared_ptr<spdlog::logger> log)
+    : ws_(ws),
+      opts_(opts),
+      log_(std::move(log)),
+      heartbeat_(p, dds::ServiceId::kPlant),
+      mode_(p, ws, opts.run_id),
+      state_writer_(p, dds::kTopicPlantState, dds::kQosLoopStream,
+                    dds::deadline_for_rate(inputs.scenario.plant_rate_hz)),
+      command_reader_(p, dds::kTopicActuatorCommand, dds::kQosLoopStream) {
+  const scenario::Scenario& sc = inputs.scenario;
+  ws_.attach(command_reader_);
+  rate_hz_ = sc.plant_rate_hz;
+  dt_s_ = 1.0 / rate_hz_;
+  plant_.configure(model);
+  plant_.reset(linear_hover::trim_state(model, sc.initial_yaw_rad));
+  command_ = model.trim_command;
+  total_steps_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * rate_hz_));
+  if (!sc.disturbances.empty()) {
+    log_->warn("plant-linear: the scenario's {} disturbance(s) are not applied by this plant",
+               sc.disturbances.size());
+  }
+  log_->info(
+      "plant-linear: linear hover model, {} steps of {:.6f} s ({:.1f} s), trim roll {:.2f} deg, "
+      "collective {:.3f} deg",
+      total_steps_, dt_s_, sc.duration_s, math::rad_to_deg(model.roll_trim_rad),
+      math::rad_to_deg(model.trim_command(linear_hover::kCollective)));
+}
+
+void LinearPlantApp::publish_state() noexcept {
+  // Field by field, as a bridge fills it from its hardware (docs/hil-contract.md).
+  const linear_hover::State& x = plant_.state();
+  const math::Euler e = linear_hover::attitude(x);
+  const math::Quat q = math::quat_from_euler(e);
+  const math::Vec3 f = linear_hover::specific_force_body(plant_.params(), x);
+  state_msg_.sim_time_s(runtime::step_time_s(k_, dt_s_));
+  state_msg_.step(k_);
+  state_msg_.position_ned_m({0.0, 0.0, 0.0});  // translation is not modelled (contract: zeros)
+  state_msg_.velocity_body_mps({0.0, 0.0, 0.0});
+  state_msg_.attitude_wxyz({q.w(), q.x(), q.y(), q.z()});
+  state_msg_.rates_body_radps(
+      {x(linear_hover::kRates), x(linear_hover::kRates + 1), x(linear_hover::kRates + 2)});
+  // Flapping relative to the trim: the only flapping this model knows.
+  state_msg_.flapping_rad({x(linear_hover::kFlap), x(linear_hover::kFlap + 1)});
+  state_msg_.servo_rad({x(linear_hover::kServo), x(linear_hover::kServo + 1),
+                        x(linear_hover::kServo + 2), x(linear_hover::kServo + 3)});
+  state_msg_.specific_force_body_mps2({f.x(), f.y(), f.z()});
+  state_msg_.euler_rad({e.roll_rad, e.pitch_rad, e.yaw_rad});
+  state_msg_.disturbance_torque_body_nm({0.0, 0.0, 0.0});  // not known on real hardware
+  dds::stamp(state_msg_, ++seq_);
+  state_writer_.write(state_msg_);
+  heartbeat_.counters().sim_time_s = state_msg_.sim_time_s();
+}
+
+void LinearPlantApp::take_commands() noexcept {
+  while (command_reader_.take_next(command_msg_)) {
+    if (!dds::validate(command_msg_).ok()) {
+      ++rejected_commands_;  // never flown (contract: counted and dropped)
+      continue;
+    }
+    if (last_command_seq_ != 0 && command_msg_.seq() > last_command_seq_ + 1) {
+      heartbeat_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
+    }
+    last_command_seq_ = command_msg_.seq();
+    const auto& b = command_msg_.blade_pitch_rad();
+    command_ << b[0], b[1], b[2], b[3];
+    ++commands_applied_;
+  }
+  heartbeat_.counters().rejected_inputs = rejected_commands_;
+}
+
+void LinearPlantApp::advance() noexcept {
+  plant_.step(command_, dt_s_);
+  ++k_;
+  const char* reason = plant_.finite()
+                           ? sim::divergence_reason(linear_hover::attitude(plant_.state()),
+                                                    linear_hover::rates(plant_.state()))
+                           : "plant state is not finite";
+  if (reason != nullptr) {
+    log_->error("plant-linear diverged at step {} (t = {:.3f} s): {}", k_,
+                runtime::step_time_s(k_, dt_s_), reason);
+  } else if (k_ >= total_steps_) {
+    log_->info("plant-linear: run complete, {} steps", k_);
+  } else {
+    return;
+  }
+  done_ = true;
+  heartbeat_.set_state(dds::ServiceState::kStopping);
+  heartbeat_.publish_now(&periods_);
+}
+
+void LinearPlantApp::heartbeat() noexcept {
+  heartbeat_.counters().deadline_missed = state_writer_.offered_deadline_missed();
+  heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
+}
+
+bool LinearPlantApp::lifecycle() noexcept {
+  return mode_.keep_running(ws_, *log_, "plant-linear");
+}
+
+int LinearPlantApp::run() {
+  heartbeat_.set_state(dds::ServiceState::kReady);
+  heartbeat_.publish_now();
+  log_->info("plant-linear: ready on domain {} ({}), waiting for mode=run of run {}",
+             opts_.domain_id, opts_.profile, opts_.run_id);
+  while (!(mode_.received() && mode_.mode() == dds::Mode::kRun)) {
+    ws_.wait(std::max(kMinWaitS, heartbeat_.seconds_until_due(dds::steady_now_ns())));
+    if (!lifecycle()) return stop(runtime::kExitOk);
+    while (command_reader_.take_next(command_msg_)) {
+      // nothing is flown before the run; taking keeps the wait-set idle
+    }
+    heartbeat();
+  }
+  if (mode_.clock() != dds::ClockMode::kRealtime) {
+    log_->error(
+        "plant-linear: the supervisor runs {}, but this plant (like a hardware bridge) runs in "
+        "realtime only: start the run with --mode realtime",
+        runtime::to_string(mode_.clock()));
+    return stop(runtime::kExitConfig);
+  }
+  heartbeat_.set_state(dds::ServiceState::kRunning);
+  heartbeat_.publish_now();
+  runtime::Pacer pacer(rate_hz_);
+  publish_state();
+  pacer.start();
+  for (;;) {
+    pacer.wait_next();
+    if (!lifecycle()) break;
+    ++heartbeat_.counters().loop_count;
+    periods_.tick(dds::steady_now_ns());
+    take_commands();
+    if (!done_) {
+      advance();
+      publish_state();
+    }
+    heartbeat();
+  }
+  log_->info("plant-linear: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
+             pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
+  return stop(runtime::kExitOk);
+}
+
+int LinearPlantApp::stop(int code) noexcept {
+  heartbeat_.set_state(dds::ServiceState::kStopping);
+  heartbeat_.publish_now(&periods_);
+  const runtime::PeriodSummary s = periods_.summary();
+  log_->info(
+      "plant-linear: stopping at step {}; commands applied {}, rejected {}, seq gaps {}, offered "
+      "deadline missed {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
+      k_, commands_applied_, rejected_commands_, heartbeat_.counters().seq_gaps,
+      state_writer_.offered_deadline_missed(), s.p50_us, s.p99_us, s.max_us);
+  return code;
+}
+
+}  // namespace heli::services

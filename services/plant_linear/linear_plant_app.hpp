@@ -1,0 +1,72 @@
+#pragma once
+// heli-plant-linear: the plant contract of docs/hil-contract.md served by the linear hover model
+// instead of hardware. It is written as a bridge would be: it talks only through the IDL types
+// (msg::PlantState is filled field by field, no conversion from the nonlinear model's state),
+// runs on the steady clock at the scenario's plant rate, and does not support lockstep.
+//   Each tick: apply the newest valid ActuatorCommand (else the last one holds; before the first,
+//   the trim command), advance the model one RK4 step, publish PlantState(step).
+// Scenario disturbances are not applied (a bench cannot apply them either); a warning says so.
+#include <spdlog/logger.h>
+
+#include <memory>
+
+#include "actuator_command.h"
+#include "actuator_commandPubSubTypes.h"
+#include "heli/dds/endpoint.hpp"
+#include "heli/dds/participant.hpp"
+#include "heli/dds/wait_set.hpp"
+#include "heli/linear_hover/linear_hover.hpp"
+#include "heli/runtime/heartbeat.hpp"
+#include "heli/runtime/loop_stats.hpp"
+#include "heli/runtime/mode_follower.hpp"
+#include "heli/runtime/options.hpp"
+#include "heli/sim/closed_loop.hpp"
+#include "plant_state.h"
+#include "plant_statePubSubTypes.h"
+
+namespace heli::services {
+
+class LinearPlantApp {
+ public:
+  /// `model` comes validated from the linear hover file; the scenario gives rate and duration.
+  LinearPlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
+                 const sim::RunInputs& inputs, const linear_hover::Params& model,
+                 std::shared_ptr<spdlog::logger> log);
+
+  /// Runs until mode=stop or a stop signal; returns the exit code (kExitConfig if the
+  /// supervisor asks for lockstep).
+  int run();
+
+ private:
+  bool lifecycle() noexcept;  // false: leave (stop)
+  void take_commands() noexcept;
+  void advance() noexcept;
+  void publish_state() noexcept;
+  void heartbeat() noexcept;
+  int stop(int code) noexcept;
+
+  dds::WaitSet& ws_;
+  runtime::ServiceOptions opts_;
+  std::shared_ptr<spdlog::logger> log_;
+  runtime::HeartbeatPublisher heartbeat_;
+  runtime::ModeFollower mode_;
+  dds::Writer<msg::PlantState, msg::PlantStatePubSubType> state_writer_;
+  dds::Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_reader_;
+  runtime::LoopStats periods_;
+
+  linear_hover::Plant plant_;
+  linear_hover::Command command_{linear_hover::Command::Zero()};
+  msg::PlantState state_msg_{};
+  msg::ActuatorCommand command_msg_{};
+  double rate_hz_{1000.0};
+  double dt_s_{0.001};
+  std::uint64_t k_{0};
+  std::uint64_t total_steps_{0};
+  std::uint64_t seq_{0};
+  std::uint64_t last_command_seq_{0};
+  std::uint64_t commands_applied_{0};
+  std::uint64_t rejected_commands_{0};
+  bool done_{false};
+};
+
+}  // namespace heli::services
