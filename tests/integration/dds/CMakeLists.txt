@@ -4,5 +4,9 @@
 # test's files.
 heli_add_test(integration.dds.pubsub SOURCES test_pubsub.cpp LIBS heli_dds)
 set_tests_properties(integration.dds.pubsub PROPERTIES RESOURCE_LOCK heli_dev_shm)
+# integration.dds.qos_status (domains 113-115): deadline misses (offered and requested),
+# incompatible deadline QoS, heartbeat liveliness lost, each counted by our own listeners.
+heli_add_test(integration.dds.qos_status SOURCES test_qos_status.cpp LIBS heli_dds)
+set_tests_properties(integration.dds.qos_status PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
 heli_dds_sanitizer_env()
