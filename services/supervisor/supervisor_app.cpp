@@ -20,6 +20,7 @@
 #include "actuator_commandPubSubTypes.h"
 #include "attitude_referencePubSubTypes.h"
 #include "controller_telemetryPubSubTypes.h"
+#include "heartbeat_log.hpp"
 #include "heli/config/run_yaml.hpp"
 #include "heli/dds/codes.hpp"
 #include "heli/dds/conversions.hpp"
@@ -166,6 +167,7 @@ class Supervisor {
   std::array<Watch, 3> watches_{};
   std::array<DeadlineLog, kLoopTopicCount> deadline_logs_{};
   std::unique_ptr<Recorder> recorder_;
+  std::unique_ptr<HeartbeatLog> heartbeat_log_;
 
   msg::PlantState plant_msg_{};
   msg::SensorSample sensor_msg_{};
@@ -206,6 +208,9 @@ void Supervisor::setup() {
   if (!trim.converged) throw std::runtime_error("plant: hover trim did not converge");
   references_ = scenario::ReferenceGenerator(sc.references, trim.attitude);
   recorder_ = std::make_unique<Recorder>(total_steps_, record_every_, dt_s_);
+  // Three services at 10 Hz over start-up, the run (at real time or faster) and its end.
+  heartbeat_log_ = std::make_unique<HeartbeatLog>(static_cast<std::size_t>(
+      3.0 * dds::kHeartbeatRateHz * (o_.startup_timeout_s + sc.duration_s + kEndLingerS + 10.0)));
   log_->info("scenario '{}' ({}): {:.1f} s = {} plant steps at {:.0f} Hz, clock {}, run id {}",
              sc.name, o_.common.scenario_file, sc.duration_s, total_steps_, sc.plant_rate_hz,
              runtime::to_string(o_.common.clock), o_.common.run_id);
@@ -309,6 +314,7 @@ void Supervisor::poll_heartbeats() {
       w.seen = true;
       w.last = Clock::now();
       w.last_msg = hb;
+      heartbeat_log_->add(runtime::to_string(w.id), hb, dds::steady_now_ns());
     }
   }
 }
@@ -623,6 +629,7 @@ int Supervisor::write_outputs() {
   }
   try {
     report::write_csv((out / "timeseries.csv").string(), rows);
+    heartbeat_log_->write_csv((out / "heartbeats.csv").string());
     nlohmann::json j = report::summary_to_json(summary);
     if (failsafe_ || interrupted_ || !finished_) {
       // summarise() knows completed and diverged only; a stopped run says why it stopped.
@@ -645,7 +652,8 @@ int Supervisor::write_outputs() {
     std::string err;
     if (report::write_plots(out.string(), err) != 0) log_->warn("plots not written: {}", err);
   }
-  log_->info("results in {}/ (timeseries.csv, summary.json, supervisor.log)", out.string());
+  log_->info("results in {}/ (timeseries.csv, heartbeats.csv, summary.json, supervisor.log)",
+             out.string());
   if (failsafe_ || interrupted_ || !finished_) return runtime::kExitFailsafe;
   return summary.pass ? runtime::kExitOk : runtime::kExitFailsafe;
 }

@@ -106,6 +106,12 @@ TEST(DistributedLockstep, GivenPaperScenario_WhenRunAsFourProcesses_ThenMetricsE
   EXPECT_EQ(mismatches, 0);
   EXPECT_TRUE(slurp(sim_out / "timeseries.csv") == slurp(dist_out / "timeseries.csv"))
       << "timeseries.csv differs from heli-sim's";
+  // ... and the heartbeat topics were recorded too, from every service
+  const std::string beats = slurp(dist_out / "heartbeats.csv");
+  EXPECT_EQ(beats.rfind("t_s,service,seq,state,", 0), 0U) << beats.substr(0, 200);
+  for (const char* svc : {"plant", "sensors", "controller"}) {
+    EXPECT_TRUE(contains(beats, std::string(",") + svc + ",")) << svc << " has no heartbeat row";
+  }
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
