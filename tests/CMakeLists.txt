@@ -52,6 +52,9 @@ if(HELI_BUILD_SERVICES)
   add_subdirectory(integration/distributed)  # heli-launch runs vs heli-sim
   add_subdirectory(service)          # service binaries: smoke tests (heartbeat, SIGTERM, /dev/shm)
 endif()
+if(HELI_BUILD_BENCHMARKS)
+  add_subdirectory(bench)  # heli-microbench: every benchmark runs once and reports sane JSON
+endif()
 
 # One .clang-format for the whole tree, enforced.
 add_test(NAME lint.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh)

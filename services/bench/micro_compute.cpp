@@ -3,18 +3,15 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <string>
 #include <vector>
 
-#include "heli/config/run_yaml.hpp"
 #include "heli/model/dynamics.hpp"
 #include "heli/sim/closed_loop.hpp"
+#include "micro_inputs.hpp"
 
 namespace {
 
-heli::sim::RunInputs paper_inputs() {
-  return heli::config::load_run_inputs(std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml");
-}
+using heli::bench::paper_inputs;
 
 void BM_AdrcThreeChannelStep(benchmark::State& state) {
   const heli::sim::RunInputs in = paper_inputs();
