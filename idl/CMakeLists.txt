@@ -8,4 +8,5 @@ heli_idl_library(heli_idl IDL
   controller_telemetry.idl
   heartbeat.idl
   mode_command.idl
-  run_status.idl)
+  run_status.idl
+  bench_ping.idl)

@@ -10,4 +10,5 @@ if(HELI_BUILD_SERVICES)
   add_subdirectory(controller)  # heli-controller
   add_subdirectory(supervisor)  # heli-supervisor: lifecycle, failsafe watch, recorder
   add_subdirectory(launch)      # heli-launch: starts the four services, collects exit codes
+  add_subdirectory(latency_bench)  # heli-bench: latency benchmarks and their raw baselines
 endif()

@@ -121,6 +121,49 @@
       </qos>
     </data_reader>
 
+    <!--
+      loop_stream_copy: loop_stream with data-sharing OFF, so samples are serialised and carried
+      by the participant's transport (SHM segments or UDP). For the latency benchmarks
+      (heli-bench) and for loop readers on another host; same history and reliability.
+    -->
+    <data_writer profile_name="loop_stream_copy">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="loop_stream_copy">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+    </data_reader>
     <!-- latched: state that a late joiner must still get (mode commands, run status). -->
     <data_writer profile_name="latched">
       <topic>

@@ -65,7 +65,7 @@ TEST(Profiles, GivenLoadedFile_WhenProfilesLookedUp_ThenEveryNamedProfileExists)
   // WHEN each documented profile is looked up  THEN it exists; an unknown one does not
   EXPECT_TRUE(participant_profile_exists(kProfileShm));
   EXPECT_TRUE(participant_profile_exists(kProfileUdpLoopback));
-  for (const char* p : {kQosLoopStream, kQosLatched, kQosHeartbeat}) {
+  for (const char* p : {kQosLoopStream, kQosLoopStreamCopy, kQosLatched, kQosHeartbeat}) {
     EXPECT_TRUE(writer_profile_exists(p)) << p;
     EXPECT_TRUE(reader_profile_exists(p)) << p;
   }
@@ -112,6 +112,15 @@ TEST(Profiles, GivenParticipant_WhenEndpointQosRead_ThenMatchesTheDocumentedProf
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
   EXPECT_EQ(r.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(r.history().depth, 1);
+  // loop_stream_copy: the same stream with data-sharing off (heli-bench's copy transports)
+  ASSERT_EQ(p.publisher().get_datawriter_qos_from_profile(kQosLoopStreamCopy, w),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(w.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().depth, 1);
+  EXPECT_EQ(w.data_sharing().kind(), fdds::OFF);
+  ASSERT_EQ(p.subscriber().get_datareader_qos_from_profile(kQosLoopStreamCopy, r),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(r.data_sharing().kind(), fdds::OFF);
 
   ASSERT_EQ(p.publisher().get_datawriter_qos_from_profile(kQosLatched, w),
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);

@@ -26,11 +26,12 @@ constexpr const char* kTopicModeCommand = "heli/mode_command";  ///< supervisor 
 constexpr const char* kTopicRunStatus = "heli/run_status";      ///< supervisor -> operators
 
 // --- QoS profile names in deploy/dds/profiles.xml ----------------------------------------------
-constexpr const char* kProfileShm = "shm";                   ///< participant: SHM transport only
-constexpr const char* kProfileUdpLoopback = "udp_loopback";  ///< participant: UDPv4 on 127.0.0.1
-constexpr const char* kQosLoopStream = "loop_stream";        ///< best effort, keep last 1
-constexpr const char* kQosLatched = "latched";               ///< reliable, transient local
-constexpr const char* kQosHeartbeat = "heartbeat";           ///< manual-by-topic liveliness
+constexpr const char* kProfileShm = "shm";                      ///< participant: SHM transport only
+constexpr const char* kProfileUdpLoopback = "udp_loopback";     ///< participant: UDPv4 on 127.0.0.1
+constexpr const char* kQosLoopStream = "loop_stream";           ///< best effort, keep last 1
+constexpr const char* kQosLoopStreamCopy = "loop_stream_copy";  ///< loop_stream, data-sharing off
+constexpr const char* kQosLatched = "latched";                  ///< reliable, transient local
+constexpr const char* kQosHeartbeat = "heartbeat";              ///< manual-by-topic liveliness
 
 // --- Rates [Hz]
 // -----------------------------------------------------------------------------------
