@@ -7,13 +7,19 @@ include(GoogleTest)
 # participant is deleted (a sized delete in eprosima::fastrtps::rtps::RTPSReader::~RTPSReader,
 # inside libfastrtps.so, not our code). Each DDS test folder calls this at its end to turn
 # that one check off for its own tests only.
+# Under ThreadSanitizer the same folders get tests/tsan.supp (reports inside the uninstrumented
+# libfastrtps, see that file).
 function(heli_dds_sanitizer_env)
+  get_property(dir_tests DIRECTORY PROPERTY TESTS)
+  if(NOT dir_tests)
+    return()
+  endif()
   if(HELI_SANITIZER MATCHES "address")
-    get_property(dir_tests DIRECTORY PROPERTY TESTS)
-    if(dir_tests)
-      set_property(TEST ${dir_tests} APPEND PROPERTY ENVIRONMENT
-                   "ASAN_OPTIONS=new_delete_type_mismatch=0")
-    endif()
+    set_property(TEST ${dir_tests} APPEND PROPERTY ENVIRONMENT
+                 "ASAN_OPTIONS=new_delete_type_mismatch=0")
+  elseif(HELI_SANITIZER MATCHES "thread")
+    set_property(TEST ${dir_tests} APPEND PROPERTY ENVIRONMENT
+                 "TSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/tsan.supp")
   endif()
 endfunction()
 
