@@ -7,6 +7,7 @@
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -37,7 +38,7 @@ constexpr std::uint64_t kStopSeq = std::numeric_limits<std::uint64_t>::max();
 constexpr double kDrainS = 0.2;
 /// An echo that hears nothing for this long gives up [s] (the pinger died).
 constexpr double kEchoIdleS = 10.0;
-/// Shortest wait [s] (WaitSet::wait needs > 0; poll takes whole ms).
+/// Shortest wait [s] (WaitSet::wait needs > 0).
 constexpr double kMinWaitS = 1e-5;
 
 /// The raw datagram: the same fields and size as msg::BenchPing (256 bytes).
@@ -117,8 +118,12 @@ class UdpSocket {
   /// Waits up to timeout_s for a datagram; true with `p` and the sender filled.
   bool receive(RawPing& p, sockaddr_in& from, double timeout_s) const {
     pollfd pfd{fd_, POLLIN, 0};
-    const int ms = timeout_s <= 0.0 ? 0 : static_cast<int>(timeout_s * 1e3) + 1;
-    if (poll(&pfd, 1, ms) <= 0) return false;
+    // ppoll: nanosecond timeout (poll's whole milliseconds would hold a pong back up to 1 ms).
+    const double t = timeout_s > 0.0 ? timeout_s : 0.0;
+    timespec ts{};
+    ts.tv_sec = static_cast<time_t>(t);
+    ts.tv_nsec = static_cast<long>((t - static_cast<double>(ts.tv_sec)) * 1e9);
+    if (ppoll(&pfd, 1, &ts, nullptr) <= 0) return false;
     socklen_t len = sizeof from;
     const ssize_t n = recvfrom(fd_, &p, sizeof p, 0, reinterpret_cast<sockaddr*>(&from), &len);
     return n == static_cast<ssize_t>(sizeof p);
@@ -165,11 +170,8 @@ std::vector<PingRecord> run_udp_pinger(const std::vector<std::string>& echo_comm
     const std::int64_t planned = t0 + static_cast<std::int64_t>(i) * period_ns;
     // Take pongs while waiting for the ping's planned time.
     for (double w = seconds_until(planned); w > 0.0; w = seconds_until(planned)) {
-      if (sock.receive(p, from, w > 1e-3 ? w - 1e-3 : 0.0)) {
+      if (sock.receive(p, from, w)) {
         record_pong(out, p.seq, p.echo_recv_ns, p.echo_sent_ns, dds::steady_now_ns());
-      } else if (w <= 1e-3) {
-        while (dds::steady_now_ns() < planned) {
-        }  // the last millisecond: poll() has ms resolution
       }
     }
     PingRecord& r = out[i];
