@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
       "heli-sensors and heli-controller over DDS. Waits for their heartbeats, arms, runs\n"
       "(publishing the attitude reference of every plant step), stops, and writes\n"
       "OUT/timeseries.csv (SI units), OUT/summary.json (metrics in deg and s, plus a 'timing'\n"
-      "object in us), OUT/supervisor.log and plots."};
+      "object in us), OUT/heartbeats.csv (every heartbeat taken), OUT/supervisor.log and plots."};
   heli::supervisor::SupervisorOptions o;
   heli::runtime::add_common_options(app, o.common, /*with_out=*/true);
   app.add_option("--startup-timeout", o.startup_timeout_s,
