@@ -23,11 +23,15 @@ function(heli_dds_sanitizer_env)
   endif()
 endfunction()
 
+# Header-only helpers shared by the tests (tests/support/: child processes, /dev/shm listing).
+set(HELI_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 function(heli_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   string(REPLACE "." "_" exe "test_${name}")
   add_executable(${exe} ${T_SOURCES})
   target_link_libraries(${exe} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${exe} PRIVATE ${HELI_TEST_SUPPORT_DIR})
   target_compile_definitions(${exe} PRIVATE HELI_DEPLOY_DIR="${HELI_DEPLOY_DIR}"
                                             HELI_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   heli_target_warnings(${exe})

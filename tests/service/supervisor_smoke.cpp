@@ -19,9 +19,13 @@
 #include <system_error>
 #include <vector>
 
+#include "process.hpp"
+
 extern char** environ;
 
 namespace {
+
+using heli::test::dds_shm_files;
 
 const std::string kSupervisor = std::string(HELI_BIN_DIR) + "/heli-supervisor";
 const std::string kScenario = std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml";
@@ -29,18 +33,6 @@ constexpr const char* kDomain = "140";
 constexpr int kExitConfig = 1;   // heli::runtime::kExitConfig
 constexpr int kExitRuntime = 2;  // heli::runtime::kExitRuntime
 constexpr int kExitOutput = 4;   // heli::runtime::kExitOutput
-
-std::set<std::string> dds_shm_files() {
-  std::set<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0 ||
-        name.rfind("fast_datasharing_", 0) == 0) {
-      files.insert(name);
-    }
-  }
-  return files;
-}
 
 std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p);

@@ -24,6 +24,7 @@
 #include "heli/dds/topics.hpp"
 #include "heli/dds/wait_set.hpp"
 #include "plant_statePubSubTypes.h"
+#include "process.hpp"
 
 extern char** environ;
 
@@ -64,29 +65,8 @@ ParticipantOptions options(const std::string& profile, int domain) {
   return o;
 }
 
-std::set<std::string> dds_shm_files() {
-  std::set<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = entry.path().filename().string();
-    // Port segments, their locks and semaphores (sem.fastrtps_*), data-sharing pools.
-    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0 ||
-        name.rfind("fast_datasharing_", 0) == 0) {
-      files.insert(name);
-    }
-  }
-  return files;
-}
-
-std::vector<std::string> new_files(const std::set<std::string>& before,
-                                   const std::set<std::string>& after) {
-  std::vector<std::string> out;
-  for (const std::string& f : after) {
-    if (before.count(f) == 0U) {
-      out.push_back(f);
-    }
-  }
-  return out;
-}
+using heli::test::dds_shm_files;
+using heli::test::new_files;
 
 // --- Child side ----------------------------------------------------------------------------------
 

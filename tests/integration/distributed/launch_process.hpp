@@ -2,10 +2,7 @@
 // Helpers of the distributed tests: start heli-launch as a child process with its output in a
 // file, wait for it with a safety timeout, read what it wrote. The timeouts are safety nets only
 // (a broken service fails the test instead of hanging it); no test asserts on timing.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -17,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-extern char** environ;
+#include "process.hpp"
 
 namespace heli::test {
 
@@ -27,6 +24,8 @@ inline const std::string kDeploy = std::string(HELI_DEPLOY_DIR);
 /// A whole heli-launch run on a loaded machine may take this long (safety net).
 constexpr std::chrono::seconds kLaunchTimeout{240};
 constexpr std::chrono::milliseconds kPollPeriod{20};
+/// heli-launch's own SIGTERM handling stops its services within its kTermGraceS.
+constexpr std::chrono::seconds kTermGrace{15};
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -37,56 +36,21 @@ inline bool contains(const std::string& text, const std::string& what) {
   return text.find(what) != std::string::npos;
 }
 
-/// Starts `exe` with `args`, its stdout+stderr to `out`; -1 on failure.
-inline pid_t spawn_program(const std::string& exe, std::vector<std::string> args,
-                           const std::filesystem::path& out) {
-  args.insert(args.begin(), exe);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
 /// Starts heli-launch with `args`, its stdout+stderr to `out`; -1 on failure.
 inline pid_t spawn_launch(std::vector<std::string> args, const std::filesystem::path& out) {
-  return spawn_program(kBin + "/heli-launch", std::move(args), out);
+  return spawn_process(kBin + "/heli-launch", std::move(args), out);
 }
 
-/// The exit code (128 + N when killed by signal N). After `timeout` heli-launch gets SIGTERM
-/// (it forwards it to its services), then SIGKILL; returns -1 then.
+/// heli-launch's exit code; after `timeout` it gets SIGTERM (forwarded to its services) and
+/// kTermGrace, then SIGKILL, and -1 is returned.
 inline int wait_launch(pid_t pid, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  for (;;) {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) break;
-    if (r < 0) return -1;
-    if (std::chrono::steady_clock::now() > end) {
-      kill(pid, SIGTERM);
-      std::this_thread::sleep_for(std::chrono::seconds(15));
-      if (waitpid(pid, &status, WNOHANG) != pid) {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-      }
-      return -1;
-    }
-    std::this_thread::sleep_for(kPollPeriod);
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return wait_process(pid, timeout, kTermGrace);
 }
 
 /// Runs `exe` to its end (bounded by kLaunchTimeout); its exit code, or -1.
 inline int run_program(const std::string& exe, std::vector<std::string> args,
                        const std::filesystem::path& out) {
-  const pid_t pid = spawn_program(exe, std::move(args), out);
+  const pid_t pid = spawn_process(exe, std::move(args), out);
   return pid < 0 ? -1 : wait_launch(pid, kLaunchTimeout);
 }
 

@@ -97,19 +97,6 @@ bool kill_service(pid_t pid, const std::string& service, int sig = SIGKILL) {
   return kill(pid, sig) == 0;
 }
 
-/// Fast DDS files in /dev/shm: port segments, their locks and semaphores, data-sharing pools.
-std::set<std::string> dds_shm_files() {
-  std::set<std::string> files;
-  for (const auto& entry : fs::directory_iterator("/dev/shm")) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0 ||
-        name.rfind("fast_datasharing_", 0) == 0) {
-      files.insert(name);
-    }
-  }
-  return files;
-}
-
 /// The /dev/shm files some live process has mapped or open (other runs on this machine).
 std::set<std::string> held_shm_files() {
   std::set<std::string> held;
