@@ -108,22 +108,21 @@ void write_csv(const fs::path& path, const std::vector<PingRecord>& recs) {
 /// The figures of one run, from its records.
 nlohmann::json run_figures(const std::vector<PingRecord>& recs) {
   std::vector<double> one_way, back, rtt, lateness;
-  std::uint64_t lost_out = 0, lost_back = 0;
+  std::uint64_t lost = 0;
   for (const PingRecord& r : recs) {
     lateness.push_back(static_cast<double>(r.sent_ns - r.planned_ns) * 1e-3);
     if (r.recv_ns == 0) {
       // Without the pong the echo's stamps are unknown: lost on one of the two ways.
-      ++lost_back;
+      ++lost;
       continue;
     }
     one_way.push_back(static_cast<double>(r.echo_recv_ns - r.sent_ns) * 1e-3);
     back.push_back(static_cast<double>(r.recv_ns - r.echo_sent_ns) * 1e-3);
     rtt.push_back(static_cast<double>(r.recv_ns - r.sent_ns) * 1e-3);
   }
-  (void)lost_out;
   return {{"pings", recs.size()},
           {"pongs", rtt.size()},
-          {"lost", lost_back},
+          {"lost", lost},
           {"one_way_ping_us", summary_json(heli::metrics::summarise_latency(one_way))},
           {"one_way_pong_us", summary_json(heli::metrics::summarise_latency(back))},
           {"round_trip_us", summary_json(heli::metrics::summarise_latency(rtt))},
