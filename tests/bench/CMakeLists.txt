@@ -7,3 +7,12 @@ if(HELI_BUILD_SERVICES)
   # heli-microbench then also holds the serialisation benchmarks (services/bench/CMakeLists.txt).
   target_compile_definitions(test_bench_microbench_smoke PRIVATE HELI_MICROBENCH_SERIALISATION=1)
 endif()
+
+# heli-bench's figure script (services/latency_bench/plot_bench.py) on a synthetic output folder
+# its generator writes: three PNGs, and exit 1 naming a broken bench.json. Python, run by
+# Debian's /usr/bin/python3 as heli-bench runs it; skipped (77) if that lacks matplotlib.
+add_test(NAME bench.plot_bench
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_bench_test.py
+                 ${CMAKE_SOURCE_DIR}/services/latency_bench/plot_bench.py)
+set_tests_properties(bench.plot_bench PROPERTIES TIMEOUT 600 LABELS "bench.plot_bench"
+                                                 SKIP_RETURN_CODE 77)

@@ -1,0 +1,679 @@
+#!/usr/bin/python3
+"""Figures of one heli-bench output folder (bench.json + its CSVs).
+
+Usage: plot_bench.py OUT_DIR     (writes OUT_DIR/latency_cdf.png, latency_hist.png, jitter.png)
+
+  latency_cdf.png   complementary CDF (1 - F, log y) of the one-way latency, one panel per rate:
+                    every baseline transport (ping one way) and, of the realtime system runs,
+                    every hop and sensor_to_actuator; colour = transport, line style = quantity.
+  latency_hist.png  at the highest rate, one panel per transport: log-binned histograms of the
+                    baseline one-way latency and of the realtime system run's hops.
+  jitter.png        over time, per rate (rows) and transport (columns): the realtime plant's tick
+                    lateness and the baseline pinger's send lateness, and the plant's tick period.
+
+Samples come from the CSVs; a latency whose CSV is missing is drawn from the histogram in
+bench.json (marked "hist"). Absent sections (no system runs, a missing hop) are left out.
+Exit 0 with the files written printed; 1 if bench.json is missing or invalid; 2 on bad usage;
+3 if matplotlib (python3-matplotlib) is missing.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only, no display needed
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    import numpy as np
+except ImportError as _e:
+    print(f"plot_bench: {sys.executable} cannot import {_e.name or _e}: install "
+          "python3-matplotlib", file=sys.stderr)
+    sys.exit(3)
+
+# Transports in the order heli-bench runs them; others (future ones) follow, sorted.
+TRANSPORT_ORDER = ("udp_socket", "dds_shm_datasharing", "dds_shm_copy", "dds_udp_loopback")
+TRANSPORT_COLOUR = {"udp_socket": "black", "dds_shm_datasharing": "tab:blue",
+                    "dds_shm_copy": "tab:green", "dds_udp_loopback": "tab:red"}
+SPARE_COLOURS = ("tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
+
+# Latency quantities of the CDF and histogram figures: key, label, line style, width.
+BASELINE_Q = ("baseline", "baseline one-way (ping)", "-", 1.3)
+HOP_QS = (
+    ("plant_to_sensors", "hop plant → sensors", (0, (5, 2)), 1.3),
+    ("sensors_to_controller", "hop sensors → controller", "-.", 1.3),
+    ("controller_to_plant", "hop controller → plant", ":", 1.7),
+    ("supervisor_to_controller", "hop supervisor → controller", (0, (3, 1, 1, 1, 1, 1)), 1.3),
+)
+E2E_Q = ("sensor_to_actuator", "end to end sensor → actuator", (0, (10, 2)), 2.4)
+QUANTITIES = (BASELINE_Q,) + HOP_QS + (E2E_Q,)
+HIST_COLOUR = {"baseline": "black", "plant_to_sensors": "tab:blue",
+               "sensors_to_controller": "tab:green", "controller_to_plant": "tab:red",
+               "supervisor_to_controller": "tab:purple", "sensor_to_actuator": "tab:orange"}
+
+MAX_SCATTER = 100_000  # points per time series before min/max decimation
+MAX_CDF_POINTS = 4_000  # vertices per CDF curve (tail kept in full)
+DPI = 110
+
+
+class Invalid(Exception):
+    """bench.json is not what heli-bench writes; the message says where and what."""
+
+
+# ---------------------------------------------------------------- loading and validation
+
+def _num(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def check_summary(s, where):
+    if not isinstance(s, dict):
+        raise Invalid(f"{where}: a latency summary must be an object, got {type(s).__name__}")
+    for key in ("count", "min", "p50", "p99", "max"):
+        if not _num(s.get(key)):
+            raise Invalid(f"{where}.{key}: missing or not a number")
+    hist = s.get("histogram_lo_hi_count", [])
+    if not isinstance(hist, list):
+        raise Invalid(f"{where}.histogram_lo_hi_count: must be a list of [lo, hi, count]")
+    for i, b in enumerate(hist):
+        if not (isinstance(b, list) and len(b) == 3 and all(_num(x) for x in b)):
+            raise Invalid(f"{where}.histogram_lo_hi_count[{i}]: must be [lo, hi, count] numbers")
+
+
+def check_run(r, where, section_keys):
+    if not isinstance(r, dict):
+        raise Invalid(f"{where}: must be an object, got {type(r).__name__}")
+    if not isinstance(r.get("transport"), str) or not r["transport"]:
+        raise Invalid(f"{where}.transport: missing or not a string")
+    if not _num(r.get("rate_hz")) or r["rate_hz"] <= 0:
+        raise Invalid(f"{where}.rate_hz: missing or not a positive number")
+    for key in section_keys:
+        if key not in r:
+            continue
+        sec = r[key]
+        if not isinstance(sec, dict):
+            raise Invalid(f"{where}.{key}: must be an object")
+        for name, s in sec.items():
+            check_summary(s, f"{where}.{key}.{name}")
+
+
+def load_report(out_dir):
+    path = os.path.join(out_dir, "bench.json")
+    if not os.path.isfile(path):
+        raise Invalid(f"{path}: not found (is {out_dir} a heli-bench output folder?)")
+    try:
+        with open(path, encoding="utf-8") as f:
+            rep = json.load(f)
+    except json.JSONDecodeError as e:
+        raise Invalid(f"{path}: not valid JSON: {e}") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise Invalid(f"{path}: cannot read: {e}") from None
+    try:
+        if not isinstance(rep, dict):
+            raise Invalid(f"top level must be an object, got {type(rep).__name__}")
+        if rep.get("tool", "heli-bench") != "heli-bench":
+            raise Invalid(f"tool is {rep.get('tool')!r}, expected 'heli-bench'")
+        for section in ("baselines", "system"):
+            if section in rep and not isinstance(rep[section], list):
+                raise Invalid(f"{section}: must be a list")
+        for i, b in enumerate(rep.get("baselines", [])):
+            check_run(b, f"baselines[{i}]", ())
+            for key in ("one_way_ping_us", "send_lateness_us"):
+                if key in b:
+                    check_summary(b[key], f"baselines[{i}].{key}")
+        for i, r in enumerate(rep.get("system", [])):
+            check_run(r, f"system[{i}]", ("hops", "end_to_end", "loop"))
+            if "samples_csv" in r and not isinstance(r["samples_csv"], dict):
+                raise Invalid(f"system[{i}].samples_csv: must be an object service -> path")
+    except Invalid as e:
+        raise Invalid(f"{path}: {e}") from None
+    return rep
+
+
+def warn(msg):
+    print(f"plot_bench: warning: {msg}", file=sys.stderr)
+
+
+def read_baseline_csv(path):
+    """Columns of a baseline CSV as int64 arrays, or None (with a warning) if unusable."""
+    if not os.path.isfile(path):
+        return None
+    want = ("seq", "planned_ns", "sent_ns", "echo_recv_ns", "echo_sent_ns", "recv_ns")
+    try:
+        with open(path, encoding="utf-8") as f:
+            header = f.readline().strip().split(",")
+            if tuple(header) != want:
+                warn(f"{path}: header {','.join(header)!r}, expected {','.join(want)!r}; ignored")
+                return None
+            data = np.loadtxt(f, delimiter=",", dtype=np.int64, ndmin=2)
+    except (OSError, ValueError) as e:
+        warn(f"{path}: unreadable ({e}); ignored")
+        return None
+    if data.shape[0] == 0:
+        return None
+    return {k: data[:, i] for i, k in enumerate(want)}
+
+
+def read_samples_csv(path):
+    """{channel: (t_s, value_us)} of a system samples CSV, or None if unusable."""
+    if not os.path.isfile(path):
+        return None
+    chans = {}
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            rows = csv.reader(f)
+            header = next(rows, None)
+            if header != ["channel", "t_ns", "value_ns"]:
+                warn(f"{path}: header {header!r}, expected channel,t_ns,value_ns; ignored")
+                return None
+            for n, row in enumerate(rows, start=2):
+                if not row:
+                    continue
+                if len(row) != 3:
+                    warn(f"{path}:{n}: {len(row)} fields, expected 3; row ignored")
+                    continue
+                try:
+                    t, v = int(row[1]), int(row[2])
+                except ValueError:
+                    warn(f"{path}:{n}: not integers; row ignored")
+                    continue
+                ts, vs = chans.setdefault(row[0], ([], []))
+                ts.append(t)
+                vs.append(v)
+    except (OSError, UnicodeDecodeError) as e:
+        warn(f"{path}: unreadable ({e}); ignored")
+        return None
+    return {c: (np.asarray(ts, dtype=np.float64) * 1e-9, np.asarray(vs, dtype=np.float64) * 1e-3)
+            for c, (ts, vs) in chans.items()}
+
+
+class Data:
+    """bench.json plus the samples of its CSVs, each read once."""
+
+    def __init__(self, out_dir, rep):
+        self.out_dir = out_dir
+        self.rep = rep
+        self.baselines = rep.get("baselines", [])
+        self.system = rep.get("system", [])
+        self._base_csv = {}
+        self._samples = {}
+
+    def baseline_csv(self, b):
+        name = b.get("csv")
+        if not isinstance(name, str) or not name:
+            return None
+        if name not in self._base_csv:
+            self._base_csv[name] = read_baseline_csv(os.path.join(self.out_dir, name))
+        return self._base_csv[name]
+
+    def baseline_one_way(self, b):
+        """One-way ping latency [us] of every answered ping (as heli-bench counts it)."""
+        d = self.baseline_csv(b)
+        if d is None:
+            return None
+        ok = (d["recv_ns"] != 0) & (d["echo_recv_ns"] != 0)
+        return (d["echo_recv_ns"][ok] - d["sent_ns"][ok]).astype(np.float64) * 1e-3
+
+    def baseline_send_lateness(self, b):
+        """(planned time since the first ping [s], sent - planned [us]) of every ping."""
+        d = self.baseline_csv(b)
+        if d is None:
+            return None
+        t = (d["planned_ns"] - d["planned_ns"][0]).astype(np.float64) * 1e-9
+        return t, (d["sent_ns"] - d["planned_ns"]).astype(np.float64) * 1e-3
+
+    def system_channel(self, r, channel, expected_count=None):
+        """(t_s, value_us) of one channel of a system run, from whichever samples CSV has it."""
+        found = []
+        for _service, rel in (r.get("samples_csv") or {}).items():
+            if not isinstance(rel, str):
+                continue
+            if rel not in self._samples:
+                self._samples[rel] = read_samples_csv(os.path.join(self.out_dir, rel))
+            chans = self._samples[rel]
+            if chans and channel in chans and chans[channel][0].size:
+                found.append(chans[channel])
+        if not found:
+            return None
+        if expected_count is not None:  # two services recording it: the one bench.json counted
+            return min(found, key=lambda tv: abs(tv[0].size - expected_count))
+        return found[0]
+
+
+def run_summary(r, channel):
+    for sec in ("hops", "end_to_end", "loop"):
+        s = (r.get(sec) or {}).get(channel)
+        if s is not None:
+            return s
+    return None
+
+
+def transports_of(runs):
+    names = {r["transport"] for r in runs}
+    known = [t for t in TRANSPORT_ORDER if t in names]
+    return known + sorted(names - set(known))
+
+
+def colours_for(transports):
+    spare = iter(SPARE_COLOURS * 4)
+    return {t: TRANSPORT_COLOUR.get(t) or next(spare) for t in transports}
+
+
+def labels_for(runs):
+    lab = {}
+    for r in runs:
+        lab.setdefault(r["transport"], r.get("transport_label") or r["transport"])
+    return lab
+
+
+def same_rate(a, b):
+    return abs(a - b) <= 1e-6 * max(a, b)
+
+
+def rates_of(runs):
+    rates = []
+    for r in runs:
+        if not any(same_rate(r["rate_hz"], x) for x in rates):
+            rates.append(float(r["rate_hz"]))
+    return sorted(rates)
+
+
+def realtime_runs(data):
+    return [r for r in data.system if r.get("mode") == "realtime"]
+
+
+def pick(runs, transport, rate, what):
+    """The run of that transport and rate (the first one if there are several)."""
+    match = [r for r in runs if r["transport"] == transport and same_rate(r["rate_hz"], rate)]
+    if len(match) > 1:
+        warn(f"{len(match)} {what} runs of {transport} at {rate:g} Hz; plotting "
+             f"{match[0].get('run', 'the first')}")
+    return match[0] if match else None
+
+
+def fmt_rate(rate):
+    return f"{rate:g} Hz"
+
+
+def fmt_us(v):
+    return f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
+
+
+def header(rep):
+    m = rep.get("machine") or {}
+    s = rep.get("settings") or {}
+    bits = [m.get("cpu"), m.get("kernel"),
+            f"{m['cores_online']} cores" if "cores_online" in m else None,
+            f"Fast DDS {m['fastdds_version']}" if "fastdds_version" in m else None,
+            f"{s['duration_s_per_run']:g} s per baseline run"
+            if _num(s.get("duration_s_per_run")) else None,
+            "--quick" if s.get("quick") else None]
+    return " · ".join(b for b in bits if b)
+
+
+def no_data(ax, text):
+    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", color="0.4",
+            fontsize=9)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+# ---------------------------------------------------------------- curves
+
+def ccdf_from_samples(x):
+    """Sorted x and the fraction of samples >= each, thinned to MAX_CDF_POINTS (tail kept)."""
+    x = np.sort(x[np.isfinite(x)])
+    n = x.size
+    if n == 0:
+        return None
+    y = (n - np.arange(n)) / n
+    if n > MAX_CDF_POINTS:
+        idx = np.unique(np.concatenate([
+            np.linspace(0, n - 1, MAX_CDF_POINTS // 2).round().astype(np.int64),
+            (n - np.geomspace(1, n, MAX_CDF_POINTS // 2)).round().astype(np.int64),
+            np.arange(max(0, n - 200), n)]))
+        idx = idx[(idx >= 0) & (idx < n)]
+        x, y = x[idx], y[idx]
+    return x, y
+
+
+def ccdf_from_histogram(s):
+    """Bin lower edges (the first clamped to min) and the fraction of samples at or above."""
+    bins = [b for b in s.get("histogram_lo_hi_count", []) if b[2] > 0]
+    total = sum(b[2] for b in bins)
+    if total <= 0:
+        return None
+    xs, ys = [], []
+    above = total
+    for lo, _hi, c in bins:
+        xs.append(max(lo, s["min"]))
+        ys.append(above / total)
+        above -= c
+    xs.append(s["max"])  # the largest sample: the last bin's share is still above
+    ys.append(bins[-1][2] / total)
+    return np.asarray(xs), np.asarray(ys)
+
+
+def positive(x):
+    return x[np.isfinite(x) & (x > 0)]
+
+
+def decimate(t, v, limit=MAX_SCATTER):
+    """At most `limit` points of a time series: per bucket its min and max, so spikes survive."""
+    n = t.size
+    if n <= limit:
+        return t, v, False
+    buckets = limit // 2
+    edges = np.linspace(0, n, buckets + 1).astype(np.int64)
+    keep = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        if b > a:
+            seg = v[a:b]
+            keep.append(a + int(np.argmin(seg)))
+            keep.append(a + int(np.argmax(seg)))
+    keep = np.unique(np.asarray(keep, dtype=np.int64))
+    return t[keep], v[keep], True
+
+
+def latency_series(data, rate):
+    """Every latency quantity at one rate: (transport, quantity key, samples or None, summary)."""
+    out = []
+    for t in transports_of(data.baselines + data.system):
+        b = pick(data.baselines, t, rate, "baseline")
+        if b is not None and "one_way_ping_us" in b:
+            out.append((t, "baseline", data.baseline_one_way(b), b["one_way_ping_us"], b))
+        r = pick(realtime_runs(data), t, rate, "realtime system")
+        if r is None:
+            continue
+        for key, *_ in HOP_QS + (E2E_Q,):
+            s = run_summary(r, key)
+            if s is None:
+                continue
+            tv = data.system_channel(r, key, s.get("count"))
+            out.append((t, key, None if tv is None else tv[1], s, r))
+    return out
+
+
+# ---------------------------------------------------------------- figures
+
+def plot_cdf(data, out_path):
+    runs = data.baselines + realtime_runs(data)
+    rates = rates_of(runs)
+    transports = transports_of(runs)
+    colour = colours_for(transports)
+    label = labels_for(data.baselines + data.system)
+    style = {q[0]: q for q in QUANTITIES}
+    n = max(1, len(rates))
+    ncols = min(n, 3)
+    nrows = math.ceil(n / ncols)
+    legend_in = 0.95  # figure height kept for the two legends [in]
+    height = 5.2 * nrows + 0.8 + legend_in
+    fig, axes = plt.subplots(nrows, ncols, figsize=(6.2 * ncols, height), squeeze=False,
+                             sharex=True, sharey=True)
+    flat = axes.ravel()
+    used_t, used_q, from_hist = set(), set(), False
+    for ax in flat[len(rates):]:
+        ax.set_visible(False)
+    if not rates:
+        flat[0].set_visible(True)
+        no_data(flat[0], "no baseline or realtime system runs in bench.json")
+    ymin = 1.0
+    for ax, rate in zip(flat, rates):
+        period_us = 1e6 / rate
+        notes = []
+        drawn = 0
+        for t, key, x, s, run in latency_series(data, rate):
+            curve = ccdf_from_samples(positive(x)) if x is not None else None
+            hist = curve is None
+            if hist:
+                curve = ccdf_from_histogram(s)
+            if curve is None:
+                continue
+            _k, _l, ls, lw = style[key]
+            ax.step(curve[0], curve[1], where="post", color=colour[t], ls=ls, lw=lw,
+                    alpha=0.55 if hist else 0.95)
+            ymin = min(ymin, float(curve[1].min()))
+            used_t.add(t)
+            used_q.add(key)
+            drawn += 1
+            if hist:
+                from_hist = True
+                notes.append(f"{key} of {t}: from histogram (no CSV)")
+            if key == "baseline" and run.get("lost"):
+                notes.append(f"{t}: {run['lost']} of {run.get('pings', '?')} pings lost "
+                             "(not in the curve)")
+        if drawn == 0:
+            no_data(ax, f"no latency data at {fmt_rate(rate)}")
+            continue
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        for frac, name in ((0.5, "p50"), (1e-2, "p99"), (1e-3, "p99.9")):
+            ax.axhline(frac, color="0.6", lw=0.7, ls="--", zorder=0)
+            ax.annotate(name, (1.0, frac), xycoords=("axes fraction", "data"), fontsize=7,
+                        color="0.4", ha="right", va="bottom")
+        ax.axvline(period_us, color="tab:orange", lw=1.0, ls="--", zorder=0)
+        ax.annotate(f"1 period = {fmt_us(period_us)} µs", (period_us, 1.0),
+                    xycoords=("data", "axes fraction"), rotation=90, fontsize=7,
+                    color="tab:orange", ha="right", va="top")
+        ax.set_title(f"{fmt_rate(rate)} loop / ping rate", fontsize=10)
+        ax.set_xlabel("one-way latency [µs] (log)")
+        ax.tick_params(labelbottom=True)  # also above a hidden panel of a ragged grid
+        ax.grid(True, which="both", alpha=0.25)
+        if notes:
+            ax.text(0.01, 0.01, "\n".join(notes), transform=ax.transAxes, fontsize=6.5,
+                    va="bottom", bbox=dict(facecolor="white", alpha=0.75, lw=0))
+    for row in axes:
+        if row[0].get_visible():
+            row[0].set_ylabel("fraction of samples ≥ latency  (1 − F, log)")
+    if used_t:
+        flat[0].set_ylim(bottom=max(ymin * 0.5, 1e-7), top=1.5)
+    handles_t = [Line2D([], [], color=colour[t], lw=2.2, label=label.get(t, t))
+                 for t in transports if t in used_t]
+    handles_q = [Line2D([], [], color="0.25", ls=ls, lw=lw, label=lab)
+                 for key, lab, ls, lw in QUANTITIES if key in used_q]
+    if from_hist:
+        handles_q.append(Line2D([], [], color="0.25", alpha=0.5, lw=1.3,
+                                label="faint: from bench.json histogram (no CSV)"))
+    if handles_t:
+        fig.legend(handles=handles_t, title="colour: transport", loc="lower left",
+                   bbox_to_anchor=(0.01, 0.0), fontsize=8, title_fontsize=8, ncol=2,
+                   frameon=False)
+        fig.legend(handles=handles_q, title="line: quantity (system: realtime runs)",
+                   loc="lower right", bbox_to_anchor=(0.99, 0.0), fontsize=8, title_fontsize=8,
+                   ncol=2, frameon=False)
+    fig.suptitle("One-way latency, complementary CDF (1 − F, log y: the tail) — heli-bench\n"
+                 + header(data.rep), fontsize=10)
+    fig.tight_layout(rect=(0, legend_in / height, 1, 1))
+    fig.savefig(out_path, dpi=DPI)
+    plt.close(fig)
+
+
+def plot_hist(data, out_path):
+    runs = data.baselines + realtime_runs(data)
+    rates = rates_of(runs)
+    label = labels_for(data.baselines + data.system)
+    style = {q[0]: q for q in QUANTITIES}
+    if not rates:
+        fig, ax = plt.subplots(figsize=(8, 4))
+        no_data(ax, "no baseline or realtime system runs in bench.json")
+        fig.savefig(out_path, dpi=DPI)
+        plt.close(fig)
+        return
+    rate = rates[-1]
+    series = latency_series(data, rate)
+    transports = transports_of(runs)
+    transports = [t for t in transports if any(s[0] == t for s in series)] or transports
+    n = len(transports)
+    ncols = 1 if n == 1 else 2
+    nrows = math.ceil(n / ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(7.5 * ncols, 3.8 * nrows + 0.8),
+                             squeeze=False, sharex=True)
+    flat = axes.ravel()
+    for ax in flat[n:]:
+        ax.set_visible(False)
+    # One set of log-spaced bins (20 per decade) for every panel, so the shapes compare.
+    lo, hi = math.inf, 0.0
+    for _t, _k, _x, s, _r in series:
+        if s.get("count", 0) > 0 and s["max"] > 0:
+            lo = min(lo, s["min"] if s["min"] > 0 else s["max"] / 1e3)
+            hi = max(hi, s["max"])
+    if hi <= 0:
+        lo, hi = 1.0, 10.0
+    d0, d1 = math.floor(math.log10(lo) * 20) / 20, math.ceil(math.log10(hi) * 20) / 20 + 0.05
+    edges = np.logspace(d0, d1, max(2, int(round((d1 - d0) * 20)) + 1))
+    for ax, t in zip(flat, transports):
+        mine = [s for s in series if s[0] == t]
+        if not mine:
+            no_data(ax, f"{label.get(t, t)}: nothing at {fmt_rate(rate)}")
+            continue
+        for _t, key, x, s, _r in mine:
+            _k, lab, ls, lw = style[key]
+            stats = f"p50 {fmt_us(s['p50'])}, p99 {fmt_us(s['p99'])}, max {fmt_us(s['max'])} µs"
+            if x is not None and positive(x).size:
+                x = positive(x)
+                ax.hist(x, bins=edges, weights=np.full(x.size, 1.0 / x.size), histtype="step",
+                        color=HIST_COLOUR[key], ls=ls, lw=lw, label=f"{lab}: {stats}")
+            else:
+                bins = [b for b in s.get("histogram_lo_hi_count", []) if b[2] > 0]
+                total = sum(b[2] for b in bins)
+                if total <= 0:
+                    continue
+                e = [bins[0][0]] + [b[1] for b in bins]
+                w = [b[2] / total for b in bins]
+                ax.stairs(w, e, color=HIST_COLOUR[key], ls=ls, lw=lw, alpha=0.6,
+                          label=f"{lab} (bench.json histogram): {stats}")
+        ax.axvline(1e6 / rate, color="tab:orange", lw=1.0, ls="--")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(label.get(t, t), fontsize=10)
+        ax.set_ylabel("fraction of samples per bin (log)")
+        ax.grid(True, which="both", alpha=0.25)
+        lo_y, hi_y = ax.get_ylim()
+        ax.set_ylim(lo_y, hi_y * 10 ** (0.13 * (1 + len(mine))))  # headroom for the legend
+        ax.legend(loc="upper right", fontsize=7)
+    for ax in flat[max(0, n - ncols):n]:
+        ax.set_xlabel("one-way latency [µs] (log; 20 bins per decade; dashed: 1 period)")
+        ax.tick_params(labelbottom=True)
+    fig.suptitle(f"Latency histograms at {fmt_rate(rate)}: baseline one-way ping vs the realtime "
+                 "system run's hops and end to end — heli-bench\n" + header(data.rep),
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=DPI)
+    plt.close(fig)
+
+
+def plot_jitter(data, out_path):
+    rt = realtime_runs(data)
+    runs = data.baselines + rt
+    rates = rates_of(runs)
+    transports = transports_of(runs)
+    colour = colours_for(transports)
+    label = labels_for(data.baselines + data.system)
+    rows = []  # (rate, "lateness" | "period")
+    for rate in rates:
+        rows.append((rate, "lateness"))
+        if any(same_rate(r["rate_hz"], rate) and run_summary(r, "plant_period") for r in rt):
+            rows.append((rate, "period"))
+    if not rows:
+        fig, ax = plt.subplots(figsize=(8, 4))
+        no_data(ax, "no baseline or realtime system runs in bench.json")
+        fig.savefig(out_path, dpi=DPI)
+        plt.close(fig)
+        return
+    ncols = len(transports)
+    fig, axes = plt.subplots(len(rows), ncols, squeeze=False,
+                             figsize=(4.3 * ncols + 0.6, 2.4 * len(rows) + 1.0))
+    for i, (rate, what) in enumerate(rows):
+        period_us = 1e6 / rate
+        for j, t in enumerate(transports):
+            ax = axes[i][j]
+            b = pick(data.baselines, t, rate, "baseline") if what == "lateness" else None
+            r = pick(rt, t, rate, "realtime system")
+            notes, drawn = [], 0
+            if what == "lateness":
+                tv = data.baseline_send_lateness(b) if b is not None else None
+                if tv is not None:
+                    x, y, thinned = decimate(*tv)
+                    ax.scatter(x, y, s=2, color="0.55", lw=0, rasterized=True,
+                               label="baseline send lateness (sent − planned)")
+                    drawn += 1
+                    s = b.get("send_lateness_us")
+                    if s:
+                        notes.append(f"send: p99 {fmt_us(s['p99'])}, max {fmt_us(s['max'])} µs")
+                    if thinned:
+                        notes.append(f"send: min/max-decimated from {tv[0].size} points")
+                elif b is not None:
+                    notes.append("baseline CSV missing")
+            chan = "plant_tick_lateness" if what == "lateness" else "plant_period"
+            s = run_summary(r, chan) if r is not None else None
+            if s is not None:
+                tv = data.system_channel(r, chan, s.get("count"))
+                if tv is not None:
+                    x, y, thinned = decimate(*tv)
+                    ax.scatter(x, y, s=2.5, color=colour[t], lw=0, rasterized=True,
+                               label=f"system {chan.replace('_', ' ')}")
+                    drawn += 1
+                    if thinned:
+                        notes.append(f"plant: min/max-decimated from {tv[0].size} points")
+                else:
+                    notes.append(f"{chan}: no samples CSV")
+                notes.append(f"plant: p99 {fmt_us(s['p99'])}, max {fmt_us(s['max'])} µs")
+            if drawn == 0:
+                why = "\n".join(notes) or ("no baseline or realtime system run"
+                                           if what == "lateness" else "no realtime system run")
+                no_data(ax, f"{fmt_rate(rate)} {chan.replace('_', ' ')}:\n{why}")
+            else:
+                if what == "lateness":
+                    ax.set_yscale("symlog", linthresh=1.0, linscale=0.5)
+                    ax.axhline(period_us, color="tab:orange", lw=0.9, ls="--",
+                               label=f"1 period ({fmt_us(period_us)} µs)")
+                    ax.set_ylabel(f"{fmt_rate(rate)}: lateness\n[µs] (symlog)", fontsize=8)
+                else:
+                    ax.axhline(period_us, color="tab:orange", lw=0.9, ls="--",
+                               label=f"nominal {fmt_us(period_us)} µs")
+                    ax.set_ylabel(f"{fmt_rate(rate)}: tick\nperiod [µs]", fontsize=8)
+                ax.grid(True, which="both", alpha=0.25)
+                ax.legend(loc="upper right", fontsize=6.5, markerscale=3)
+                if notes:
+                    ax.text(0.01, 0.02, "\n".join(notes), transform=ax.transAxes, fontsize=6.5,
+                            va="bottom", bbox=dict(facecolor="white", alpha=0.75, lw=0))
+                ax.set_xlabel("time since run start [s]", fontsize=8)
+            ax.tick_params(labelsize=7)
+            if i == 0:
+                ax.set_title(label.get(t, t), fontsize=9)
+    fig.suptitle("Timing jitter over time: realtime plant tick lateness and period (colour), "
+                 "baseline pinger send lateness (grey);\nseparate runs, each from its own start; "
+                 "dashed: one period — heli-bench\n" + header(data.rep),
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=DPI)
+    plt.close(fig)
+
+
+FIGURES = (("latency_cdf.png", plot_cdf), ("latency_hist.png", plot_hist),
+           ("jitter.png", plot_jitter))
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        print(__doc__, file=sys.stderr if len(argv) != 2 else sys.stdout)
+        return 0 if len(argv) == 2 else 2
+    out_dir = argv[1]
+    try:
+        rep = load_report(out_dir)
+    except Invalid as e:
+        print(f"plot_bench: {e}", file=sys.stderr)
+        return 1
+    data = Data(out_dir, rep)
+    for name, fn in FIGURES:
+        path = os.path.join(out_dir, name)
+        fn(data, path)
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
