@@ -9,6 +9,7 @@ add_subdirectory(scenario)   # heli_scenario: scenario schema, reference signals
 add_subdirectory(config)     # heli_config: YAML loaders for all of the above (yaml-cpp)
 add_subdirectory(sim)        # heli_sim: the closed-loop stepper shared by heli-sim and services
 add_subdirectory(report)     # heli_report: CSV, summary.json and plots of a run
+add_subdirectory(probe)      # heli_probe: loop latency channels, CPU / RSS / allocation cost
 if(HELI_BUILD_SERVICES)
   add_subdirectory(dds)      # heli_dds: participant, typed writers/readers, IDL <-> library conversions
   add_subdirectory(runtime)  # heli_runtime: service CLI, logging, heartbeat, loop stats, pacer

@@ -40,11 +40,6 @@ function(heli_add_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${name}")
 endfunction()
 
-# Counting global allocator for the tests that prove a loop allocates nothing.
-add_library(heli_test_counting_allocator STATIC support/counting_allocator.cpp)
-target_include_directories(heli_test_counting_allocator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-heli_target_warnings(heli_test_counting_allocator)
-
 add_subdirectory(unit/math)
 add_subdirectory(unit/model)
 add_subdirectory(unit/linear_hover)

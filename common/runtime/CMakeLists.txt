@@ -1,6 +1,7 @@
 # heli_runtime: what every DDS service process shares (HELI_BUILD_SERVICES=ON only): the common
-# command line, logger set-up, heartbeat publishing, loop period statistics, a realtime pacer and
-# the mode-command follower. Service layer: may use CLI11, spdlog and Fast DDS (via heli_dds).
+# command line, logger set-up, heartbeat publishing, loop period statistics, a realtime pacer,
+# the mode-command follower and the --stats output of the loop probe. Service layer: may use
+# CLI11, spdlog and Fast DDS (via heli_dds).
 add_library(heli_runtime STATIC
   src/options.cpp
   src/logging.cpp
@@ -8,8 +9,10 @@ add_library(heli_runtime STATIC
   src/loop_stats.cpp
   src/pacer.cpp
   src/mode_follower.cpp
-  src/service_main.cpp)
+  src/service_main.cpp
+  src/stats.cpp
+  src/process.cpp)
 target_include_directories(heli_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(heli_runtime PUBLIC heli_dds heli_config heli_sim CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(heli_runtime PUBLIC heli_dds heli_config heli_sim heli_probe CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(heli_runtime PRIVATE HELI_DEPLOY_DIR_DEFAULT="${HELI_DEPLOY_DIR}")
 heli_target_warnings(heli_runtime)

@@ -8,6 +8,7 @@
 
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/topics.hpp"
+#include "heli/runtime/stats.hpp"
 
 namespace heli::services {
 namespace {
@@ -36,11 +37,11 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
       log_(std::move(log)),
       heartbeat_(p, dds::ServiceId::kController),
       mode_(p, ws, opts.run_id),
-      sample_reader_(p, dds::kTopicSensorSample, dds::kQosLoopStream),
-      reference_reader_(p, dds::kTopicAttitudeReference, dds::kQosLoopStream),
-      command_writer_(p, dds::kTopicActuatorCommand, dds::kQosLoopStream,
+      sample_reader_(p, dds::kTopicSensorSample, opts.loop_qos),
+      reference_reader_(p, dds::kTopicAttitudeReference, opts.loop_qos),
+      command_writer_(p, dds::kTopicActuatorCommand, opts.loop_qos,
                       dds::deadline_for_rate(inputs.scenario.controller_rate_hz)),
-      telemetry_writer_(p, dds::kTopicControllerTelemetry, dds::kQosLoopStream,
+      telemetry_writer_(p, dds::kTopicControllerTelemetry, opts.loop_qos,
                         dds::deadline_for_rate(inputs.scenario.controller_rate_hz)) {
   ws_.attach(sample_reader_);
   ws_.attach(reference_reader_);
@@ -67,6 +68,13 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   output_ = trim_output_;
   deadline_s_ = dds::deadline_for_rate(sc.plant_rate_hz);
   last_step_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
+  const std::size_t cap = runtime::channel_capacity(last_step_);
+  sample_hop_ = &probe_.add_channel("sensors_to_controller",
+                                    "SensorSample stamp_ns -> taken by the controller [ns]", cap);
+  reference_hop_ =
+      &probe_.add_channel("supervisor_to_controller",
+                          "AttitudeReference stamp_ns -> taken by the controller [ns]", cap);
+  compute_ = &probe_.add_channel("adrc_update", "one ThreeChannelAdrc::update() [ns]", cap);
   log_->info("controller: preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
              inputs.controller.preset_name, controller_every_, h,
              kFailsafeDeadlines * deadline_s_ * 1e3);
@@ -86,11 +94,15 @@ void ControllerApp::answer(std::uint64_t k) noexcept {
     in.measured = s.attitude;
     in.measured_rates_radps = s.gyro_radps;
     in.dt_s = dt_s_ * static_cast<double>(controller_every_);  // as sim::ClosedLoop::step
+    const std::int64_t t0 = dds::steady_now_ns();
     output_ = adrc_.update(in);
+    const std::int64_t t1 = dds::steady_now_ns();
+    compute_->record(t1, t1 - t0);
     ++counters_.updates;
   }
   dds::to_msg(output_, k, command_msg_);
   command_msg_.sim_time_s(sample_.sim_time_s());
+  command_msg_.sensor_stamp_ns(sample_.stamp_ns());  // the plant's sensor -> actuator latency
   dds::stamp(command_msg_, ++command_seq_);
   command_writer_.write(command_msg_);
   dds::to_msg(output_, sample_.sim_time_s(), telemetry_msg_);
@@ -194,6 +206,7 @@ bool ControllerApp::lifecycle() noexcept {
   if (changed && mode_.mode() == dds::Mode::kRun && !running_) {
     running_ = true;
     last_valid_sample_ns_ = dds::steady_now_ns();  // the failsafe clock starts with the run
+    probe_.start_run(last_valid_sample_ns_);
     heartbeat_.set_state(dds::ServiceState::kRunning);
     heartbeat_.publish_now(&periods_);
     log_->info(
@@ -220,11 +233,17 @@ int ControllerApp::run() {
     ++heartbeat_.counters().loop_count;
     const bool lockstep = mode_.clock() == dds::ClockMode::kLockstep;
     // References first: in lockstep the pair of step k is then complete when its sample is seen.
+    if (running_) probe_.iteration();
     while (reference_reader_.take_next(scratch_reference_)) {
-      if (running_) on_reference(lockstep);
+      if (!running_) continue;
+      const std::int64_t now_ns = dds::steady_now_ns();
+      reference_hop_->record(now_ns, now_ns - scratch_reference_.stamp_ns());
+      on_reference(lockstep);
     }
     while (sample_reader_.take_next(scratch_sample_)) {
       if (running_) {
+        const std::int64_t now_ns = dds::steady_now_ns();
+        sample_hop_->record(now_ns, now_ns - scratch_sample_.stamp_ns());
         on_sample(lockstep);
       } else {
         ++counters_.before_run;
@@ -239,6 +258,7 @@ int ControllerApp::run() {
     heartbeat_.counters().deadline_missed = command_writer_.offered_deadline_missed();
     heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
   }
+  probe_.end_run(dds::steady_now_ns());
   heartbeat_.set_state(dds::ServiceState::kStopping);
   heartbeat_.publish_now(&periods_);
   const runtime::PeriodSummary s = periods_.summary();
@@ -250,7 +270,16 @@ int ControllerApp::run() {
       counters_.rejected_samples, counters_.rejected_references, adrc_.rejected_inputs(),
       counters_.failsafe_entries, counters_.failsafe_commands, counters_.before_run,
       heartbeat_.counters().seq_gaps, s.p50_us, s.p99_us, s.max_us);
-  return runtime::kExitOk;
+  probe_.set_counter("adrc_updates", counters_.updates);
+  probe_.set_counter("commands", counters_.commands);
+  probe_.set_counter("republished", counters_.republished);
+  probe_.set_counter("rejected_samples", counters_.rejected_samples);
+  probe_.set_counter("rejected_references", counters_.rejected_references);
+  probe_.set_counter("rejected_by_adrc", adrc_.rejected_inputs());
+  probe_.set_counter("failsafe_entries", counters_.failsafe_entries);
+  probe_.set_counter("sample_seq_gaps", heartbeat_.counters().seq_gaps);
+  probe_.set_counter("command_offered_deadline_missed", command_writer_.offered_deadline_missed());
+  return runtime::write_stats(probe_, opts_, *log_);
 }
 
 }  // namespace heli::services

@@ -31,6 +31,7 @@
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
+#include "heli/probe/loop_probe.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/loop_stats.hpp"
 #include "heli/runtime/mode_follower.hpp"
@@ -85,6 +86,10 @@ class ControllerApp {
   dds::Writer<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_writer_;
   dds::Writer<msg::ControllerTelemetry, msg::ControllerTelemetryPubSubType> telemetry_writer_;
   runtime::LoopStats periods_;
+  probe::LoopProbe probe_{"controller"};
+  probe::Channel* sample_hop_{nullptr};     // sensors_to_controller [ns]
+  probe::Channel* reference_hop_{nullptr};  // supervisor_to_controller [ns]
+  probe::Channel* compute_{nullptr};        // adrc_update [ns]
 
   control::ThreeChannelAdrc adrc_;
   control::NominalModel nominal_;

@@ -1,13 +1,18 @@
-// heli-bench: latency benchmarks. This part measures the raw baselines every figure of ours is
-// compared against, in the same run on the same machine: a plain UDP ping-pong on 127.0.0.1 and
-// a Fast DDS ping-pong between two processes with the loop topics' QoS, per transport and rate.
+// heli-bench: latency benchmarks. First the raw baselines every figure of ours is compared
+// against, in the same run on the same machine: a plain UDP ping-pong on 127.0.0.1 and a Fast
+// DDS ping-pong between two processes with the loop topics' QoS, per transport and rate. Then
+// the distributed system itself (system_runs.hpp): per-hop and end-to-end latency, loop timing
+// and cost from each service's loop probe, as ratios to the baseline of the same transport.
 // Output: OUT/bench.json (every figure with its unit, the settings and the machine),
-// OUT/<run>.csv (every ping's stamps), OUT/bench.md (a table).
+// OUT/<run>.csv (every ping's stamps), OUT/system/<run>/ (the runs' logs, stats and samples),
+// OUT/bench.md (tables, targets), OUT/*.png (plot_bench.py).
 #include <fastrtps/config.h>
 #include <sys/utsname.h>
+#include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +25,10 @@
 
 #include "heli/dds/topics.hpp"
 #include "heli/metrics/latency.hpp"
+#include "heli/probe/latency_json.hpp"
+#include "heli/runtime/process.hpp"
 #include "ping_pong.hpp"
+#include "system_runs.hpp"
 
 namespace {
 
@@ -54,6 +62,66 @@ constexpr Transport kTransports[] = {
      heli::dds::kQosLoopStreamCopy},
 };
 
+/// The system runs' transports: a participant profile and loop QoS per DDS baseline.
+struct SystemTransport {
+  const char* name;  ///< the DDS baseline it is compared with
+  const char* participant;
+  const char* qos;
+};
+constexpr SystemTransport kSystemTransports[] = {
+    {"dds_shm_datasharing", heli::dds::kProfileShm, heli::dds::kQosLoopStream},
+    {"dds_shm_copy", heli::dds::kProfileShm, heli::dds::kQosLoopStreamCopy},
+    {"dds_udp_loopback", heli::dds::kProfileUdpLoopback, heli::dds::kQosLoopStreamCopy},
+};
+
+/// Busy threads that load the machine during the benchmark (--load), stopped on destruction.
+class Load {
+ public:
+  explicit Load(int threads) {
+    for (int i = 0; i < threads; ++i) {
+      threads_.emplace_back([this] {
+        volatile std::uint64_t x = 0;
+        while (!stop_.load(std::memory_order_relaxed)) x = x + 1;
+      });
+    }
+  }
+  ~Load() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+  Load(const Load&) = delete;
+  Load& operator=(const Load&) = delete;
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> threads_;
+};
+
+/// Three significant digits, for the tables.
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+std::string rate_name(double rate) {
+  return std::to_string(std::lround(rate)) + "hz";
+}
+
+/// Runs plot_bench.py on OUT; a failure is a warning (the figures are extras to bench.json).
+void plot(const std::string& out_dir) {
+  const std::string log = (fs::path(out_dir) / "plot_bench.log").string();
+  const pid_t pid =
+      heli::runtime::spawn_logged({"/usr/bin/python3", HELI_BENCH_PLOT_SCRIPT, out_dir}, log);
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "heli-bench: plots not written (see %s)\n", log.c_str());
+    return;
+  }
+  std::printf("plots: %s/latency_cdf.png, latency_hist.png, jitter.png\n", out_dir.c_str());
+}
+
 std::string self_exe() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -64,16 +132,6 @@ std::string default_profiles_file() {
   const char* dir = std::getenv("HELI_DEPLOY_DIR");
   const fs::path deploy = (dir != nullptr && dir[0] != '\0') ? dir : HELI_DEPLOY_DIR_DEFAULT;
   return (deploy / "dds" / "profiles.xml").string();
-}
-
-nlohmann::json summary_json(const heli::metrics::LatencySummary& s) {
-  nlohmann::json hist = nlohmann::json::array();
-  for (const auto& b : s.histogram) hist.push_back({b.lo_us, b.hi_us, b.count});
-  return {{"unit", "us"},       {"count", s.count},
-          {"min", s.min_us},    {"p50", s.p50_us},
-          {"p90", s.p90_us},    {"p99", s.p99_us},
-          {"p99_9", s.p999_us}, {"max", s.max_us},
-          {"mean", s.mean_us},  {"histogram_lo_hi_count", hist}};
 }
 
 nlohmann::json machine_json() {
@@ -123,10 +181,10 @@ nlohmann::json run_figures(const std::vector<PingRecord>& recs) {
   return {{"pings", recs.size()},
           {"pongs", rtt.size()},
           {"lost", lost},
-          {"one_way_ping_us", summary_json(heli::metrics::summarise_latency(one_way))},
-          {"one_way_pong_us", summary_json(heli::metrics::summarise_latency(back))},
-          {"round_trip_us", summary_json(heli::metrics::summarise_latency(rtt))},
-          {"send_lateness_us", summary_json(heli::metrics::summarise_latency(lateness))}};
+          {"one_way_ping_us", heli::probe::to_json(heli::metrics::summarise_latency(one_way))},
+          {"one_way_pong_us", heli::probe::to_json(heli::metrics::summarise_latency(back))},
+          {"round_trip_us", heli::probe::to_json(heli::metrics::summarise_latency(rtt))},
+          {"send_lateness_us", heli::probe::to_json(heli::metrics::summarise_latency(lateness))}};
 }
 
 }  // namespace
@@ -137,7 +195,12 @@ int main(int argc, char** argv) {
       "between two processes for each transport (plain UDP on 127.0.0.1; Fast DDS over SHM\n"
       "with and without data-sharing; Fast DDS over UDPv4 loopback) and rate, on a fixed send\n"
       "plan (no coordinated omission). One-way latency [us] = echo's receive stamp - send stamp\n"
-      "(one steady clock on one host). Writes OUT/bench.json, OUT/bench.md, OUT/<run>.csv."};
+      "(one steady clock on one host). Then runs the distributed system (heli-launch) per DDS\n"
+      "transport and rate in real time, and in lockstep at 1000 Hz, on\n"
+      "deploy/scenarios/bench_hover_<rate>hz.yaml, and reports each service's per-hop latency,\n"
+      "sensor -> actuator latency, loop round, tick lateness against the plan, CPU, RSS and\n"
+      "allocations, with ratios to the ping-pong of the same transport and rate. Writes\n"
+      "OUT/bench.json, OUT/bench.md, OUT/<run>.csv, OUT/system/<run>/, OUT/*.png."};
   std::string out_dir = "build/bench";
   bool quick = false;
   double duration_s = 0.0;
@@ -149,13 +212,24 @@ int main(int argc, char** argv) {
   int pinger_port = 0;
   std::string echo_profile, echo_qos;
   app.add_option("--out", out_dir, "output folder (default build/bench)");
-  app.add_flag("--quick", quick, "1 s per run at 1000 Hz only (under a minute in all)");
+  app.add_flag("--quick", quick, "1 s per run at 1000 Hz only (about a minute in all)");
   app.add_option("--duration", duration_s, "[s] per run (default 10, --quick 1)");
   app.add_option("--rates", rates, "[Hz] ping rates (default 100 500 1000; --quick 1000)");
   app.add_option("--transports", only,
                  "subset of: udp_socket dds_shm_datasharing dds_shm_copy dds_udp_loopback");
   app.add_option("--domain", domain, "DDS domain id (default 42)")->check(CLI::Range(0, 232));
   app.add_option("--profiles", profiles, "Fast DDS XML profiles file (default deploy's)");
+  std::vector<std::string> parts{"baselines", "system"};
+  int load_threads = 0;
+  bool no_plots = false;
+  std::string bin_dir;
+  app.add_option("--parts", parts, "what to run: baselines, system (default both)")
+      ->check(CLI::IsMember({"baselines", "system"}));
+  app.add_option("--load", load_threads,
+                 "busy-loop threads running during the whole benchmark (0 = idle machine)")
+      ->check(CLI::Range(0, 64));
+  app.add_option("--bin-dir", bin_dir, "folder of heli-launch and the services (default: ours)");
+  app.add_flag("--no-plots", no_plots, "skip plot_bench.py");
   app.add_option("--role", role, "internal: udp-echo | dds-echo")->group("");
   app.add_option("--pinger-port", pinger_port, "internal")->group("");
   app.add_option("--echo-profile", echo_profile, "internal")->group("");
@@ -229,13 +303,68 @@ int main(int argc, char** argv) {
                         {"domain", domain},
                         {"profiles_file", profiles},
                         {"quick", quick}};
+  report["settings"]["parts"] = parts;
+  report["settings"]["load_threads"] = load_threads;
   report["baselines"] = nlohmann::json::array();
+  report["system"] = nlohmann::json::array();
   const std::string exe = self_exe();
-  const std::size_t total = transports.size() * rates.size();
+  const bool want_baselines = std::count(parts.begin(), parts.end(), "baselines") > 0;
+  const bool want_system = std::count(parts.begin(), parts.end(), "system") > 0;
+
+  // The system matrix: realtime at every rate with a bench scenario, lockstep at 1000 Hz.
+  std::vector<heli::bench::SystemRun> system_runs;
+  const fs::path scenarios =
+      fs::path(default_profiles_file()).parent_path().parent_path() / "scenarios";
+  for (const std::string mode : {"realtime", "lockstep"}) {
+    for (double rate : rates) {
+      if (!want_system || (mode == "lockstep" && rate != 1000.0)) continue;
+      const fs::path sc = scenarios / ("bench_hover_" + rate_name(rate) + ".yaml");
+      if (!fs::is_regular_file(sc)) {
+        if (mode == "realtime") {
+          std::printf("note: no system run at %.0f Hz: %s does not exist\n", rate, sc.c_str());
+        }
+        continue;
+      }
+      for (const SystemTransport& st : kSystemTransports) {
+        const bool selected =
+            std::any_of(transports.begin(), transports.end(),
+                        [&](const Transport* t) { return std::string(t->name) == st.name; });
+        if (!selected) continue;
+        heli::bench::SystemRun r;
+        r.transport = st.name;
+        r.name = "system_" + std::string(st.name) + "_" + rate_name(rate) + "_" + mode;
+        for (const Transport& t : kTransports) {
+          if (r.transport == t.name) r.label = t.label;
+        }
+        r.profile = st.participant;
+        r.loop_qos = st.qos;
+        r.mode = mode;
+        r.rate_hz = rate;
+        r.scenario = sc.string();
+        r.duration_s = duration_s;
+        system_runs.push_back(r);
+      }
+    }
+  }
+  const std::string bins = bin_dir.empty() ? fs::path(exe).parent_path().string() : bin_dir;
+  heli::bench::SystemSetup sys_setup;
+  sys_setup.launch_exe = (fs::path(bins) / "heli-launch").string();
+  sys_setup.profiles_file = profiles;
+  sys_setup.domain = domain;
+  sys_setup.out_dir = out_dir;
+  if (want_system && !fs::is_regular_file(sys_setup.launch_exe)) {
+    std::fprintf(stderr, "heli-bench: --bin-dir: %s has no heli-launch\n", bins.c_str());
+    return kExitConfig;
+  }
+
+  const Load load(load_threads);
+  const std::size_t total =
+      (want_baselines ? transports.size() * rates.size() : 0) + system_runs.size();
   std::size_t n = 0;
   int rc = kExitOk;
   for (double rate : rates) {
     for (const Transport* t : transports) {
+      if (!want_baselines) break;
       ++n;
       heli::bench::PingPlan plan;
       plan.rate_hz = rate;
@@ -277,6 +406,31 @@ int main(int argc, char** argv) {
       report["baselines"].push_back(fig);
     }
   }
+  for (const heli::bench::SystemRun& r : system_runs) {
+    ++n;
+    std::printf("[%zu/%zu] system, %-31s %6.0f Hz, %s, %.0f s ...", n, total, r.label.c_str(),
+                r.rate_hz, r.mode.c_str(), r.duration_s);
+    std::fflush(stdout);
+    try {
+      nlohmann::json e = heli::bench::run_system(r, sys_setup);
+      const auto fig = [&](const char* sec, const char* name) {
+        return e.contains(sec) && e[sec].contains(name) ? e[sec][name]["p50"].get<double>() : 0.0;
+      };
+      std::printf(
+          " hops p50 %.0f/%.0f/%.0f us, sensor->actuator p50 %.0f us, round p50 %.0f us, "
+          "exit %d\n",
+          fig("hops", "plant_to_sensors"), fig("hops", "sensors_to_controller"),
+          fig("hops", "controller_to_plant"), fig("end_to_end", "sensor_to_actuator"),
+          fig("end_to_end", "loop_round"), e["exit_code"].get<int>());
+      report["system"].push_back(e);
+    } catch (const std::exception& e) {
+      std::printf(" FAILED\n");
+      std::fprintf(stderr, "heli-bench: %s: %s\n", r.name.c_str(), e.what());
+      rc = kExitRuntime;
+    }
+  }
+  heli::bench::add_ratios(report["system"], report["baselines"]);
+  report["targets"] = heli::bench::check_targets(report["system"]);
   // Ratios to the plain socket at the same rate: what the middleware adds on this machine.
   for (auto& b : report["baselines"]) {
     for (const auto& u : report["baselines"]) {
@@ -315,11 +469,52 @@ int main(int argc, char** argv) {
                         : "-");
       md << line;
     }
+    if (!report["system"].empty()) {
+      md << "\n| system run | mode | rate [Hz] | plant->sensors p50 / p99 [us] | "
+            "sensors->controller | "
+            "controller->plant | sensor->actuator | loop round | tick lateness | deadline misses | "
+            "CPU max [% core] | allocs / iteration max |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto& e : report["system"]) {
+        const auto pair = [&](const char* sec, const char* name) {
+          if (!e.contains(sec) || !e[sec].contains(name)) return std::string("-");
+          char b[64];
+          std::snprintf(b, sizeof b, "%.0f / %.0f", e[sec][name]["p50"].get<double>(),
+                        e[sec][name]["p99"].get<double>());
+          return std::string(b);
+        };
+        double cpu = 0.0, allocs = 0.0;
+        if (e.contains("cost")) {
+          for (const auto& [svc, c] : e["cost"].items()) {
+            cpu = std::max(cpu, c["cpu_pct_of_one_core"].get<double>());
+            allocs = std::max(allocs, c["allocations_per_iteration_loop_thread"].get<double>());
+          }
+        }
+        const std::string misses =
+            e.contains("deadline_missed") ? e["deadline_missed"]["total"].dump() : "-";
+        md << "| " << e["transport_label"].get<std::string>() << " | "
+           << e["mode"].get<std::string>() << " | " << e["rate_hz"].get<double>() << " | "
+           << pair("hops", "plant_to_sensors") << " | " << pair("hops", "sensors_to_controller")
+           << " | " << pair("hops", "controller_to_plant") << " | "
+           << pair("end_to_end", "sensor_to_actuator") << " | " << pair("end_to_end", "loop_round")
+           << " | " << pair("loop", "plant_tick_lateness") << " | " << misses << " | "
+           << short_number(cpu) << " | " << short_number(allocs) << " |\n";
+      }
+      md << "\n| target (shared memory + data-sharing, 1 kHz) | limit | measured | status |\n"
+            "|---|---|---|---|\n";
+      for (const auto& t : report["targets"]) {
+        md << "| " << t["target"].get<std::string>() << " | " << t["limit"].get<double>() << " "
+           << t["unit"].get<std::string>() << " | "
+           << (t.contains("value") ? short_number(t["value"].get<double>()) : std::string("-"))
+           << " | " << t["status"].get<std::string>() << " |\n";
+      }
+    }
     if (!md) throw std::runtime_error((fs::path(out_dir) / "bench.md").string() + ": write error");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heli-bench: %s\n", e.what());
     return kExitOutput;
   }
-  std::printf("results in %s/ (bench.json, bench.md, <run>.csv)\n", out_dir.c_str());
+  if (!no_plots) plot(out_dir);
+  std::printf("results in %s/ (bench.json, bench.md, <run>.csv, system/<run>/)\n", out_dir.c_str());
   return rc;
 }

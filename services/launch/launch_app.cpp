@@ -1,7 +1,5 @@
 #include "launch_app.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,8 +15,7 @@
 #include <vector>
 
 #include "heli/runtime/logging.hpp"
-
-extern char** environ;
+#include "heli/runtime/process.hpp"
 
 namespace heli::launch {
 namespace {
@@ -45,26 +42,6 @@ std::string default_bin_dir() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::string(".") : self.parent_path().string();
-}
-
-/// Starts `exe` with `args`, stdout and stderr to `log_file`. Returns the pid or -1.
-pid_t spawn(const std::string& exe, const std::vector<std::string>& args,
-            const std::string& log_file) {
-  std::vector<std::string> argv_s;
-  argv_s.push_back(exe);
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
 }
 
 /// Reaps `c` if it has exited; true when it is (now) not running.
@@ -134,6 +111,8 @@ int run_launch(const LaunchOptions& o) {
     const std::string exe =
         c.name == "plant" ? plant_exe : (std::filesystem::path(bin) / ("heli-" + c.name)).string();
     std::vector<std::string> args = common;
+    // Every service's loop probe (latency channels, CPU, RSS, allocations) next to its log.
+    args.insert(args.end(), {"--stats", (out / (c.name + ".stats.json")).string()});
     if (c.name == "supervisor") {
       args.insert(args.end(), {"--out", out.string(), "--startup-timeout",
                                std::to_string(o.startup_timeout_s)});
@@ -143,7 +122,8 @@ int run_launch(const LaunchOptions& o) {
     // its console (the same lines, plus anything printed before its log exists) goes aside.
     const std::string log_file =
         (out / (c.name == "supervisor" ? "supervisor.console.log" : c.name + ".log")).string();
-    c.pid = spawn(exe, args, log_file);
+    args.insert(args.begin(), exe);
+    c.pid = runtime::spawn_logged(args, log_file);
     if (c.pid < 0) {
       log->error("could not start {}", exe);
       signal_all(children, SIGTERM);

@@ -10,6 +10,7 @@
 #include "heli/model/dynamics.hpp"
 #include "heli/model/state.hpp"
 #include "heli/runtime/pacer.hpp"
+#include "heli/runtime/stats.hpp"
 
 namespace heli::services {
 namespace {
@@ -31,9 +32,9 @@ PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Service
       log_(std::move(log)),
       heartbeat_(p, dds::ServiceId::kPlant),
       mode_(p, ws, opts.run_id),
-      state_writer_(p, dds::kTopicPlantState, dds::kQosLoopStream,
+      state_writer_(p, dds::kTopicPlantState, opts.loop_qos,
                     dds::deadline_for_rate(inputs.scenario.plant_rate_hz)),
-      command_reader_(p, dds::kTopicActuatorCommand, dds::kQosLoopStream) {
+      command_reader_(p, dds::kTopicActuatorCommand, opts.loop_qos) {
   const scenario::Scenario& sc = inputs_.scenario;
   ws_.attach(command_reader_);
   dt_s_ = 1.0 / sc.plant_rate_hz;
@@ -49,6 +50,18 @@ PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Service
   command_ = trim_.command;  // held until the first valid command arrives
   total_steps_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
   env_ = disturbances_.at(runtime::step_time_s(0, dt_s_), dt_s_);
+  const std::size_t cap = runtime::channel_capacity(total_steps_);
+  hop_ = &probe_.add_channel("controller_to_plant",
+                             "ActuatorCommand stamp_ns -> taken by the plant [ns]", cap);
+  e2e_ = &probe_.add_channel("sensor_to_actuator",
+                             "SensorSample stamp_ns -> the command answering it taken [ns]", cap);
+  round_ = &probe_.add_channel("loop_round",
+                               "PlantState(k) published -> the command for step k taken [ns]", cap);
+  period_ = &probe_.add_channel("plant_period", "plant step to plant step [ns]", cap);
+  if (opts_.clock == dds::ClockMode::kRealtime) {
+    lateness_ = &probe_.add_channel("plant_tick_lateness",
+                                    "wake-up after the pacer's planned tick time [ns]", cap);
+  }
   log_->info("plant: {} steps of {:.6f} s ({:.1f} s), hover trim collective {:.3f} deg",
              total_steps_, dt_s_, sc.duration_s, math::rad_to_deg(trim_.command.collective_rad));
 }
@@ -62,6 +75,8 @@ void PlantApp::publish_state() noexcept {
   e.disturbance_torque_body_nm = env_.torque_body_nm;
   dds::to_msg(x, e, state_msg_);
   dds::stamp(state_msg_, ++seq_);
+  published_ns_[k_ % kPublishRing] = state_msg_.stamp_ns();
+  published_step_[k_ % kPublishRing] = k_;
   state_writer_.write(state_msg_);
   heartbeat_.counters().sim_time_s = e.sim_time_s;
 }
@@ -98,13 +113,28 @@ void PlantApp::finish_if_done() noexcept {
   heartbeat_.publish_now(&periods_);
 }
 
+void PlantApp::record_command(std::int64_t arrival_ns, bool lockstep) noexcept {
+  if (!probe_.started()) return;
+  hop_->record(arrival_ns, arrival_ns - command_msg_.stamp_ns());
+  if (command_msg_.sensor_stamp_ns() > 0) {
+    e2e_->record(arrival_ns, arrival_ns - command_msg_.sensor_stamp_ns());
+  }
+  const std::uint64_t s = command_msg_.step();
+  // Only the first answer of a step closes its round (lockstep republishes answer it again).
+  if (published_step_[s % kPublishRing] == s && s + kPublishRing > k_ && (!lockstep || s == k_)) {
+    round_->record(arrival_ns, arrival_ns - published_ns_[s % kPublishRing]);
+  }
+}
+
 bool PlantApp::take_commands(bool lockstep, model::ActuatorCommand& out) noexcept {
   bool got = false;
   while (command_reader_.take_next(command_msg_)) {
+    const std::int64_t arrival_ns = dds::steady_now_ns();
     if (!dds::validate(command_msg_).ok()) {
       ++counters_.rejected_commands;
       continue;
     }
+    record_command(arrival_ns, lockstep);
     if (last_command_seq_ != 0 && command_msg_.seq() > last_command_seq_ + 1) {
       heartbeat_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
     }
@@ -119,6 +149,12 @@ bool PlantApp::take_commands(bool lockstep, model::ActuatorCommand& out) noexcep
   }
   heartbeat_.counters().rejected_inputs = counters_.rejected_commands;
   return got && !done_;
+}
+
+void PlantApp::tick_period(std::int64_t now_ns) noexcept {
+  periods_.tick(now_ns);
+  if (last_period_ns_ >= 0 && probe_.started()) period_->record(now_ns, now_ns - last_period_ns_);
+  last_period_ns_ = now_ns;
 }
 
 void PlantApp::heartbeat() noexcept {
@@ -156,9 +192,10 @@ int PlantApp::run() {
 }
 
 int PlantApp::run_lockstep() {
+  probe_.start_run(dds::steady_now_ns());
   publish_state();
   std::int64_t last_pub_ns = dds::steady_now_ns();
-  periods_.tick(last_pub_ns);
+  tick_period(last_pub_ns);
   model::ActuatorCommand u;
   for (;;) {
     const std::int64_t now0 = dds::steady_now_ns();
@@ -167,11 +204,12 @@ int PlantApp::run_lockstep() {
     ws_.wait(std::max(kMinWaitS, wait_s));
     if (!service_lifecycle()) break;
     ++heartbeat_.counters().loop_count;
+    probe_.iteration();
     if (take_commands(true, u)) {
       advance(u);
       publish_state();
       last_pub_ns = dds::steady_now_ns();
-      periods_.tick(last_pub_ns);
+      tick_period(last_pub_ns);
     } else if (seconds_since(last_pub_ns, dds::steady_now_ns()) >= kRetransmitTimeoutS) {
       publish_state();  // lost on the way (best effort) or not yet answered: send it again
       last_pub_ns = dds::steady_now_ns();
@@ -182,17 +220,37 @@ int PlantApp::run_lockstep() {
   return runtime::kExitOk;
 }
 
+bool PlantApp::wait_for_tick(const runtime::Pacer& pacer) noexcept {
+  model::ActuatorCommand u;
+  for (;;) {
+    const auto left = pacer.next_deadline() - runtime::Pacer::Clock::now();
+    const double left_s = std::chrono::duration<double>(left).count();
+    // The last stretch is left to the pacer's sleep_until: a wait-set timeout is coarser.
+    if (left_s < kMinWaitS) return true;
+    ws_.wait(left_s);
+    if (!service_lifecycle()) return false;
+    if (take_commands(false, u)) command_ = u;  // the newest valid command; else the last holds
+  }
+}
+
 int PlantApp::run_realtime() {
   runtime::Pacer pacer(inputs_.scenario.plant_rate_hz);
+  probe_.start_run(dds::steady_now_ns());
   publish_state();
   pacer.start();
   model::ActuatorCommand u;
   for (;;) {
-    pacer.wait_next();
+    if (!wait_for_tick(pacer)) break;
+    const std::int64_t late_ns = pacer.wait_next();
     if (!service_lifecycle()) break;
     ++heartbeat_.counters().loop_count;
-    periods_.tick(dds::steady_now_ns());
-    if (take_commands(false, u)) command_ = u;  // the newest valid command; else the last holds
+    probe_.iteration();
+    const std::int64_t now_ns = dds::steady_now_ns();
+    if (lateness_ != nullptr) {
+      lateness_->record(now_ns, late_ns);
+    }
+    tick_period(now_ns);
+    if (take_commands(false, u)) command_ = u;  // commands that came during the last stretch
     if (!done_) {
       advance(command_);
       publish_state();
@@ -201,10 +259,12 @@ int PlantApp::run_realtime() {
   }
   log_->info("plant: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
              pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
+  pacer_missed_ = pacer.missed();
   return runtime::kExitOk;
 }
 
 int PlantApp::stop() noexcept {
+  probe_.end_run(dds::steady_now_ns());
   heartbeat_.set_state(dds::ServiceState::kStopping);
   heartbeat_.publish_now(&periods_);
   const runtime::PeriodSummary s = periods_.summary();
@@ -215,7 +275,20 @@ int PlantApp::stop() noexcept {
       k_, counters_.steps, counters_.retransmits, counters_.commands_applied,
       counters_.rejected_commands, counters_.other_step, heartbeat_.counters().seq_gaps,
       state_writer_.offered_deadline_missed(), s.p50_us, s.p99_us, s.max_us);
-  return runtime::kExitOk;
+  try {
+    probe_.set_counter("steps", counters_.steps);
+    probe_.set_counter("retransmits", counters_.retransmits);
+    probe_.set_counter("commands_applied", counters_.commands_applied);
+    probe_.set_counter("rejected_commands", counters_.rejected_commands);
+    probe_.set_counter("other_step_commands", counters_.other_step);
+    probe_.set_counter("command_seq_gaps", heartbeat_.counters().seq_gaps);
+    probe_.set_counter("plant_state_offered_deadline_missed",
+                       state_writer_.offered_deadline_missed());
+    probe_.set_counter("pacer_missed_ticks", pacer_missed_);
+  } catch (const std::exception&) {
+    return runtime::kExitOutput;  // out of memory at the very end: nothing else to save
+  }
+  return runtime::write_stats(probe_, opts_, *log_);
 }
 
 }  // namespace heli::services

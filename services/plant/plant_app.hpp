@@ -5,9 +5,15 @@
 // once, used for the specific force of PlantState(k) and for the step itself).
 //   lockstep: steps k only once the ActuatorCommand with step == k arrived; re-publishes
 //             PlantState(k) when none came within kRetransmitTimeoutS.
-//   realtime: a Pacer at plant_rate_hz; each tick applies the newest valid command.
+//   realtime: a Pacer at plant_rate_hz; between ticks the plant waits on the wait-set and takes
+//             commands as they arrive (their arrival time ends the hop), each tick applies the
+//             newest valid command.
+// Loop probe (--stats): controller_to_plant and sensor_to_actuator latency per command,
+// loop_round (PlantState(k) published -> its command arrived), plant_period, and in realtime
+// plant_tick_lateness against the pacer's plan.
 #include <spdlog/logger.h>
 
+#include <array>
 #include <memory>
 
 #include "actuator_command.h"
@@ -18,10 +24,12 @@
 #include "heli/model/disturbance.hpp"
 #include "heli/model/plant.hpp"
 #include "heli/model/trim.hpp"
+#include "heli/probe/loop_probe.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/loop_stats.hpp"
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
+#include "heli/runtime/pacer.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "plant_state.h"
 #include "plant_statePubSubTypes.h"
@@ -57,8 +65,13 @@ class PlantApp {
   void advance(const model::ActuatorCommand& u) noexcept;
   void finish_if_done() noexcept;
   bool take_commands(bool lockstep, model::ActuatorCommand& out) noexcept;
+  void record_command(std::int64_t arrival_ns, bool lockstep) noexcept;
+  void tick_period(std::int64_t now_ns) noexcept;
   int run_lockstep();
   int run_realtime();
+  /// Waits on the wait-set until the pacer's next tick is near, taking commands as they come;
+  /// false when the run is to stop.
+  bool wait_for_tick(const runtime::Pacer& pacer) noexcept;
   int stop() noexcept;
   bool service_lifecycle() noexcept;  // false: leave the loop (stop)
   void heartbeat() noexcept;
@@ -72,6 +85,18 @@ class PlantApp {
   dds::Writer<msg::PlantState, msg::PlantStatePubSubType> state_writer_;
   dds::Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_reader_;
   runtime::LoopStats periods_;
+  probe::LoopProbe probe_{"plant"};
+  probe::Channel* hop_{nullptr};       // controller_to_plant [ns]
+  probe::Channel* e2e_{nullptr};       // sensor_to_actuator [ns]
+  probe::Channel* round_{nullptr};     // loop_round [ns]
+  probe::Channel* period_{nullptr};    // plant_period [ns]
+  probe::Channel* lateness_{nullptr};  // plant_tick_lateness [ns] (realtime)
+  /// Publish stamps [ns] of the last PlantStates by step (step % size), for loop_round.
+  static constexpr std::size_t kPublishRing = 256;
+  std::array<std::int64_t, kPublishRing> published_ns_{};
+  std::array<std::uint64_t, kPublishRing> published_step_{};
+  std::int64_t last_period_ns_{-1};
+  std::uint64_t pacer_missed_{0};
 
   model::Plant plant_;
   model::TrimResult trim_;

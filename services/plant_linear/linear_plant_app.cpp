@@ -25,9 +25,9 @@ LinearPlantApp::LinearPlantApp(dds::Participant& p, dds::WaitSet& ws,
       log_(std::move(log)),
       heartbeat_(p, dds::ServiceId::kPlant),
       mode_(p, ws, opts.run_id),
-      state_writer_(p, dds::kTopicPlantState, dds::kQosLoopStream,
+      state_writer_(p, dds::kTopicPlantState, opts.loop_qos,
                     dds::deadline_for_rate(inputs.scenario.plant_rate_hz)),
-      command_reader_(p, dds::kTopicActuatorCommand, dds::kQosLoopStream) {
+      command_reader_(p, dds::kTopicActuatorCommand, opts.loop_qos) {
   const scenario::Scenario& sc = inputs.scenario;
   ws_.attach(command_reader_);
   rate_hz_ = sc.plant_rate_hz;

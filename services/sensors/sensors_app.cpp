@@ -1,10 +1,12 @@
 #include "sensors_app.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/topics.hpp"
+#include "heli/runtime/stats.hpp"
 
 namespace heli::services {
 namespace {
@@ -18,13 +20,18 @@ SensorsApp::SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Ser
       log_(std::move(log)),
       heartbeat_(p, dds::ServiceId::kSensors),
       mode_(p, ws, opts.run_id),
-      state_reader_(p, dds::kTopicPlantState, dds::kQosLoopStream),
-      sample_writer_(p, dds::kTopicSensorSample, dds::kQosLoopStream,
+      state_reader_(p, dds::kTopicPlantState, opts.loop_qos),
+      sample_writer_(p, dds::kTopicSensorSample, opts.loop_qos,
                      dds::deadline_for_rate(inputs.scenario.plant_rate_hz)) {
   ws_.attach(state_reader_);
   const scenario::Scenario& sc = inputs.scenario;
   suite_.configure(sim::scale_noise(inputs.sensors, sc.sensor_noise_scale), sc.plant_rate_hz);
   suite_.reset();
+  const std::size_t cap = runtime::channel_capacity(
+      static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz)));
+  hop_ = &probe_.add_channel("plant_to_sensors",
+                             "PlantState stamp_ns -> taken by the sensors service [ns]", cap);
+  compute_ = &probe_.add_channel("sensor_update", "one SensorSuite::update() [ns]", cap);
   log_->info("sensors: base rate {:.0f} Hz, noise scale {}, seed {}", sc.plant_rate_hz,
              sc.sensor_noise_scale, inputs.sensors.seed);
 }
@@ -50,7 +57,10 @@ void SensorsApp::on_state(const msg::PlantState& m) noexcept {
     ++counters_.stale;
     return;
   }
+  const std::int64_t t0 = dds::steady_now_ns();
   const sensors::SensorSample s = suite_.update(dds::truth_from_msg(m));
+  const std::int64_t t1 = dds::steady_now_ns();
+  compute_->record(t1, t1 - t0);
   dds::to_msg(s, sample_msg_);
   sample_msg_.step(k);
   dds::stamp(sample_msg_, ++seq_);
@@ -67,6 +77,7 @@ bool SensorsApp::lifecycle() noexcept {
   if (!mode_.keep_running(ws_, *log_, "sensors", &changed)) return false;
   if (changed && mode_.mode() == dds::Mode::kRun && !running_) {
     running_ = true;
+    probe_.start_run(dds::steady_now_ns());
     heartbeat_.set_state(dds::ServiceState::kRunning);
     heartbeat_.publish_now(&periods_);
     log_->info("sensors: running; plant state from {} writer(s), samples to {} reader(s)",
@@ -84,8 +95,11 @@ int SensorsApp::run() {
     ws_.wait(std::max(kMinWaitS, heartbeat_.seconds_until_due(dds::steady_now_ns())));
     if (!lifecycle()) break;
     ++heartbeat_.counters().loop_count;
+    if (running_) probe_.iteration();
     while (state_reader_.take_next(state_msg_)) {
       if (running_) {
+        const std::int64_t now_ns = dds::steady_now_ns();
+        hop_->record(now_ns, now_ns - state_msg_.stamp_ns());
         on_state(state_msg_);
       } else {
         ++counters_.before_run;  // nothing is sampled before the run (the plant re-sends)
@@ -95,6 +109,7 @@ int SensorsApp::run() {
     heartbeat_.counters().deadline_missed = sample_writer_.offered_deadline_missed();
     heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
   }
+  probe_.end_run(dds::steady_now_ns());
   heartbeat_.set_state(dds::ServiceState::kStopping);
   heartbeat_.publish_now(&periods_);
   const runtime::PeriodSummary s = periods_.summary();
@@ -104,7 +119,13 @@ int SensorsApp::run() {
       last_step_, counters_.samples, counters_.republished, counters_.rejected, counters_.stale,
       counters_.before_run, heartbeat_.counters().seq_gaps, suite_.dropped_count(), s.p50_us,
       s.p99_us, s.max_us);
-  return runtime::kExitOk;
+  probe_.set_counter("samples", counters_.samples);
+  probe_.set_counter("republished", counters_.republished);
+  probe_.set_counter("rejected_states", counters_.rejected);
+  probe_.set_counter("stale_states", counters_.stale);
+  probe_.set_counter("state_seq_gaps", heartbeat_.counters().seq_gaps);
+  probe_.set_counter("sample_offered_deadline_missed", sample_writer_.offered_deadline_missed());
+  return runtime::write_stats(probe_, opts_, *log_);
 }
 
 }  // namespace heli::services

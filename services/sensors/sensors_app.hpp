@@ -10,6 +10,7 @@
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
+#include "heli/probe/loop_probe.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/loop_stats.hpp"
 #include "heli/runtime/mode_follower.hpp"
@@ -53,6 +54,9 @@ class SensorsApp {
   dds::Reader<msg::PlantState, msg::PlantStatePubSubType> state_reader_;
   dds::Writer<msg::SensorSample, msg::SensorSamplePubSubType> sample_writer_;
   runtime::LoopStats periods_;
+  probe::LoopProbe probe_{"sensors"};
+  probe::Channel* hop_{nullptr};      // plant_to_sensors [ns]
+  probe::Channel* compute_{nullptr};  // sensor_update [ns]
   sensors::SensorSuite suite_;
   msg::PlantState state_msg_{};
   msg::SensorSample sample_msg_{};

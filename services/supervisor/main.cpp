@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
       "object in us), OUT/heartbeats.csv (every heartbeat taken), OUT/supervisor.log and plots."};
   heli::supervisor::SupervisorOptions o;
   heli::runtime::add_common_options(app, o.common, /*with_out=*/true);
+  heli::runtime::add_stats_option(app, o.common);
   app.add_option("--startup-timeout", o.startup_timeout_s,
                  "[s] wait for the three services' heartbeats (default 30)");
   app.add_option("--match-timeout", o.match_timeout_s,

@@ -33,6 +33,8 @@
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/mode_follower.hpp"
+#include "heli/runtime/pacer.hpp"
+#include "heli/runtime/stats.hpp"
 #include "heli/scenario/reference.hpp"
 #include "heli/sim/summary.hpp"
 #include "plant_statePubSubTypes.h"
@@ -189,13 +191,16 @@ class Supervisor {
   Clock::time_point run_start_{};
   std::optional<Clock::time_point> plant_stopping_seen_;
   double wall_time_s_{0.0};
+  bool deadlines_frozen_{false};  // the run's last step was recorded: counts are final
+  probe::LoopProbe probe_{"supervisor"};
+  probe::Channel* plant_hop_{nullptr};  // plant_to_supervisor [ns]
 };
 
 void Supervisor::setup() {
   const std::filesystem::path out(o_.common.out_dir);
   log_ = runtime::make_logger("heli-supervisor", o_.common.log_level,
                               (out / "supervisor.log").string());
-  inputs_ = config::load_run_inputs(o_.common.scenario_file, o_.common.preset_file);
+  inputs_ = runtime::load_inputs(o_.common);
   const scenario::Scenario& sc = inputs_.scenario;
   scenario::validate(sc);
   dt_s_ = 1.0 / sc.plant_rate_hz;
@@ -208,6 +213,9 @@ void Supervisor::setup() {
   if (!trim.converged) throw std::runtime_error("plant: hover trim did not converge");
   references_ = scenario::ReferenceGenerator(sc.references, trim.attitude);
   recorder_ = std::make_unique<Recorder>(total_steps_, record_every_, dt_s_);
+  plant_hop_ = &probe_.add_channel("plant_to_supervisor",
+                                   "PlantState stamp_ns -> taken by the supervisor [ns]",
+                                   runtime::channel_capacity(total_steps_));
   // Three services at 10 Hz over start-up, the run (at real time or faster) and its end.
   heartbeat_log_ = std::make_unique<HeartbeatLog>(static_cast<std::size_t>(
       3.0 * dds::kHeartbeatRateHz * (o_.startup_timeout_s + sc.duration_s + kEndLingerS + 10.0)));
@@ -217,6 +225,7 @@ void Supervisor::setup() {
   log_->info("controller preset '{}' ({}{})", inputs_.controller.preset_name,
              inputs_.scenario.controller_file, o_.common.preset.empty() ? "" : ", from --preset");
 
+  if (!runtime::set_timer_slack()) log_->warn("timer slack not lowered (prctl refused)");
   ws_ = std::make_unique<dds::WaitSet>();
   signals_ = std::make_unique<dds::StopSignals>(*ws_);  // before the participant (wait_set.hpp)
   participant_ = std::make_unique<dds::Participant>(runtime::participant_options(o_.common));
@@ -234,23 +243,22 @@ void Supervisor::setup() {
                                                        dds::kQosLatched);
   status_writer_ =
       std::make_unique<RunStatusWriter>(*participant_, dds::kTopicRunStatus, dds::kQosLatched);
-  reference_writer_ = std::make_unique<ReferenceWriter>(
-      *participant_, dds::kTopicAttitudeReference, dds::kQosLoopStream,
-      dds::deadline_for_rate(dds::kAttitudeReferenceRateHz));
+  reference_writer_ = std::make_unique<ReferenceWriter>(*participant_, dds::kTopicAttitudeReference,
+                                                        o_.common.loop_qos,
+                                                        dds::deadline_for_rate(sc.plant_rate_hz));
   // Reader deadlines only in realtime: lockstep is not paced, its gaps are not misses.
   const bool rt = o_.common.clock == dds::ClockMode::kRealtime;
   auto dl = [rt](double rate) {
     return rt ? std::optional<double>(dds::deadline_for_rate(rate)) : std::nullopt;
   };
   plant_reader_ = std::make_unique<PlantReader>(*participant_, dds::kTopicPlantState, kQosRecord,
-                                                dl(dds::kPlantStateRateHz));
+                                                dl(sc.plant_rate_hz));
   sensor_reader_ = std::make_unique<SensorReader>(*participant_, dds::kTopicSensorSample,
-                                                  kQosRecord, dl(dds::kSensorSampleRateHz));
+                                                  kQosRecord, dl(sc.plant_rate_hz));
   command_reader_ = std::make_unique<CommandReader>(*participant_, dds::kTopicActuatorCommand,
-                                                    kQosRecord, dl(dds::kActuatorCommandRateHz));
-  telemetry_reader_ =
-      std::make_unique<TelemetryReader>(*participant_, dds::kTopicControllerTelemetry, kQosRecord,
-                                        dl(dds::kControllerTelemetryRateHz));
+                                                    kQosRecord, dl(sc.controller_rate_hz));
+  telemetry_reader_ = std::make_unique<TelemetryReader>(
+      *participant_, dds::kTopicControllerTelemetry, kQosRecord, dl(sc.controller_rate_hz));
   ws_->attach(*plant_reader_);
   ws_->attach(*sensor_reader_);
   ws_->attach(*command_reader_);
@@ -289,6 +297,7 @@ void Supervisor::log_liveliness(Watch& w) {
 }
 
 void Supervisor::log_deadline_misses(bool flush) {
+  if (deadlines_frozen_) return;
   const Clock::time_point now = Clock::now();
   const auto interval = std::chrono::duration<double>(kDeadlineLogIntervalS);
   for (DeadlineLog& d : deadline_logs_) {
@@ -465,6 +474,10 @@ void Supervisor::drain_loop_topics() {
                                        : recorder_->count_invalid(LoopTopic::kControllerTelemetry);
   }
   while (plant_reader_->take_next(plant_msg_)) {
+    if (probe_.started()) {
+      const std::int64_t now_ns = dds::steady_now_ns();
+      plant_hop_->record(now_ns, now_ns - plant_msg_.stamp_ns());
+    }
     if (!dds::validate(plant_msg_).ok()) {
       recorder_->count_invalid(LoopTopic::kPlantState);
       continue;
@@ -489,6 +502,7 @@ std::optional<std::string> Supervisor::watch_failure() {
 
 void Supervisor::run_loop() {
   run_start_ = Clock::now();
+  probe_.start_run(dds::steady_now_ns());
   poll_heartbeats();
   for (Watch& w : watches_) w.not_alive_baseline = w.not_alive_seen;
   // Misses before the run (deadlines start with the first sample) are not the run's.
@@ -502,12 +516,19 @@ void Supervisor::run_loop() {
       log_->warn("stop signal received: stopping the run at step {}", recorder_->plant_step());
       break;
     }
+    probe_.iteration();
     drain_loop_topics();
     poll_heartbeats();
     log_deadline_misses(/*flush=*/false);
     heartbeat_tick();
     if (finished_) {
-      if (!end_seen) end_seen = Clock::now();
+      if (!end_seen) {
+        end_seen = Clock::now();
+        // The writers fall silent after the last step by design: misses from here on are not
+        // the run's (they would grow with the linger below).
+        log_deadline_misses(/*flush=*/true);
+        deadlines_frozen_ = true;
+      }
       if (status_ == sim::RunStatus::kDiverged || seconds_since(*end_seen) > kEndLingerS ||
           recorder_->incomplete_rows(end_step_) == 0) {
         break;
@@ -538,6 +559,7 @@ void Supervisor::run_loop() {
     }
   }
   wall_time_s_ = seconds_since(run_start_);
+  probe_.end_run(dds::steady_now_ns());
   if (!finished_ && status_ != sim::RunStatus::kDiverged) end_step_ = recorder_->plant_step();
   // The rate limit may have held back the last growth: the log ends on the final totals.
   log_deadline_misses(/*flush=*/true);
@@ -654,6 +676,11 @@ int Supervisor::write_outputs() {
   }
   log_->info("results in {}/ (timeseries.csv, heartbeats.csv, summary.json, supervisor.log)",
              out.string());
+  probe_.set_counter("plant_steps_recorded", end_step_);
+  probe_.set_counter("incomplete_rows", incomplete);
+  if (runtime::write_stats(probe_, o_.common, *log_) != runtime::kExitOk) {
+    return runtime::kExitOutput;
+  }
   if (failsafe_ || interrupted_ || !finished_) return runtime::kExitFailsafe;
   return summary.pass ? runtime::kExitOk : runtime::kExitFailsafe;
 }

@@ -4,7 +4,7 @@ heli_add_test(integration.sim.disturbance SOURCES test_disturbance.cpp LIBS heli
 heli_add_test(integration.sim.mismatch SOURCES test_mismatch.cpp LIBS heli_config heli_sim)
 heli_add_test(integration.sim.determinism SOURCES test_determinism.cpp LIBS heli_config heli_sim)
 heli_add_test(integration.sim.no_alloc SOURCES test_no_alloc.cpp
-              LIBS heli_config heli_sim heli_test_counting_allocator)
+              LIBS heli_config heli_sim heli_alloc_counter)
 heli_add_test(integration.sim.cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_integration_sim_cli heli-sim)
 heli_add_test(integration.sim.ablation SOURCES test_ablation.cpp LIBS heli_config heli_sim)

@@ -335,6 +335,7 @@ Validation validate(const msg::SensorSample& m) noexcept {
 Validation validate(const msg::ActuatorCommand& m) noexcept {
   Checker c;
   c.header(m);
+  if (m.sensor_stamp_ns() < 0) c.fail(Reject::kNegativeTime, "sensor_stamp_ns");
   c.finite(m.blade_pitch_rad(), "blade_pitch_rad");
   c.bounded(m.blade_pitch_rad(), kMaxBladePitchRad, Reject::kBladePitchOutOfRange,
             "blade_pitch_rad");

@@ -1,7 +1,10 @@
 #include "heli/runtime/options.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "heli/config/run_yaml.hpp"
@@ -36,6 +39,8 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
   app.add_option("--preset", o.preset,
                  "controller preset replacing the scenario's: a name (paper, tuned: "
                  "deploy/config/controller/NAME.yaml) or a YAML file, as heli-sim --preset");
+  app.add_option("--duration", o.duration_s,
+                 "[s] simulated duration replacing the scenario's duration_s (> 0; benchmarks)");
   app.add_option("--mode", o.mode,
                  "clock mode: lockstep (the plant steps when the command for its step arrived; "
                  "deterministic, faster than real time) or realtime (plant paced by steady_clock "
@@ -47,6 +52,11 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
                  "participant profile in the profiles file: shm or udp_loopback (both stay on "
                  "this host)")
       ->capture_default_str();
+  app.add_option("--loop-qos", o.loop_qos,
+                 "QoS profile of the loop topics (plant state, sensor samples, commands, "
+                 "references): loop_stream (SHM data-sharing where possible) or loop_stream_copy "
+                 "(no data-sharing)")
+      ->capture_default_str();
   app.add_option("--profiles", o.profiles_file,
                  "Fast DDS XML profiles file (default: $HELI_DEPLOY_DIR/dds/profiles.xml, else "
                  "the source tree's deploy/dds/profiles.xml)");
@@ -57,6 +67,19 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
   if (with_out) {
     app.add_option("--out", o.out_dir, "output folder (created if missing)")->required();
   }
+}
+
+void add_stats_option(CLI::App& app, ServiceOptions& o) {
+  app.add_option("--stats", o.stats_file,
+                 "at stop, write the loop's latency channels [us], CPU %, peak RSS and heap "
+                 "allocations of the run to this JSON file, and every sample [ns] to "
+                 "<name>.samples.csv next to it (NAME.stats.json -> NAME.samples.csv)");
+}
+
+sim::RunInputs load_inputs(const ServiceOptions& o) {
+  sim::RunInputs in = config::load_run_inputs(o.scenario_file, o.preset_file);
+  if (o.duration_s > 0.0) in.scenario.duration_s = o.duration_s;
+  return in;
 }
 
 void resolve(ServiceOptions& o) {
@@ -94,6 +117,14 @@ void resolve(ServiceOptions& o) {
     throw std::invalid_argument("--profile: got \"" + o.profile + "\", accepted: " +
                                 dds::kProfileShm + ", " + dds::kProfileUdpLoopback);
   }
+  if (o.loop_qos != dds::kQosLoopStream && o.loop_qos != dds::kQosLoopStreamCopy) {
+    throw std::invalid_argument("--loop-qos: got \"" + o.loop_qos + "\", accepted: " +
+                                dds::kQosLoopStream + ", " + dds::kQosLoopStreamCopy);
+  }
+  if (!(o.duration_s == 0.0 || (o.duration_s > 0.0 && std::isfinite(o.duration_s)))) {
+    throw std::invalid_argument("--duration: got " + std::to_string(o.duration_s) +
+                                ", accepted: > 0 [s] (or leave it out for the scenario's)");
+  }
   if (o.profiles_file.empty()) o.profiles_file = default_profiles_file();
   if (!std::filesystem::is_regular_file(o.profiles_file)) {
     throw std::invalid_argument("--profiles: got \"" + o.profiles_file +
@@ -115,9 +146,14 @@ std::vector<std::string> common_args(const ServiceOptions& o) {
   // The resolved file: every service flies the very preset the launcher checked, whatever its
   // working directory.
   if (!o.preset_file.empty()) args.insert(args.end(), {"--preset", o.preset_file});
+  if (o.duration_s > 0.0) {
+    std::ostringstream d;
+    d << std::setprecision(17) << o.duration_s;  // every service plans the same step count
+    args.insert(args.end(), {"--duration", d.str()});
+  }
   args.insert(args.end(), {"--mode", o.mode, "--domain", std::to_string(o.domain_id), "--profile",
-                           o.profile, "--profiles", o.profiles_file, "--run-id",
-                           std::to_string(o.run_id), "--log-level", o.log_level});
+                           o.profile, "--loop-qos", o.loop_qos, "--profiles", o.profiles_file,
+                           "--run-id", std::to_string(o.run_id), "--log-level", o.log_level});
   return args;
 }
 

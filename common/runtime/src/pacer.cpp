@@ -1,11 +1,17 @@
 #include "heli/runtime/pacer.hpp"
 
+#include <sys/prctl.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 namespace heli::runtime {
+
+bool set_timer_slack() noexcept {
+  return prctl(PR_SET_TIMERSLACK, kTimerSlackNs, 0, 0, 0) == 0;
+}
 
 Pacer::Pacer(double rate_hz) : period_(0) {
   if (!std::isfinite(rate_hz) || rate_hz <= 0.0) {

@@ -4,8 +4,8 @@
 #include <exception>
 #include <stdexcept>
 
-#include "heli/config/run_yaml.hpp"
 #include "heli/runtime/logging.hpp"
+#include "heli/runtime/pacer.hpp"
 
 namespace heli::runtime {
 
@@ -13,6 +13,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   CLI::App app{spec.description, spec.name};
   ServiceOptions opts;
   add_common_options(app, opts, spec.with_out);
+  add_stats_option(app, opts);
   if (spec.extra_options) spec.extra_options(app);
   app.footer(
       "Exit codes: 0 clean stop (mode=stop or SIGINT/SIGTERM); 1 bad input (the message names "
@@ -32,14 +33,17 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   auto log = make_logger(spec.name, opts.log_level);
   sim::RunInputs inputs;
   try {
-    inputs = config::load_run_inputs(opts.scenario_file, opts.preset_file);
+    inputs = load_inputs(opts);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return kExitConfig;
   }
-  log->info("{}: scenario '{}' ({}), {} mode, run id {}, domain {}, profile {} ({})", spec.name,
-            inputs.scenario.name, opts.scenario_file, opts.mode, opts.run_id, opts.domain_id,
-            opts.profile, opts.profiles_file);
+  log->info(
+      "{}: scenario '{}' ({}, {:.3f} s), {} mode, run id {}, domain {}, profile {}, loop QoS "
+      "{} ({})",
+      spec.name, inputs.scenario.name, opts.scenario_file, inputs.scenario.duration_s, opts.mode,
+      opts.run_id, opts.domain_id, opts.profile, opts.loop_qos, opts.profiles_file);
+  if (!set_timer_slack()) log->warn("{}: timer slack not lowered (prctl refused)", spec.name);
   int rc = kExitRuntime;
   try {
     dds::WaitSet ws;

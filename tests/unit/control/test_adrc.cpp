@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "counting_allocator.hpp"
 #include "heli/control/adrc.hpp"
 #include "heli/control/presets.hpp"
+#include "heli/probe/alloc_counter.hpp"
 
 namespace heli::control {
 namespace {
@@ -194,16 +194,16 @@ TEST(ThreeChannelAdrc, GivenConfigured_WhenUpdated_ThenNoHeapAllocation) {
   Euler bad;
   bad.pitch_rad = std::nan("");
   // WHEN 2000 updates run (valid and rejected inputs)
-  const long before = heli::test_support::allocation_count();
+  const std::int64_t before = heli::probe::process_allocation_count();
   for (int k = 0; k < 2000; ++k) {
     const AdrcOutput out = adrc.update(input(ref, k % 500 == 7 ? bad : plant.measured()));
     plant.step(out.u_rad);
   }
-  const long after = heli::test_support::allocation_count();
+  const std::int64_t after = heli::probe::process_allocation_count();
   // THEN no operator new was called (and the counter itself works)
   EXPECT_EQ(after - before, 0);
   auto* probe = new int(3);
-  EXPECT_GT(heli::test_support::allocation_count(), after);
+  EXPECT_GT(heli::probe::process_allocation_count(), after);
   delete probe;
 }
 
@@ -456,13 +456,13 @@ TEST(ThreeChannelAdrc, GivenRateCompensation_WhenUpdated_ThenNoHeapAllocation) {
   AdrcInput in = input(Euler{0.1, -0.05, 0.2}, Euler{0.02, 0.01, 0.0});
   in.measured_rates_radps = Vec3(0.3, -0.2, 0.1);
   // WHEN 1000 updates run, every 100th with a NaN rate (rejected)
-  const long before = heli::test_support::allocation_count();
+  const std::int64_t before = heli::probe::process_allocation_count();
   for (int k = 0; k < 1000; ++k) {
     AdrcInput step = in;
     if (k % 100 == 3) step.measured_rates_radps(0) = std::nan("");
     (void)adrc.update(step);
   }
-  const long after = heli::test_support::allocation_count();
+  const std::int64_t after = heli::probe::process_allocation_count();
   // THEN nothing was allocated, and the rejections were counted
   EXPECT_EQ(after - before, 0);
   EXPECT_EQ(adrc.rejected_inputs(), 10U);

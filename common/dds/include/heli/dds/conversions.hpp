@@ -90,7 +90,7 @@ math::Euler from_msg(const msg::AttitudeReference& m) noexcept;
 enum class Reject : std::uint8_t {
   kNone = 0,              ///< accepted
   kNonFinite,             ///< a NaN or Inf anywhere
-  kNegativeTime,          ///< sim_time_s < 0, a sample time < 0 or stamp_ns < 0
+  kNegativeTime,          ///< sim_time_s, a sample time, stamp_ns or sensor_stamp_ns < 0
   kAngleOutOfRange,       ///< |roll|, |yaw| > pi or |pitch| > pi/2
   kQuaternionNorm,        ///< | |q| - 1 | > kQuaternionNormTolerance
   kRateOutOfRange,        ///< |body rate| > kMaxBodyRateRadps

@@ -1,7 +1,8 @@
 #pragma once
 // The command line every service process shares (heli-plant, heli-sensors, heli-controller,
-// heli-supervisor, heli-launch): scenario, controller preset override, clock mode, DDS domain /
-// profile / profiles file, run id, log level and (supervisor, launch) the output folder.
+// heli-supervisor, heli-launch): scenario, controller preset and duration overrides, clock mode,
+// DDS domain / profile / loop QoS / profiles file, run id, log level, the loop stats file and
+// (supervisor, launch) the output folder.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
@@ -10,6 +11,7 @@
 #include "heli/dds/codes.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/topics.hpp"
+#include "heli/sim/closed_loop.hpp"
 
 namespace heli::runtime {
 
@@ -34,6 +36,9 @@ struct ServiceOptions {
   std::string mode{"lockstep"};                     ///< --mode: realtime | lockstep
   int domain_id{-1};                                ///< --domain; -1 = not given on the line
   std::string profile{dds::kProfileShm};            ///< --profile: shm | udp_loopback
+  std::string loop_qos{dds::kQosLoopStream};        ///< --loop-qos: loop_stream | loop_stream_copy
+  double duration_s{0.0};                           ///< --duration [s]; 0 = the scenario's
+  std::string stats_file;                           ///< --stats: loop stats JSON; "" = none
   std::string profiles_file;                        ///< --profiles; "" = default
   std::uint32_t run_id{kDefaultRunId};              ///< --run-id
   std::string log_level{"info"};                    ///< --log-level
@@ -41,9 +46,16 @@ struct ServiceOptions {
   dds::ClockMode clock{dds::ClockMode::kLockstep};  ///< resolved from mode by resolve()
 };
 
-/// Adds --scenario, --preset, --mode, --domain, --profile, --profiles, --run-id, --log-level to
-/// `app` (and --out, required, when with_out), bound to `o`. Call resolve() after parsing.
+/// Adds --scenario, --preset, --duration, --mode, --domain, --profile, --loop-qos, --profiles,
+/// --run-id, --log-level to `app` (and --out, required, when with_out), bound to `o`.
+/// Call resolve() after parsing.
 void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out = false);
+/// Adds --stats FILE (the services; heli-launch names each service's file itself).
+void add_stats_option(CLI::App& app, ServiceOptions& o);
+
+/// The run inputs of `o` (config::load_run_inputs of its scenario and preset) with --duration
+/// applied. Throws config::ConfigError naming the file and field.
+sim::RunInputs load_inputs(const ServiceOptions& o);
 
 /// Resolves the defaults (domain: --domain, else HELI_DOMAIN_ID, else kDefaultDomainId;
 /// profiles file: --profiles, else $HELI_DEPLOY_DIR/dds/profiles.xml, else the source tree's
@@ -56,8 +68,9 @@ void resolve(ServiceOptions& o);
 dds::ParticipantOptions participant_options(const ServiceOptions& o);
 
 /// The arguments that reproduce `o` on another service's command line (launcher use):
-/// --scenario, --preset (the resolved file, when one was given), --mode, --domain, --profile,
-/// --profiles, --run-id, --log-level (no --out).
+/// --scenario, --preset (the resolved file, when one was given), --duration (when given),
+/// --mode, --domain, --profile, --loop-qos, --profiles, --run-id, --log-level (no --out, no
+/// --stats: each service gets its own file).
 std::vector<std::string> common_args(const ServiceOptions& o);
 
 const char* to_string(dds::ClockMode c) noexcept;

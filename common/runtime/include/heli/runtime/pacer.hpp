@@ -8,6 +8,15 @@
 
 namespace heli::runtime {
 
+/// Timer slack [ns] of a service's threads. Linux lets a sleep or timed wait end up to the
+/// thread's slack late (50 us by default) to batch wake-ups; at a 1 ms period that is 5 % of
+/// the period as jitter on every tick and every wait-set timeout.
+constexpr unsigned long kTimerSlackNs = 1;
+/// Sets the calling thread's timer slack to kTimerSlackNs (prctl PR_SET_TIMERSLACK). Threads
+/// created afterwards inherit it, so call it before the DDS participant exists. Returns false
+/// if the kernel refused.
+bool set_timer_slack() noexcept;
+
 class Pacer {
  public:
   using Clock = std::chrono::steady_clock;

@@ -1,0 +1,15 @@
+#pragma once
+// Heap allocation counters of a program that links heli_alloc_counter (it replaces the global
+// operator new / new[] and delete): one for the whole process and one per thread, so a service
+// can tell allocations on its own loop thread from those of the middleware's threads. Counts
+// operator new only; direct malloc() calls (some C libraries) are not seen.
+#include <cstdint>
+
+namespace heli::probe {
+
+/// operator new / new[] calls in this process so far [-].
+std::int64_t process_allocation_count() noexcept;
+/// operator new / new[] calls made by the calling thread so far [-].
+std::int64_t thread_allocation_count() noexcept;
+
+}  // namespace heli::probe

@@ -1,0 +1,22 @@
+#pragma once
+// The services' side of the loop probe (heli_probe): channel sizes for a run and the --stats
+// output at stop.
+#include <spdlog/logger.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include "heli/probe/loop_probe.hpp"
+#include "heli/runtime/options.hpp"
+
+namespace heli::runtime {
+
+/// Samples a per-step channel needs for a run of `steps` plant steps [-]: the steps plus 25 %
+/// and a fixed margin for retransmits and republished samples (lockstep) and start-up.
+std::size_t channel_capacity(std::uint64_t steps) noexcept;
+
+/// Writes `p` to o.stats_file and its samples CSV (probe::samples_csv_path) when --stats was
+/// given. Returns kExitOk, or kExitOutput after logging the file that could not be written.
+int write_stats(const probe::LoopProbe& p, const ServiceOptions& o, spdlog::logger& log) noexcept;
+
+}  // namespace heli::runtime

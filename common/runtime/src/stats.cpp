@@ -1,0 +1,29 @@
+#include "heli/runtime/stats.hpp"
+
+#include <algorithm>
+#include <exception>
+
+namespace heli::runtime {
+namespace {
+constexpr std::size_t kChannelMargin = 1024;
+}  // namespace
+
+std::size_t channel_capacity(std::uint64_t steps) noexcept {
+  const std::uint64_t n = steps + steps / 4 + kChannelMargin;
+  return static_cast<std::size_t>(std::min<std::uint64_t>(n, probe::kMaxChannelCapacity));
+}
+
+int write_stats(const probe::LoopProbe& p, const ServiceOptions& o, spdlog::logger& log) noexcept {
+  if (o.stats_file.empty()) return kExitOk;
+  try {
+    const std::string csv = probe::samples_csv_path(o.stats_file);
+    p.write(o.stats_file, csv);
+    log.info("loop stats written to {} (samples: {})", o.stats_file, csv);
+    return kExitOk;
+  } catch (const std::exception& e) {
+    log.error("--stats: {}", e.what());
+    return kExitOutput;
+  }
+}
+
+}  // namespace heli::runtime
