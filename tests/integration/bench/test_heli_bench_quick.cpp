@@ -1,6 +1,9 @@
-// integration.bench.heli_bench_quick: `heli-bench --quick` runs every baseline and writes a
+// integration.bench.heli_bench_quick: `heli-bench --quick` runs every baseline and the
+// distributed system per DDS transport (realtime and lockstep at 1000 Hz) and writes a
 // bench.json whose structure and figures are sane: percentiles ordered, counts positive, every
-// baseline present with its CSV, ratios to the plain socket given. No timing thresholds.
+// baseline and system run present with its CSVs, ratios and targets given, and the orderings
+// that hold sample by sample (a hop inside the sensor -> actuator path is shorter than the path,
+// the path shorter than the loop round). No timing thresholds.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,13 +42,14 @@ void expect_ordered(const nlohmann::json& s, const std::string& what) {
   EXPECT_EQ(binned, s.at("count").get<std::uint64_t>()) << what << ": histogram loses samples";
 }
 
-TEST(HeliBenchQuick, GivenQuickMode_WhenRun_ThenEveryBaselineReportedSanely) {
+TEST(HeliBenchQuick, GivenQuickMode_WhenRun_ThenEveryBaselineAndSystemRunReportedSanely) {
   // GIVEN an empty output folder
   const fs::path out = fs::temp_directory_path() / ("heli_bench_quick_" + std::to_string(getpid()));
   fs::remove_all(out);
   // WHEN heli-bench --quick runs
-  const std::string cmd = std::string(HELI_BIN_DIR) + "/heli-bench --quick --domain 116 --out " +
-                          out.string() + " > " + out.string() + ".txt 2>&1";
+  const std::string cmd = std::string(HELI_BIN_DIR) +
+                          "/heli-bench --quick --no-plots --domain 116 --out " + out.string() +
+                          " > " + out.string() + ".txt 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status)) << slurp(out.string() + ".txt");
   ASSERT_EQ(WEXITSTATUS(status), 0) << slurp(out.string() + ".txt");
@@ -76,8 +80,55 @@ TEST(HeliBenchQuick, GivenQuickMode_WhenRun_ThenEveryBaselineReportedSanely) {
   }
   EXPECT_EQ(seen, (std::set<std::string>{"udp_socket", "dds_shm_datasharing", "dds_shm_copy",
                                          "dds_udp_loopback"}));
-  // ... and the markdown table has a row per baseline
-  EXPECT_EQ(lines(out / "bench.md"), 2U + seen.size());
+  // ... and the system runs: three DDS transports in realtime and in lockstep
+  std::set<std::string> runs;
+  for (const auto& e : j.at("system")) {
+    const std::string name = e.at("run");
+    runs.insert(e.at("transport").get<std::string>() + "/" + e.at("mode").get<std::string>());
+    EXPECT_EQ(e.at("exit_code"), 0) << name;
+    EXPECT_EQ(e.at("rate_hz"), 1000.0) << name;
+    for (const char* hop : {"plant_to_sensors", "sensors_to_controller", "controller_to_plant",
+                            "supervisor_to_controller"}) {
+      expect_ordered(e.at("hops").at(hop), name + "." + hop);
+      EXPECT_TRUE(e.at("ratios").contains(std::string(hop) + "_p50_to_baseline_p50")) << name;
+    }
+    const auto& e2e = e.at("end_to_end");
+    expect_ordered(e2e.at("sensor_to_actuator"), name + ".sensor_to_actuator");
+    expect_ordered(e2e.at("loop_round"), name + ".loop_round");
+    // per command: controller stamp -> plant <= sensor stamp -> plant <= state published -> plant
+    EXPECT_LE(e.at("hops").at("controller_to_plant").at("p50").get<double>(),
+              e2e.at("sensor_to_actuator").at("p50").get<double>())
+        << name;
+    EXPECT_LE(e2e.at("sensor_to_actuator").at("p50").get<double>(),
+              e2e.at("loop_round").at("p50").get<double>())
+        << name;
+    EXPECT_EQ(e.at("loop").contains("plant_tick_lateness"), e.at("mode") == "realtime") << name;
+    // 1 s at 1000 Hz: every step done, every service's cost measured
+    EXPECT_EQ(e.at("counters").at("plant").at("steps"), 1000U) << name;
+    for (const char* svc : {"plant", "sensors", "controller", "supervisor"}) {
+      const auto& c = e.at("cost").at(svc);
+      EXPECT_GT(c.at("loop_iterations").get<std::uint64_t>(), 0U) << name << " " << svc;
+      EXPECT_GT(c.at("peak_rss_mib").get<double>(), 0.0) << name << " " << svc;
+      EXPECT_GE(c.at("cpu_pct_of_one_core").get<double>(), 0.0) << name << " " << svc;
+      EXPECT_TRUE(fs::is_regular_file(out / e.at("samples_csv").at(svc).get<std::string>()))
+          << name << " " << svc;
+    }
+  }
+  EXPECT_EQ(runs,
+            (std::set<std::string>{"dds_shm_datasharing/realtime", "dds_shm_copy/realtime",
+                                   "dds_udp_loopback/realtime", "dds_shm_datasharing/lockstep",
+                                   "dds_shm_copy/lockstep", "dds_udp_loopback/lockstep"}));
+  // ... and every target judged on a measured figure
+  ASSERT_EQ(j.at("targets").size(), 7U);
+  for (const auto& t : j.at("targets")) {
+    EXPECT_NE(t.at("status"), "not measured") << t.at("target");
+    EXPECT_TRUE(t.contains("value")) << t.at("target");
+  }
+  // ... and the markdown has a row per baseline, per system run and per target
+  const std::string md = slurp(out / "bench.md");
+  std::size_t rows = 0;
+  for (std::size_t p = md.find("\n| "); p != std::string::npos; p = md.find("\n| ", p + 1)) ++rows;
+  EXPECT_EQ(rows + (md.rfind("| ", 0) == 0 ? 1 : 0), 3U + seen.size() + runs.size() + 7U);
   if (!HasFailure()) fs::remove_all(out);
 }
 
