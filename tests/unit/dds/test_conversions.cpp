@@ -357,6 +357,20 @@ TEST(Validate, GivenActuatorCommandBad_WhenValidated_ThenRefused) {
   expect_reject(validate(m), Reject::kNonFinite, "sim_time_s");
 }
 
+TEST(Validate, GivenActuatorCommandSensorStamp_WhenValidated_ThenOnlyNegativeRefused) {
+  // GIVEN commands answering no sensor sample (0), a sample stamped at 12345 ns, and one at -1
+  msg::ActuatorCommand none = valid_command_msg();
+  none.sensor_stamp_ns(0);
+  msg::ActuatorCommand stamped = valid_command_msg();
+  stamped.sensor_stamp_ns(12345);
+  msg::ActuatorCommand negative = valid_command_msg();
+  negative.sensor_stamp_ns(-1);
+  // WHEN validated  THEN 0 and a positive stamp pass, the negative one is a negative time
+  EXPECT_TRUE(validate(none).ok());
+  EXPECT_TRUE(validate(stamped).ok());
+  expect_reject(validate(negative), Reject::kNegativeTime, "sensor_stamp_ns");
+}
+
 TEST(Validate, GivenReferenceOrTelemetryBad_WhenValidated_ThenRefused) {
   // GIVEN a reference beyond +-pi and telemetry with a NaN
   msg::AttitudeReference r;

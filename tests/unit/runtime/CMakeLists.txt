@@ -4,5 +4,6 @@ heli_add_test(unit.runtime.loop_stats SOURCES test_loop_stats.cpp LIBS heli_runt
 heli_add_test(unit.runtime.pacer SOURCES test_pacer.cpp LIBS heli_runtime)
 heli_add_test(unit.runtime.logging SOURCES test_logging.cpp LIBS heli_runtime)
 heli_add_test(unit.runtime.options SOURCES test_options.cpp LIBS heli_runtime)
+heli_add_test(unit.runtime.stats SOURCES test_stats.cpp LIBS heli_runtime)
 
 heli_dds_sanitizer_env()

@@ -1,12 +1,14 @@
 // unit.runtime.options: the command line every service shares: defaults, the environment,
-// refusals that name the option, and --preset (resolved as heli-sim's, forwarded by common_args).
-// No DDS participant, no timing.
+// refusals that name the option, --preset (resolved as heli-sim's, forwarded by common_args),
+// --loop-qos and --duration (checked, forwarded, applied by load_inputs). No DDS participant, no
+// timing.
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -149,6 +151,95 @@ TEST(ServiceOptions, GivenResolvedOptions_WhenPassedOnByCommonArgs_ThenTheServic
   const std::vector<std::string> plain_args = common_args(plain);
   EXPECT_EQ(std::count(plain_args.begin(), plain_args.end(), std::string("--preset")), 0);
   EXPECT_EQ(parsed(plain_args).preset_file, "");
+}
+
+TEST(ServiceOptions, GivenLoopQos_WhenResolved_ThenTheTwoLoopProfilesAcceptedOthersRefused) {
+  // GIVEN --loop-qos left at its default, set to each loop profile, and set to others
+  ServiceOptions base;
+  base.scenario_file = kScenario;
+  // WHEN resolved
+  // THEN the default is loop_stream; loop_stream and loop_stream_copy pass
+  EXPECT_EQ(base.loop_qos, "loop_stream");
+  for (const char* qos : {"loop_stream", "loop_stream_copy"}) {
+    ServiceOptions o = base;
+    o.loop_qos = qos;
+    EXPECT_EQ(message_of(o), "") << qos;
+  }
+  // ... and anything else is refused naming --loop-qos, the value and what is accepted
+  for (const char* qos : {"latched", "heartbeat", "", "LOOP_STREAM"}) {
+    ServiceOptions o = base;
+    o.loop_qos = qos;
+    const std::string msg = message_of(o);
+    EXPECT_NE(msg.find("--loop-qos: got \"" + std::string(qos) + "\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("loop_stream_copy"), std::string::npos) << msg;
+  }
+}
+
+TEST(ServiceOptions, GivenDuration_WhenResolved_ThenZeroOrPositiveAcceptedOthersRefused) {
+  // GIVEN --duration absent (0) or a positive number of seconds
+  ServiceOptions base;
+  base.scenario_file = kScenario;
+  // WHEN resolved  THEN accepted
+  EXPECT_EQ(base.duration_s, 0.0);
+  EXPECT_EQ(message_of(base), "");
+  ServiceOptions positive = base;
+  positive.duration_s = 2.5;
+  EXPECT_EQ(message_of(positive), "");
+  // ... while a negative, NaN or infinite duration is refused naming --duration
+  for (const double d :
+       {-1.0, -std::numeric_limits<double>::min(), std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::infinity()}) {
+    ServiceOptions o = base;
+    o.duration_s = d;
+    const std::string msg = message_of(o);
+    EXPECT_EQ(msg.rfind("--duration: got ", 0), 0U) << d << ": " << msg;
+  }
+  ServiceOptions negative = base;
+  negative.duration_s = -1.0;
+  EXPECT_NE(message_of(negative).find("--duration: got -1"), std::string::npos);
+}
+
+TEST(ServiceOptions, GivenLoopQosAndDuration_WhenPassedOnByCommonArgs_ThenForwardedAsGiven) {
+  // GIVEN a launcher with --loop-qos loop_stream_copy and a duration needing 17 digits
+  const double duration = 0.1 + 0.2;  // 0.30000000000000004
+  const ServiceOptions launcher =
+      parsed({"--scenario", kScenario, "--loop-qos", "loop_stream_copy", "--duration", "0.5"});
+  ServiceOptions odd = launcher;
+  odd.duration_s = duration;
+  // WHEN a service parses what common_args() makes of them
+  const std::vector<std::string> args = common_args(launcher);
+  const ServiceOptions service = parsed(args);
+  const ServiceOptions odd_service = parsed(common_args(odd));
+  // THEN it gets the same loop QoS and duration, bit for bit
+  EXPECT_EQ(service.loop_qos, "loop_stream_copy");
+  EXPECT_EQ(service.duration_s, 0.5);
+  EXPECT_EQ(odd_service.duration_s, duration);
+  // ... and without --duration only --loop-qos (the default) is passed on, the duration stays 0
+  const ServiceOptions plain = parsed({"--scenario", kScenario});
+  const std::vector<std::string> plain_args = common_args(plain);
+  EXPECT_EQ(std::count(plain_args.begin(), plain_args.end(), std::string("--duration")), 0);
+  const auto qos = std::find(plain_args.begin(), plain_args.end(), std::string("--loop-qos"));
+  ASSERT_NE(qos, plain_args.end());
+  ASSERT_NE(qos + 1, plain_args.end());
+  EXPECT_EQ(*(qos + 1), "loop_stream");
+  EXPECT_EQ(parsed(plain_args).duration_s, 0.0);
+}
+
+TEST(ServiceOptions, GivenDurationOverride_WhenInputsLoaded_ThenItReplacesTheScenarios) {
+  // GIVEN the paper scenario without and with --duration 1.25
+  ServiceOptions plain;
+  plain.scenario_file = kScenario;
+  resolve(plain);
+  ServiceOptions shortened = plain;
+  shortened.duration_s = 1.25;
+  // WHEN the run inputs are loaded
+  const sim::RunInputs scenario_own = load_inputs(plain);
+  const sim::RunInputs overridden = load_inputs(shortened);
+  // THEN without it the scenario's duration stands, with it the duration is 1.25 s
+  EXPECT_GT(scenario_own.scenario.duration_s, 0.0);
+  EXPECT_NE(scenario_own.scenario.duration_s, 1.25);
+  EXPECT_EQ(overridden.scenario.duration_s, 1.25);
+  EXPECT_EQ(overridden.scenario.name, scenario_own.scenario.name);
 }
 
 }  // namespace
