@@ -90,7 +90,8 @@ void ControllerApp::answer(std::uint64_t k) noexcept {
       log_->info("controller: ADRC reset to the first measured attitude at step {}", k);
     }
     control::AdrcInput in;
-    in.reference = dds::from_msg(reference_);
+    const math::Euler* by_step = reference_for(k);
+    in.reference = by_step != nullptr ? *by_step : dds::from_msg(reference_);
     in.measured = s.attitude;
     in.measured_rates_radps = s.gyro_radps;
     in.dt_s = dt_s_ * static_cast<double>(controller_every_);  // as sim::ClosedLoop::step
@@ -139,7 +140,7 @@ void ControllerApp::publish_hold() noexcept {
 }
 
 void ControllerApp::try_answer_lockstep() noexcept {
-  if (!have_sample_ || !have_reference_ || sample_.step() != reference_.step()) return;
+  if (!have_sample_ || reference_for(sample_.step()) == nullptr) return;
   const std::uint64_t k = sample_.step();
   if (have_answer_ && k == answered_step_) {
     republish();  // the plant asked again for step k: same answer, the ADRC does not run twice
@@ -180,7 +181,20 @@ void ControllerApp::on_reference(bool lockstep) noexcept {
   }
   reference_ = scratch_reference_;
   have_reference_ = true;
+  store_reference(reference_.step(), dds::from_msg(reference_));
+  if ((reference_.flags() & dds::kReferenceFlagNext) != 0U) {
+    store_reference(reference_.step() + 1, dds::next_from_msg(reference_));
+  }
   if (lockstep) try_answer_lockstep();
+}
+
+const math::Euler* ControllerApp::reference_for(std::uint64_t k) const noexcept {
+  const StepReference& r = references_by_step_[k % kReferenceRing];
+  return r.valid && r.step == k ? &r.euler : nullptr;
+}
+
+void ControllerApp::store_reference(std::uint64_t k, const math::Euler& e) noexcept {
+  references_by_step_[k % kReferenceRing] = StepReference{k, e, true};
 }
 
 void ControllerApp::check_failsafe(std::int64_t now_ns) noexcept {

@@ -19,6 +19,7 @@
 // valid data returns. Invalid samples are counted and never flown.
 #include <spdlog/logger.h>
 
+#include <array>
 #include <memory>
 
 #include "actuator_command.h"
@@ -75,6 +76,10 @@ class ControllerApp {
   void republish() noexcept;
   void publish_hold() noexcept;
   void check_failsafe(std::int64_t now_ns) noexcept;
+  /// The reference of plant step k if one came (its own message or the previous one's
+  /// look-ahead), else nullptr.
+  const math::Euler* reference_for(std::uint64_t k) const noexcept;
+  void store_reference(std::uint64_t k, const math::Euler& e) noexcept;
 
   dds::WaitSet& ws_;
   runtime::ServiceOptions opts_;
@@ -102,7 +107,15 @@ class ControllerApp {
   msg::SensorSample scratch_sample_{};
   msg::SensorSample sample_{};
   msg::AttitudeReference scratch_reference_{};
-  msg::AttitudeReference reference_{};
+  msg::AttitudeReference reference_{};  // the newest valid one
+  /// References by plant step (look-ahead: AttitudeReference.next_euler_rad), slot k % size.
+  static constexpr std::size_t kReferenceRing = 8;
+  struct StepReference {
+    std::uint64_t step{0};
+    math::Euler euler{};
+    bool valid{false};
+  };
+  std::array<StepReference, kReferenceRing> references_by_step_{};
   msg::ActuatorCommand command_msg_{};
   msg::ControllerTelemetry telemetry_msg_{};
   bool have_sample_{false};

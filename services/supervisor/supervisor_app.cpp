@@ -259,10 +259,10 @@ void Supervisor::setup() {
                                                     kQosRecord, dl(sc.controller_rate_hz));
   telemetry_reader_ = std::make_unique<TelemetryReader>(
       *participant_, dds::kTopicControllerTelemetry, kQosRecord, dl(sc.controller_rate_hz));
+  // Only the plant state wakes the loop (it publishes the next reference); the other three
+  // are drained at each wake-up from their kRecordDepth-deep histories, which saves three
+  // thread wake-ups per step at 1 kHz (issue 4: CPU per service).
   ws_->attach(*plant_reader_);
-  ws_->attach(*sensor_reader_);
-  ws_->attach(*command_reader_);
-  ws_->attach(*telemetry_reader_);
   deadline_logs_ = {
       DeadlineLog(LoopTopic::kPlantState, dds::kTopicPlantState, plant_reader_->counters()),
       DeadlineLog(LoopTopic::kSensorSample, dds::kTopicSensorSample, sensor_reader_->counters()),
@@ -429,11 +429,15 @@ void Supervisor::on_plant_state(const msg::PlantState& m) {
   const std::uint64_t k = m.step();
   const bool fresh = recorder_->on_plant_state(m);
   if (k > total_steps_) return;
-  // Idempotent: a retransmitted PlantState(k) gets the cached reference of step k again.
+  // Idempotent: a retransmitted PlantState(k) gets the cached reference of step k again. The
+  // message also carries step k + 1's reference (look-ahead), so the controller has it a loop
+  // round early and the supervisor is not on the loop's critical path (issue 4); ref(k) itself
+  // is then only needed when the previous message was lost.
   if (!last_reference_step_ || *last_reference_step_ != k) {
     const double t = runtime::step_time_s(k, dt_s_);
     const math::Euler ref = references_.at(t);
     dds::to_msg(ref, t, reference_msg_);
+    dds::set_next(references_.at(runtime::step_time_s(k + 1, dt_s_)), reference_msg_);
     reference_msg_.step(k);
     recorder_->on_reference(k, ref);
     last_reference_step_ = k;

@@ -246,10 +246,21 @@ std::array<control::ChannelTelemetry, 3> telemetry_from_msg(
 void to_msg(const math::Euler& e, double sim_time_s, msg::AttitudeReference& out) noexcept {
   out.sim_time_s(sim_time_s);
   out.euler_rad() = {e.roll_rad, e.pitch_rad, e.yaw_rad};
+  out.next_euler_rad() = {0.0, 0.0, 0.0};
+  out.flags(0);
 }
 
 math::Euler from_msg(const msg::AttitudeReference& m) noexcept {
   return math::Euler{m.euler_rad()[0], m.euler_rad()[1], m.euler_rad()[2]};
+}
+
+void set_next(const math::Euler& next, msg::AttitudeReference& out) noexcept {
+  out.next_euler_rad() = {next.roll_rad, next.pitch_rad, next.yaw_rad};
+  out.flags(static_cast<std::uint8_t>(out.flags() | kReferenceFlagNext));
+}
+
+math::Euler next_from_msg(const msg::AttitudeReference& m) noexcept {
+  return math::Euler{m.next_euler_rad()[0], m.next_euler_rad()[1], m.next_euler_rad()[2]};
 }
 
 // --- Validation ----------------------------------------------------------------------------------
@@ -347,6 +358,12 @@ Validation validate(const msg::AttitudeReference& m) noexcept {
   Checker c;
   c.header(m);
   c.euler(m.euler_rad(), "euler_rad");
+  c.bits(m.flags(), kReferenceFlagsAll, "flags");
+  if ((m.flags() & kReferenceFlagNext) != 0U) {
+    c.euler(m.next_euler_rad(), "next_euler_rad");
+  } else {
+    c.finite(m.next_euler_rad(), "next_euler_rad");  // unused, but never carried as NaN / Inf
+  }
   return c.result();
 }
 

@@ -9,6 +9,7 @@ constexpr std::size_t kChannelMargin = 1024;
 }  // namespace
 
 std::size_t channel_capacity(std::uint64_t steps) noexcept {
+  if (steps >= probe::kMaxChannelCapacity) return probe::kMaxChannelCapacity;  // no overflow
   const std::uint64_t n = steps + steps / 4 + kChannelMargin;
   return static_cast<std::size_t>(std::min<std::uint64_t>(n, probe::kMaxChannelCapacity));
 }

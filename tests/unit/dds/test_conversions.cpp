@@ -384,6 +384,27 @@ TEST(Validate, GivenReferenceOrTelemetryBad_WhenValidated_ThenRefused) {
   expect_reject(validate(t), Reject::kNonFinite, "eso_z3");
 }
 
+TEST(Validate, GivenReferenceLookAhead_WhenValidated_ThenCheckedLikeTheReference) {
+  // GIVEN a reference with a valid look-ahead, one whose look-ahead is beyond +-pi, one with an
+  // undefined flag bit, and one without look-ahead carrying a NaN in the unused field
+  msg::AttitudeReference ok;
+  to_msg(math::Euler{0.1, 0.0, 0.0}, 0.0, ok);
+  set_next(math::Euler{0.2, 0.0, 0.0}, ok);
+  msg::AttitudeReference far = ok;
+  set_next(math::Euler{0.0, 0.0, 3.5}, far);
+  msg::AttitudeReference bits = ok;
+  bits.flags(static_cast<std::uint8_t>(kReferenceFlagNext | 0x4U));
+  msg::AttitudeReference unused_nan;
+  to_msg(math::Euler{0.1, 0.0, 0.0}, 0.0, unused_nan);
+  unused_nan.next_euler_rad()[0] = kNan;
+  // WHEN validated  THEN only the first passes and its look-ahead reads back
+  EXPECT_TRUE(validate(ok).ok());
+  EXPECT_DOUBLE_EQ(next_from_msg(ok).roll_rad, 0.2);
+  expect_reject(validate(far), Reject::kAngleOutOfRange, "next_euler_rad");
+  expect_reject(validate(bits), Reject::kBadBits, "flags");
+  expect_reject(validate(unused_nan), Reject::kNonFinite, "next_euler_rad");
+}
+
 TEST(Validate, GivenEnumOctetsOutOfRange_WhenValidated_ThenBadEnum) {
   // GIVEN heartbeat, mode command and run status with undefined codes
   msg::Heartbeat h;

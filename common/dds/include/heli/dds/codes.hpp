@@ -52,6 +52,9 @@ constexpr std::uint8_t kSensorMaskAll = kSensorBitGyro | kSensorBitAccel | kSens
 constexpr std::uint8_t kCommandFlagInputRejected = 1U << 0U;  ///< ADRC held its last valid output
 constexpr std::uint8_t kCommandFlagSaturated = 1U << 1U;      ///< an actuator limit clamped
 constexpr std::uint8_t kCommandFlagFailsafeHold = 1U << 2U;   ///< the controller holds trim
+/// AttitudeReference.flags: next_euler_rad holds the reference of step + 1.
+constexpr std::uint8_t kReferenceFlagNext = 1U << 0U;
+constexpr std::uint8_t kReferenceFlagsAll = kReferenceFlagNext;
 constexpr std::uint8_t kCommandFlagsAll =
     kCommandFlagInputRejected | kCommandFlagSaturated | kCommandFlagFailsafeHold;
 

@@ -83,6 +83,10 @@ std::array<control::ChannelTelemetry, 3> telemetry_from_msg(
 
 void to_msg(const math::Euler& e, double sim_time_s, msg::AttitudeReference& out) noexcept;
 math::Euler from_msg(const msg::AttitudeReference& m) noexcept;
+/// Sets the look-ahead: next_euler_rad = the reference of step + 1, flags |= kReferenceFlagNext.
+void set_next(const math::Euler& next, msg::AttitudeReference& out) noexcept;
+/// next_euler_rad as Euler angles (meaningful when flags has kReferenceFlagNext).
+math::Euler next_from_msg(const msg::AttitudeReference& m) noexcept;
 
 // --- Boundary validation -------------------------------------------------------------------------
 
