@@ -79,14 +79,19 @@
     <!--
       loop_stream: the 1 kHz loop topics (plant state, sensors, commands, references, telemetry).
       Only the newest sample matters and a late one is useless, so no retransmission and no
-      queue. Data-sharing AUTOMATIC: the loop types are bounded and plain (fixed arrays and
-      numbers), so writer and reader on one host share the writer's history in /dev/shm.
+      queue: the services' readers keep the last 1. Data-sharing AUTOMATIC: the loop types are
+      bounded and plain (fixed arrays and numbers), so writer and reader on one host share the
+      writer's history in /dev/shm and a write allocates nothing.
+      The writer keeps the last 64 (= the depth of heli_supervisor_record): a data-sharing
+      reader's history only points into the writer's pool, so this is how far the supervisor's
+      recording may lag behind the stream before a sample is overwritten. It costs 64 pool
+      slots per writer and no copies; readers of depth 1 still see only the newest.
     -->
     <data_writer profile_name="loop_stream">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>1</depth>
+          <depth>64</depth>
         </historyQos>
       </topic>
       <qos>
@@ -124,7 +129,9 @@
     <!--
       loop_stream_copy: loop_stream with data-sharing OFF, so samples are serialised and carried
       by the participant's transport (SHM segments or UDP). For the latency benchmarks
-      (heli-bench) and for loop readers on another host; same history and reliability.
+      (heli-bench) and for loop readers on another host; same reliability, the writer keeps 1
+      (each reader copies into its own history). In 2.9 every write through the SHM transport
+      allocates on the writing thread (3 per write).
     -->
     <data_writer profile_name="loop_stream_copy">
       <topic>
@@ -164,6 +171,35 @@
         </data_sharing>
       </qos>
     </data_reader>
+    <!--
+      heli_supervisor_record: the supervisor's readers of the loop topics (it records every
+      sample, so KEEP_LAST 64 where the services keep 1). Data-sharing AUTOMATIC, so that no
+      loop writer has a reader served by the transport: a sample that goes through the SHM
+      transport costs the writing loop 3 heap allocations per write in 2.9
+      (SharedMemTransport::copy_to_shared_buffer). Needs the loop_stream writer's depth 64
+      above. heli-supervisor uses this definition when the file has it (else its built-in one).
+      With a writer on loop_stream_copy it falls back to the transport.
+    -->
+    <data_reader profile_name="heli_supervisor_record">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>64</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <data_sharing>
+          <kind>AUTOMATIC</kind>
+        </data_sharing>
+      </qos>
+    </data_reader>
+
     <!-- latched: state that a late joiner must still get (mode commands, run status). -->
     <data_writer profile_name="latched">
       <topic>
@@ -202,8 +238,11 @@
       heartbeat: one topic per service, written from the service's loop. MANUAL_BY_TOPIC
       because AUTOMATIC / MANUAL_BY_PARTICIPANT loss reports can come ~20 s late in 2.9 with
       several readers per participant; with MANUAL_BY_TOPIC each write renews the lease.
-      Lease 0.5 s = 5 periods of the 10 Hz heartbeat. RELIABLE with depth 1: a write never
-      waits for a full history (KEEP_LAST replaces), and a lost heartbeat is repaired.
+      Lease 0.5 s = 5 periods of the 10 Hz heartbeat: a lost heartbeat is not repaired, the
+      next one 0.1 s later renews the lease. BEST_EFFORT, depth 1 (data-sharing by default, the
+      type is plain): in 2.9 a RELIABLE write costs the service loop ~10 heap allocations
+      (StatefulWriter internals) and every take an ACKNACK through the SHM transport (3 more),
+      which would break the loops' zero-allocation budget (issue 4).
     -->
     <data_writer profile_name="heartbeat">
       <topic>
@@ -214,7 +253,7 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE</kind>
+          <kind>BEST_EFFORT</kind>
         </reliability>
         <durability>
           <kind>VOLATILE</kind>
@@ -237,7 +276,7 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE</kind>
+          <kind>BEST_EFFORT</kind>
         </reliability>
         <durability>
           <kind>VOLATILE</kind>

@@ -106,12 +106,20 @@ TEST(Profiles, GivenParticipant_WhenEndpointQosRead_ThenMatchesTheDocumentedProf
   EXPECT_EQ(w.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
   EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
-  EXPECT_EQ(w.history().depth, 1);
+  // the writer keeps 64: the pool a data-sharing recorder (heli_supervisor_record) reads from
+  EXPECT_EQ(w.history().depth, 64);
   EXPECT_EQ(w.data_sharing().kind(), fdds::AUTO);
   ASSERT_EQ(p.subscriber().get_datareader_qos_from_profile(kQosLoopStream, r),
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
   EXPECT_EQ(r.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(r.history().depth, 1);
+  // the supervisor's recorder: best effort, 64 deep, data-sharing (no transport copy per write)
+  ASSERT_EQ(p.subscriber().get_datareader_qos_from_profile("heli_supervisor_record", r),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(r.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(r.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(r.history().depth, 64);
+  EXPECT_EQ(r.data_sharing().kind(), fdds::AUTO);
   // loop_stream_copy: the same stream with data-sharing off (heli-bench's copy transports)
   ASSERT_EQ(p.publisher().get_datawriter_qos_from_profile(kQosLoopStreamCopy, w),
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
@@ -134,10 +142,13 @@ TEST(Profiles, GivenParticipant_WhenEndpointQosRead_ThenMatchesTheDocumentedProf
 
   ASSERT_EQ(p.publisher().get_datawriter_qos_from_profile(kQosHeartbeat, w),
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  // best effort: a reliable write allocates in the service loop (2.9), the lease covers a loss
+  EXPECT_EQ(w.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(w.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
   EXPECT_EQ(w.liveliness().lease_duration, eprosima::fastrtps::Duration_t(0.5));
   ASSERT_EQ(p.subscriber().get_datareader_qos_from_profile(kQosHeartbeat, r),
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(r.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(r.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
   EXPECT_EQ(r.liveliness().lease_duration, eprosima::fastrtps::Duration_t(0.5));
 }

@@ -92,7 +92,9 @@ class WriterCore final : public Endpoint {
   WriterCore& operator=(const WriterCore&) = delete;
 
   bool write(void* sample) noexcept;
-  /// Renews a MANUAL_BY_TOPIC lease without data (writes renew it too).
+  /// Renews a MANUAL_BY_TOPIC lease without data. Remote readers see it only from a RELIABLE
+  /// writer (an RTPS heartbeat); for a BEST_EFFORT one (profile heartbeat) only writes renew
+  /// their lease.
   bool assert_liveliness() noexcept;
   void detach() noexcept override;
 
@@ -120,7 +122,9 @@ class ReaderCore final : public Endpoint {
   ReaderCore(const ReaderCore&) = delete;
   ReaderCore& operator=(const ReaderCore&) = delete;
 
-  /// Takes the next unread sample into `sample` (a Msg). False when none is left.
+  /// Takes the next unread sample into `sample` (a Msg). False when none is left. Allocates
+  /// nothing for a BEST_EFFORT reader; a RELIABLE one may send an ACKNACK through the
+  /// transport on take (3 allocations with SHM, 2.9).
   bool take_next(void* sample) noexcept;
   void detach() noexcept override;
 
@@ -151,7 +155,10 @@ class Writer {
               deadline_s) {}
 
   /// Publishes one sample. False if Fast DDS refused it (counted). May block up to the
-  /// reliability max_blocking_time (pitfall 7); no allocation for bounded types.
+  /// reliability max_blocking_time (pitfall 7). Heap allocations on the calling thread (2.9,
+  /// measured): none when every matched reader is served by data-sharing and the writer is
+  /// BEST_EFFORT; 3 per write when a reader is served by the SHM transport (data-sharing off
+  /// at either end, e.g. loop_stream_copy); ~10 for a RELIABLE writer, whatever the delivery.
   bool write(const Msg& m) noexcept {
     // DataWriter::write takes void* in 2.9 although it only reads the sample.
     return core_.write(const_cast<Msg*>(&m));
