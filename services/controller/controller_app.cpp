@@ -139,11 +139,14 @@ void ControllerApp::publish_hold() noexcept {
   ++counters_.failsafe_commands;
 }
 
-void ControllerApp::try_answer_lockstep() noexcept {
+void ControllerApp::try_answer_lockstep(bool new_sample) noexcept {
   if (!have_sample_ || reference_for(sample_.step()) == nullptr) return;
   const std::uint64_t k = sample_.step();
   if (have_answer_ && k == answered_step_) {
-    republish();  // the plant asked again for step k: same answer, the ADRC does not run twice
+    // The plant asked again for step k (its sample came again): same answer, the ADRC does not
+    // run twice. A reference arriving for an answered step (the look-ahead already served it)
+    // asks for nothing.
+    if (new_sample) republish();
   } else if (!have_answer_ || k > answered_step_) {
     answer(k);
   }
@@ -161,7 +164,7 @@ void ControllerApp::on_sample(bool lockstep) noexcept {
   sample_ = scratch_sample_;
   have_sample_ = true;
   if (lockstep) {
-    try_answer_lockstep();
+    try_answer_lockstep(/*new_sample=*/true);
     return;
   }
   last_valid_sample_ns_ = dds::steady_now_ns();
@@ -185,7 +188,7 @@ void ControllerApp::on_reference(bool lockstep) noexcept {
   if ((reference_.flags() & dds::kReferenceFlagNext) != 0U) {
     store_reference(reference_.step() + 1, dds::next_from_msg(reference_));
   }
-  if (lockstep) try_answer_lockstep();
+  if (lockstep) try_answer_lockstep(/*new_sample=*/false);
 }
 
 const math::Euler* ControllerApp::reference_for(std::uint64_t k) const noexcept {

@@ -71,7 +71,7 @@ class ControllerApp {
   bool lifecycle() noexcept;
   void on_sample(bool lockstep) noexcept;
   void on_reference(bool lockstep) noexcept;
-  void try_answer_lockstep() noexcept;
+  void try_answer_lockstep(bool new_sample) noexcept;
   void answer(std::uint64_t k) noexcept;  // new step k from sample_ and reference_
   void republish() noexcept;
   void publish_hold() noexcept;

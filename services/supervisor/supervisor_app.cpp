@@ -56,9 +56,12 @@ using ReferenceWriter = dds::Writer<msg::AttitudeReference, msg::AttitudeReferen
 using RunStatusWriter = dds::Writer<msg::RunStatus, msg::RunStatusPubSubType>;
 
 /// The supervisor's own reader QoS for the loop topics: loop_stream's best effort, but a history
-/// of kRecordDepth and no data-sharing. With depth 1 a SensorSample(k) not yet taken could be
-/// replaced by SensorSample(k+1) (the controller -> plant -> sensors chain does not wait for
-/// the supervisor), and a data-sharing reader only points into the writer's depth-1 pool.
+/// of kRecordDepth. With depth 1 a SensorSample(k) not yet taken could be replaced by
+/// SensorSample(k+1) (the controller -> plant -> sensors chain does not wait for the
+/// supervisor). Data-sharing AUTOMATIC: a reader served by the SHM transport instead costs each
+/// loop writer 3 heap allocations per write in Fast DDS 2.9 (issue 4); the loop_stream writer
+/// keeps 64 samples, the pool this reader points into. deploy/dds/profiles.xml defines the same
+/// profile, which takes precedence over this built-in one.
 constexpr const char* kQosRecord = "heli_supervisor_record";
 constexpr int kRecordDepth = 64;
 const std::string kRecordProfileXml = std::string(
@@ -70,7 +73,7 @@ const std::string kRecordProfileXml = std::string(
                                       std::to_string(kRecordDepth) +
                                       R"(</depth></historyQos></topic>
 <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability>
-<data_sharing><kind>OFF</kind></data_sharing></qos>
+<data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
 </data_reader></profiles></dds>)";
 
 /// Wait-set slice while waiting for data [s]: bounds the reaction time of the heartbeat watch.

@@ -70,6 +70,8 @@ void LoopProbe::iteration() noexcept {
     warm_ = true;
     at_warm_ = snapshot(at_start_.wall_ns);
   }
+  last_thread_allocations_ = thread_allocation_count();
+  last_process_allocations_ = process_allocation_count();
 }
 
 void LoopProbe::end_run(std::int64_t now_ns) noexcept {
@@ -95,8 +97,8 @@ nlohmann::json LoopProbe::to_json() const {
     const double wall_s = static_cast<double>(at_end_.wall_ns - at_start_.wall_ns) * 1e-9;
     const double cpu_s = at_end_.cpu_s - at_start_.cpu_s;
     const std::uint64_t after_warm = warm_ ? iterations_ - kWarmupIterations : 0;
-    const std::int64_t thread_allocs = at_end_.thread_allocations - at_warm_.thread_allocations;
-    const std::int64_t process_allocs = at_end_.process_allocations - at_warm_.process_allocations;
+    const std::int64_t thread_allocs = last_thread_allocations_ - at_warm_.thread_allocations;
+    const std::int64_t process_allocs = last_process_allocations_ - at_warm_.process_allocations;
     cost = {{"measured", true},
             {"wall_s", wall_s},
             {"cpu_s", cpu_s},

@@ -20,4 +20,12 @@ add_dependencies(test_integration_distributed_hil_linear_plant heli-launch heli-
                  heli-plant-linear heli-sensors heli-controller)
 set_tests_properties(integration.distributed.hil_linear_plant PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
+# Zero heap allocations per loop iteration in every service (domains 145, 146).
+heli_add_test(integration.distributed.no_alloc_services SOURCES test_no_alloc_services.cpp
+              LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_integration_distributed_no_alloc_services heli-launch heli-supervisor
+                 heli-plant heli-sensors heli-controller)
+set_tests_properties(integration.distributed.no_alloc_services PROPERTIES
+                     RESOURCE_LOCK heli_dev_shm)
+
 heli_dds_sanitizer_env()

@@ -24,7 +24,8 @@ namespace heli::probe {
 /// as samples arrive, so an unused capacity costs no resident memory.
 constexpr std::size_t kMaxChannelCapacity = std::size_t{1} << 20;
 /// Loop iterations after the run start that may still allocate (first samples, lazy set-up in
-/// the middleware); allocations are counted from the end of this warm-up to end_run().
+/// the middleware); allocations are counted from the end of this warm-up to the last
+/// iteration() (what follows the last iteration, e.g. taking the stop command, is lifecycle).
 constexpr std::uint64_t kWarmupIterations = 100;
 
 /// One measured quantity: (time, value) pairs [ns] in preallocated storage.
@@ -108,6 +109,8 @@ class LoopProbe {
   bool started_{false};
   bool warm_{false};
   bool ended_{false};
+  std::int64_t last_thread_allocations_{0};  // at the last iteration()
+  std::int64_t last_process_allocations_{0};
 };
 
 /// The CSV next to a stats JSON: "plant.stats.json" -> "plant.samples.csv" (a name without
