@@ -140,7 +140,15 @@ void ControllerApp::publish_hold() noexcept {
 }
 
 void ControllerApp::try_answer_lockstep(bool new_sample) noexcept {
-  if (!have_sample_ || reference_for(sample_.step()) == nullptr) return;
+  if (!have_sample_) return;
+  if (reference_for(sample_.step()) == nullptr) {
+    // The look-ahead did not come (lost, or a supervisor without it): wake on references again.
+    if (!references_wake_) {
+      ws_.set_wakes(reference_reader_, true);
+      references_wake_ = true;
+    }
+    return;
+  }
   const std::uint64_t k = sample_.step();
   if (have_answer_ && k == answered_step_) {
     // The plant asked again for step k (its sample came again): same answer, the ADRC does not
@@ -187,6 +195,13 @@ void ControllerApp::on_reference(bool lockstep) noexcept {
   store_reference(reference_.step(), dds::from_msg(reference_));
   if ((reference_.flags() & dds::kReferenceFlagNext) != 0U) {
     store_reference(reference_.step() + 1, dds::next_from_msg(reference_));
+    if (have_answer_ && references_wake_) {
+      // The look-ahead gives each step's reference a loop round early: from the first answer
+      // on, only sensor samples wake the loop (references are taken first at each wake-up),
+      // one thread wake-up per step less (issue 4: CPU per service).
+      ws_.set_wakes(reference_reader_, false);
+      references_wake_ = false;
+    }
   }
   if (lockstep) try_answer_lockstep(/*new_sample=*/false);
 }

@@ -121,6 +121,7 @@ class ControllerApp {
   bool have_sample_{false};
   bool have_reference_{false};
   bool have_answer_{false};
+  bool references_wake_{true};  // the reference reader wakes the loop (until look-ahead serves)
   bool adrc_started_{false};
   bool running_{false};
   bool holding_{false};

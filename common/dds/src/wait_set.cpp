@@ -38,6 +38,12 @@ void WaitSet::attach_reader(fdds::DataReader* reader) {
   wait_set_.attach_condition(cond);
 }
 
+void WaitSet::set_reader_wakes(fdds::DataReader* reader, bool wakes) noexcept {
+  if (reader == nullptr) return;
+  reader->get_statuscondition().set_enabled_statuses(wakes ? fdds::StatusMask::data_available()
+                                                           : fdds::StatusMask::none());
+}
+
 void WaitSet::stop() noexcept {
   stop_requested_.store(true);
   stop_guard_.set_trigger_value(true);

@@ -38,6 +38,12 @@ class WaitSet {
   void attach(Reader<Msg, PubSubType>& reader) {
     attach_reader(reader.native());
   }
+  /// Whether unread data on an attached reader wakes wait() (attach() enables it). Disabling
+  /// leaves the reader attached and its samples readable; it allocates nothing.
+  template <typename Msg, typename PubSubType>
+  void set_wakes(Reader<Msg, PubSubType>& reader, bool wakes) noexcept {
+    set_reader_wakes(reader.native(), wakes);
+  }
   /// Triggers the stop guard: wait() returns kStopped from now on. Thread-safe; not for use
   /// inside a signal handler (see StopSignals).
   void stop() noexcept;
@@ -47,6 +53,7 @@ class WaitSet {
 
  private:
   void attach_reader(eprosima::fastdds::dds::DataReader* reader);
+  static void set_reader_wakes(eprosima::fastdds::dds::DataReader* reader, bool wakes) noexcept;
 
   eprosima::fastdds::dds::WaitSet wait_set_;
   eprosima::fastdds::dds::GuardCondition stop_guard_;
