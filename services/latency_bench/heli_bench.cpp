@@ -26,6 +26,7 @@
 #include "heli/dds/topics.hpp"
 #include "heli/metrics/latency.hpp"
 #include "heli/probe/latency_json.hpp"
+#include "heli/runtime/pacer.hpp"
 #include "heli/runtime/process.hpp"
 #include "ping_pong.hpp"
 #include "system_runs.hpp"
@@ -229,6 +230,11 @@ int main(int argc, char** argv) {
                  "busy-loop threads running during the whole benchmark (0 = idle machine)")
       ->check(CLI::Range(0, 64));
   app.add_option("--bin-dir", bin_dir, "folder of heli-launch and the services (default: ours)");
+  int rt_priority = 0;
+  app.add_option("--rt-priority", rt_priority,
+                 "SCHED_FIFO priority 1..99 for the baselines' processes and the services "
+                 "(heli-launch --rt-priority); 0 = the normal scheduler")
+      ->check(CLI::Range(0, heli::runtime::kMaxRtPriority));
   app.add_flag("--no-plots", no_plots, "skip plot_bench.py");
   app.add_option("--role", role, "internal: udp-echo | dds-echo")->group("");
   app.add_option("--pinger-port", pinger_port, "internal")->group("");
@@ -305,6 +311,15 @@ int main(int argc, char** argv) {
                         {"quick", quick}};
   report["settings"]["parts"] = parts;
   report["settings"]["load_threads"] = load_threads;
+  report["settings"]["rt_priority"] = rt_priority;
+  try {
+    // Before any thread exists (the load, the DDS participants): they all inherit it, and so do
+    // the echo processes; the services get --rt-priority from heli-launch.
+    heli::runtime::set_rt_priority(rt_priority);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "heli-bench: %s\n", e.what());
+    return kExitConfig;
+  }
   report["baselines"] = nlohmann::json::array();
   report["system"] = nlohmann::json::array();
   const std::string exe = self_exe();
@@ -352,6 +367,7 @@ int main(int argc, char** argv) {
   sys_setup.profiles_file = profiles;
   sys_setup.domain = domain;
   sys_setup.out_dir = out_dir;
+  sys_setup.rt_priority = rt_priority;
   if (want_system && !fs::is_regular_file(sys_setup.launch_exe)) {
     std::fprintf(stderr, "heli-bench: --bin-dir: %s has no heli-launch\n", bins.c_str());
     return kExitConfig;

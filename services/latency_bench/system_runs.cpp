@@ -121,12 +121,27 @@ json run_system(const SystemRun& run, const SystemSetup& setup) {
   fs::remove_all(dir, ec);  // a previous run's stats must not pass for this one's
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir.string() + ": cannot create folder: " + ec.message());
-  const int code =
-      run_process({setup.launch_exe, "--scenario", run.scenario, "--mode", run.mode, "--duration",
-                   number(run.duration_s), "--profile", run.profile, "--loop-qos", run.loop_qos,
-                   "--profiles", setup.profiles_file, "--domain", std::to_string(setup.domain),
-                   "--out", dir.string(), "--no-plots"},
-                  dir / "launch.console.log");
+  const int code = run_process({setup.launch_exe,
+                                "--scenario",
+                                run.scenario,
+                                "--mode",
+                                run.mode,
+                                "--duration",
+                                number(run.duration_s),
+                                "--profile",
+                                run.profile,
+                                "--loop-qos",
+                                run.loop_qos,
+                                "--profiles",
+                                setup.profiles_file,
+                                "--domain",
+                                std::to_string(setup.domain),
+                                "--out",
+                                dir.string(),
+                                "--no-plots",
+                                "--rt-priority",
+                                std::to_string(setup.rt_priority)},
+                               dir / "launch.console.log");
   json e = {{"run", run.name},
             {"transport", run.transport},
             {"transport_label", run.label},
@@ -137,6 +152,7 @@ json run_system(const SystemRun& run, const SystemSetup& setup) {
             {"duration_s", run.duration_s},
             {"scenario", run.scenario},
             {"dir", "system/" + run.name},
+            {"rt_priority", setup.rt_priority},
             {"exit_code", code}};
   json stats = json::object();
   for (const char* s : kServices) {

@@ -27,6 +27,7 @@ struct SystemSetup {
   std::string profiles_file;  ///< Fast DDS XML profiles
   int domain{42};
   std::string out_dir;  ///< heli-bench's OUT; the run goes to OUT/system/<name>
+  int rt_priority{0};   ///< heli-launch --rt-priority (0: normal scheduler)
 };
 
 /// Runs `run` with heli-launch and returns its bench.json entry ("system" array):

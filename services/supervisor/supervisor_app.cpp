@@ -229,6 +229,7 @@ void Supervisor::setup() {
              inputs_.scenario.controller_file, o_.common.preset.empty() ? "" : ", from --preset");
 
   if (!runtime::set_timer_slack()) log_->warn("timer slack not lowered (prctl refused)");
+  runtime::set_rt_priority(o_.common.rt_priority);  // throws naming --rt-priority
   ws_ = std::make_unique<dds::WaitSet>();
   signals_ = std::make_unique<dds::StopSignals>(*ws_);  // before the participant (wait_set.hpp)
   participant_ = std::make_unique<dds::Participant>(runtime::participant_options(o_.common));

@@ -9,6 +9,7 @@
 
 #include "heli/config/run_yaml.hpp"
 #include "heli/runtime/logging.hpp"
+#include "heli/runtime/pacer.hpp"
 
 namespace heli::runtime {
 namespace {
@@ -63,6 +64,11 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
   app.add_option("--run-id", o.run_id, "run id; mode commands carrying another run id are ignored")
       ->capture_default_str();
   app.add_option("--log-level", o.log_level, std::string("log level: ") + kLogLevels)
+      ->capture_default_str();
+  app.add_option("--rt-priority", o.rt_priority,
+                 "run the process (and the DDS threads it starts) with SCHED_FIFO at this "
+                 "priority, 1..99 (needs root or CAP_SYS_NICE); 0 = the normal scheduler. "
+                 "Cuts deadline misses under CPU load: README, Benchmarks")
       ->capture_default_str();
   if (with_out) {
     app.add_option("--out", o.out_dir, "output folder (created if missing)")->required();
@@ -125,6 +131,11 @@ void resolve(ServiceOptions& o) {
     throw std::invalid_argument("--duration: got " + std::to_string(o.duration_s) +
                                 ", accepted: > 0 [s] (or leave it out for the scenario's)");
   }
+  if (o.rt_priority < 0 || o.rt_priority > kMaxRtPriority) {
+    throw std::invalid_argument("--rt-priority: got " + std::to_string(o.rt_priority) +
+                                ", accepted: 0 (normal scheduler) or 1.." +
+                                std::to_string(kMaxRtPriority) + " (SCHED_FIFO)");
+  }
   if (o.profiles_file.empty()) o.profiles_file = default_profiles_file();
   if (!std::filesystem::is_regular_file(o.profiles_file)) {
     throw std::invalid_argument("--profiles: got \"" + o.profiles_file +
@@ -154,6 +165,7 @@ std::vector<std::string> common_args(const ServiceOptions& o) {
   args.insert(args.end(), {"--mode", o.mode, "--domain", std::to_string(o.domain_id), "--profile",
                            o.profile, "--loop-qos", o.loop_qos, "--profiles", o.profiles_file,
                            "--run-id", std::to_string(o.run_id), "--log-level", o.log_level});
+  if (o.rt_priority > 0) args.insert(args.end(), {"--rt-priority", std::to_string(o.rt_priority)});
   return args;
 }
 

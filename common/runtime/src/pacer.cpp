@@ -1,8 +1,11 @@
 #include "heli/runtime/pacer.hpp"
 
+#include <pthread.h>
+#include <sched.h>
 #include <sys/prctl.h>
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -11,6 +14,17 @@ namespace heli::runtime {
 
 bool set_timer_slack() noexcept {
   return prctl(PR_SET_TIMERSLACK, kTimerSlackNs, 0, 0, 0) == 0;
+}
+
+void set_rt_priority(int priority) {
+  if (priority == 0) return;
+  sched_param p{};
+  p.sched_priority = priority;
+  if (const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p); err != 0) {
+    throw std::runtime_error("--rt-priority " + std::to_string(priority) +
+                             ": SCHED_FIFO refused (" + std::strerror(err) +
+                             "); run as root, grant CAP_SYS_NICE or an rtprio limit, or use 0");
+  }
 }
 
 Pacer::Pacer(double rate_hz) : period_(0) {

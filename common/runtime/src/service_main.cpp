@@ -44,6 +44,13 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
       spec.name, inputs.scenario.name, opts.scenario_file, inputs.scenario.duration_s, opts.mode,
       opts.run_id, opts.domain_id, opts.profile, opts.loop_qos, opts.profiles_file);
   if (!set_timer_slack()) log->warn("{}: timer slack not lowered (prctl refused)", spec.name);
+  try {
+    set_rt_priority(opts.rt_priority);  // before the participant: its threads inherit it
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitConfig;
+  }
+  if (opts.rt_priority > 0) log->info("{}: SCHED_FIFO priority {}", spec.name, opts.rt_priority);
   int rc = kExitRuntime;
   try {
     dds::WaitSet ws;

@@ -225,6 +225,27 @@ TEST(ServiceOptions, GivenLoopQosAndDuration_WhenPassedOnByCommonArgs_ThenForwar
   EXPECT_EQ(parsed(plain_args).duration_s, 0.0);
 }
 
+TEST(ServiceOptions, GivenRtPriority_WhenResolvedAndPassedOn_ThenRangeCheckedAndForwarded) {
+  // GIVEN --rt-priority at its default, at 20, and out of range
+  const ServiceOptions normal = parsed({"--scenario", kScenario});
+  const ServiceOptions fifo = parsed({"--scenario", kScenario, "--rt-priority", "20"});
+  ServiceOptions too_high = normal;
+  too_high.rt_priority = 100;
+  ServiceOptions negative = normal;
+  negative.rt_priority = -1;
+  // WHEN resolved and passed on by common_args()
+  const std::vector<std::string> normal_args = common_args(normal);
+  // THEN 0 stays off the services' command line, 20 reaches them, the others are refused
+  EXPECT_EQ(normal.rt_priority, 0);
+  EXPECT_EQ(std::count(normal_args.begin(), normal_args.end(), std::string("--rt-priority")), 0);
+  EXPECT_EQ(parsed(common_args(fifo)).rt_priority, 20);
+  for (const ServiceOptions& o : {too_high, negative}) {
+    const std::string msg = message_of(o);
+    EXPECT_EQ(msg.rfind("--rt-priority: got " + std::to_string(o.rt_priority), 0), 0U) << msg;
+    EXPECT_NE(msg.find("1..99"), std::string::npos) << msg;
+  }
+}
+
 TEST(ServiceOptions, GivenDurationOverride_WhenInputsLoaded_ThenItReplacesTheScenarios) {
   // GIVEN the paper scenario without and with --duration 1.25
   ServiceOptions plain;

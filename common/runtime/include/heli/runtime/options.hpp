@@ -30,15 +30,16 @@ constexpr std::uint32_t kDefaultRunId = 1;
 constexpr const char* kDeployDirEnv = "HELI_DEPLOY_DIR";
 
 struct ServiceOptions {
-  std::string scenario_file;                        ///< --scenario (required)
-  std::string preset;                               ///< --preset: name or file; "" = scenario's
-  std::string preset_file;                          ///< the preset's file, set by resolve()
-  std::string mode{"lockstep"};                     ///< --mode: realtime | lockstep
-  int domain_id{-1};                                ///< --domain; -1 = not given on the line
-  std::string profile{dds::kProfileShm};            ///< --profile: shm | udp_loopback
-  std::string loop_qos{dds::kQosLoopStream};        ///< --loop-qos: loop_stream | loop_stream_copy
-  double duration_s{0.0};                           ///< --duration [s]; 0 = the scenario's
-  std::string stats_file;                           ///< --stats: loop stats JSON; "" = none
+  std::string scenario_file;                  ///< --scenario (required)
+  std::string preset;                         ///< --preset: name or file; "" = scenario's
+  std::string preset_file;                    ///< the preset's file, set by resolve()
+  std::string mode{"lockstep"};               ///< --mode: realtime | lockstep
+  int domain_id{-1};                          ///< --domain; -1 = not given on the line
+  std::string profile{dds::kProfileShm};      ///< --profile: shm | udp_loopback
+  std::string loop_qos{dds::kQosLoopStream};  ///< --loop-qos: loop_stream | loop_stream_copy
+  double duration_s{0.0};                     ///< --duration [s]; 0 = the scenario's
+  std::string stats_file;                     ///< --stats: loop stats JSON; "" = none
+  int rt_priority{0};  ///< --rt-priority: SCHED_FIFO priority 1..99 of the process; 0 = normal
   std::string profiles_file;                        ///< --profiles; "" = default
   std::uint32_t run_id{kDefaultRunId};              ///< --run-id
   std::string log_level{"info"};                    ///< --log-level
@@ -47,8 +48,8 @@ struct ServiceOptions {
 };
 
 /// Adds --scenario, --preset, --duration, --mode, --domain, --profile, --loop-qos, --profiles,
-/// --run-id, --log-level to `app` (and --out, required, when with_out), bound to `o`.
-/// Call resolve() after parsing.
+/// --run-id, --log-level, --rt-priority to `app` (and --out, required, when with_out), bound to
+/// `o`. Call resolve() after parsing.
 void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out = false);
 /// Adds --stats FILE (the services; heli-launch names each service's file itself).
 void add_stats_option(CLI::App& app, ServiceOptions& o);
@@ -69,8 +70,8 @@ dds::ParticipantOptions participant_options(const ServiceOptions& o);
 
 /// The arguments that reproduce `o` on another service's command line (launcher use):
 /// --scenario, --preset (the resolved file, when one was given), --duration (when given),
-/// --mode, --domain, --profile, --loop-qos, --profiles, --run-id, --log-level (no --out, no
-/// --stats: each service gets its own file).
+/// --mode, --domain, --profile, --loop-qos, --profiles, --run-id, --log-level, --rt-priority
+/// (when > 0) (no --out, no --stats: each service gets its own file).
 std::vector<std::string> common_args(const ServiceOptions& o);
 
 const char* to_string(dds::ClockMode c) noexcept;

@@ -17,6 +17,15 @@ constexpr unsigned long kTimerSlackNs = 1;
 /// if the kernel refused.
 bool set_timer_slack() noexcept;
 
+/// Highest SCHED_FIFO priority accepted by --rt-priority (Linux: 1..99).
+constexpr int kMaxRtPriority = 99;
+/// Puts the calling thread under SCHED_FIFO at `priority` (1..kMaxRtPriority; 0 leaves the
+/// normal scheduler). Threads created afterwards inherit it, so call it before the DDS
+/// participant exists. Throws std::runtime_error naming --rt-priority and the reason (e.g.
+/// EPERM without root or CAP_SYS_NICE). The kernel's RT throttling (sched_rt_runtime_us) still
+/// leaves other tasks 5 % of each second.
+void set_rt_priority(int priority);
+
 class Pacer {
  public:
   using Clock = std::chrono::steady_clock;
