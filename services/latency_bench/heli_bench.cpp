@@ -7,6 +7,8 @@
 // OUT/<run>.csv (every ping's stamps), OUT/system/<run>/ (the runs' logs, stats and samples),
 // OUT/bench.md (tables, targets), OUT/*.png (plot_bench.py).
 #include <fastrtps/config.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/utsname.h>
 #include <sys/wait.h>
 
@@ -81,6 +83,9 @@ class Load {
   explicit Load(int threads) {
     for (int i = 0; i < threads; ++i) {
       threads_.emplace_back([this] {
+        // The load is ordinary work: back to the normal scheduler under --rt-priority.
+        sched_param normal{};
+        pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
         volatile std::uint64_t x = 0;
         while (!stop_.load(std::memory_order_relaxed)) x = x + 1;
       });
