@@ -197,7 +197,7 @@ nlohmann::json run_figures(const std::vector<PingRecord>& recs) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "heli-bench: latency baselines on this machine. Runs a ping-pong of 256-byte messages\n"
+      "heli-bench: latency benchmarks on this machine. First a ping-pong of 256-byte messages\n"
       "between two processes for each transport (plain UDP on 127.0.0.1; Fast DDS over SHM\n"
       "with and without data-sharing; Fast DDS over UDPv4 loopback) and rate, on a fixed send\n"
       "plan (no coordinated omission). One-way latency [us] = echo's receive stamp - send stamp\n"
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   int pinger_port = 0;
   std::string echo_profile, echo_qos;
   app.add_option("--out", out_dir, "output folder (default build/bench)");
-  app.add_flag("--quick", quick, "1 s per run at 1000 Hz only (about a minute in all)");
+  app.add_flag("--quick", quick, "1 s per run at 1000 Hz only (~20 s in all)");
   app.add_option("--duration", duration_s, "[s] per run (default 10, --quick 1)");
   app.add_option("--rates", rates, "[Hz] ping rates (default 100 500 1000; --quick 1000)");
   app.add_option("--transports", only,
@@ -245,7 +245,8 @@ int main(int argc, char** argv) {
   app.add_option("--pinger-port", pinger_port, "internal")->group("");
   app.add_option("--echo-profile", echo_profile, "internal")->group("");
   app.add_option("--echo-qos", echo_qos, "internal")->group("");
-  app.footer("Exit codes: 0 done; 1 bad option; 2 a baseline could not run; 4 output not written.");
+  app.footer(
+      "Exit codes: 0 done; 1 bad option; 2 a baseline or system run failed; 4 output not written.");
   CLI11_PARSE(app, argc, argv);
 
   auto setup_for = [&](const std::string& participant, const std::string& qos) {
