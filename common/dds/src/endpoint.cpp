@@ -131,9 +131,15 @@ void WriterCore::detach() noexcept {
 }
 
 bool WriterCore::write(void* sample) noexcept {
-  if (writer_ != nullptr && writer_->write(sample)) {
-    ++written_;
-    return true;
+  try {
+    if (writer_ != nullptr && writer_->write(sample)) {
+      ++written_;
+      return true;
+    }
+  } catch (const std::exception&) {
+    // Fast DDS 2.9 data-sharing throws boost::interprocess_exception ("owner died without
+    // unlocking") when a reader process was killed holding its notification mutex: a failed
+    // write, counted, rather than std::terminate of this service.
   }
   ++write_failures_;
   return false;
