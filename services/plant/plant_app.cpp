@@ -163,7 +163,9 @@ void PlantApp::heartbeat() noexcept {
 }
 
 bool PlantApp::service_lifecycle() noexcept {
-  return mode_.keep_running(ws_, *log_, "plant");
+  if (!mode_.keep_running(ws_, *log_, "plant")) return false;
+  runtime::acknowledge_arm(mode_, heartbeat_);
+  return true;
 }
 
 int PlantApp::run() {

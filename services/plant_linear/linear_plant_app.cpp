@@ -115,7 +115,9 @@ void LinearPlantApp::heartbeat() noexcept {
 }
 
 bool LinearPlantApp::lifecycle() noexcept {
-  return mode_.keep_running(ws_, *log_, "plant-linear");
+  if (!mode_.keep_running(ws_, *log_, "plant-linear")) return false;
+  runtime::acknowledge_arm(mode_, heartbeat_);
+  return true;
 }
 
 int LinearPlantApp::run() {

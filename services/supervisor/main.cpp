@@ -17,8 +17,9 @@ int main(int argc, char** argv) {
   heli::runtime::add_stats_option(app, o.common);
   app.add_option("--startup-timeout", o.startup_timeout_s,
                  "[s] wait for the three services' heartbeats (default 30)");
-  app.add_option("--match-timeout", o.match_timeout_s,
-                 "[s] wait for the loop topics to match after arm (default 5)");
+  app.add_option(
+      "--match-timeout", o.match_timeout_s,
+      "[s] wait for the loop topics to match and every service to acknowledge arm (default 5)");
   app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
   app.footer(
       "Exit codes: 0 run completed and met the scenario's criteria; 1 bad input; 2 a service\n"

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -140,6 +141,7 @@ class Supervisor {
   void publish_status(dds::RunState s, dds::Failsafe f);
   bool wait_for_services();
   bool wait_for_matches();
+  bool wait_for_armed();
   /// The run loop; returns the exit code the run deserves so far.
   void run_loop();
   void drain_loop_topics();
@@ -380,6 +382,43 @@ bool Supervisor::wait_for_services() {
   }
   log_->error("start-up timeout after {:.1f} s: no heartbeat from {}", o_.startup_timeout_s,
               missing);
+  return false;
+}
+
+// Run is sent only after every service acknowledged arm (runtime::acknowledge_arm): a writer
+// matched on our side may not yet be matched on the reader's, and a command written then is
+// repaired late (a mode=run held back 2.5 s in CI made the supervisor fail safe on a healthy
+// plant). A service reporting armed has received a command of this writer.
+bool Supervisor::wait_for_armed() {
+  auto armed = [](const Watch& w) {
+    const auto s = static_cast<dds::ServiceState>(w.last_msg.state());
+    return w.seen && (s == dds::ServiceState::kArmed || s == dds::ServiceState::kRunning);
+  };
+  const auto start = Clock::now();
+  while (true) {
+    poll_heartbeats();
+    if (std::all_of(watches_.begin(), watches_.end(), armed)) {
+      log_->info("arm acknowledged by every service after {:.3f} s", seconds_since(start));
+      return true;
+    }
+    if (seconds_since(start) > o_.match_timeout_s) break;
+    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
+      interrupted_ = true;
+      return false;
+    }
+    drain_loop_topics();
+    heartbeat_tick();
+  }
+  std::string missing;
+  for (const Watch& w : watches_) {
+    if (armed(w)) continue;
+    missing += std::string(missing.empty() ? "" : ", ") + runtime::to_string(w.id) + " (state " +
+               runtime::to_string(static_cast<dds::ServiceState>(w.last_msg.state())) + ")";
+  }
+  log_->error(
+      "mode=arm not acknowledged after {:.1f} s by {}: a service (or hardware bridge) reports "
+      "heartbeat state 5 'armed' once it has mode=arm of its run (docs/hil-contract.md)",
+      o_.match_timeout_s, missing);
   return false;
 }
 
@@ -721,7 +760,7 @@ int Supervisor::run() {
     return interrupted_ ? runtime::kExitFailsafe : runtime::kExitRuntime;
   }
   publish_mode(dds::Mode::kArm);
-  if (!wait_for_matches()) {
+  if (!wait_for_matches() || !wait_for_armed()) {
     stop_services();
     publish_status(dds::RunState::kAborted, dds::Failsafe::kStop);
     return interrupted_ ? runtime::kExitFailsafe : runtime::kExitRuntime;

@@ -47,6 +47,8 @@ const char* to_string(dds::ServiceState s) noexcept {
       return "holding";
     case dds::ServiceState::kStopping:
       return "stopping";
+    case dds::ServiceState::kArmed:
+      return "armed";
   }
   return "?";
 }

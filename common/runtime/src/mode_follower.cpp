@@ -22,6 +22,14 @@ const char* to_string(dds::Mode m) noexcept {
   return "?";
 }
 
+void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb) noexcept {
+  if (hb.state() == dds::ServiceState::kReady && mode.received() &&
+      mode.mode() == dds::Mode::kArm) {
+    hb.set_state(dds::ServiceState::kArmed);
+    hb.publish_now();
+  }
+}
+
 ModeFollower::ModeFollower(dds::Participant& p, dds::WaitSet& ws, std::uint32_t run_id)
     : reader_(std::make_unique<ModeReader>(p, dds::kTopicModeCommand, dds::kQosLatched)),
       run_id_(run_id) {

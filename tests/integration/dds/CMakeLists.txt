@@ -8,5 +8,9 @@ set_tests_properties(integration.dds.pubsub PROPERTIES RESOURCE_LOCK heli_dev_sh
 # incompatible deadline QoS, heartbeat liveliness lost, each counted by our own listeners.
 heli_add_test(integration.dds.qos_status SOURCES test_qos_status.cpp LIBS heli_dds)
 set_tests_properties(integration.dds.qos_status PROPERTIES RESOURCE_LOCK heli_dev_shm)
+# integration.dds.mode_handshake (domain 117): a service acknowledges mode=arm through its
+# heartbeat (runtime::acknowledge_arm), the supervisor's condition for sending mode=run.
+heli_add_test(integration.dds.mode_handshake SOURCES test_mode_handshake.cpp LIBS heli_runtime)
+set_tests_properties(integration.dds.mode_handshake PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
 heli_dds_sanitizer_env()

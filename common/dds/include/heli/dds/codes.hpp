@@ -9,15 +9,17 @@ namespace heli::dds {
 enum class ServiceId : std::uint8_t { kPlant = 0, kSensors = 1, kController = 2, kSupervisor = 3 };
 constexpr std::uint8_t kServiceIdMax = 3;
 
-/// Heartbeat.state.
+/// Heartbeat.state. kArmed came last and took the next free code, so the older codes keep
+/// their values on the wire.
 enum class ServiceState : std::uint8_t {
   kStarting = 0,
-  kReady = 1,
+  kReady = 1,  ///< up, waiting for mode=arm
   kRunning = 2,
   kHolding = 3,
-  kStopping = 4
+  kStopping = 4,
+  kArmed = 5  ///< mode=arm of its run received, waiting for mode=run
 };
-constexpr std::uint8_t kServiceStateMax = 4;
+constexpr std::uint8_t kServiceStateMax = 5;
 
 /// ModeCommand.mode.
 enum class Mode : std::uint8_t { kIdle = 0, kArm = 1, kRun = 2, kHold = 3, kStop = 4 };

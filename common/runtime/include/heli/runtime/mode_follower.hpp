@@ -11,6 +11,7 @@
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
+#include "heli/runtime/heartbeat.hpp"
 #include "mode_command.h"
 #include "mode_commandPubSubTypes.h"
 
@@ -54,5 +55,14 @@ class ModeFollower {
 };
 
 const char* to_string(dds::Mode m) noexcept;
+
+/// Acknowledges mode=arm through the heartbeat: a service in kReady whose follower has accepted
+/// arm of its run moves `hb` to kArmed and publishes at once (no-op in any other case). Called
+/// after every keep_running() before the run. The supervisor sends mode=run only once every
+/// service reports armed: discovery matches a writer and a reader one side at a time, and a
+/// run command written while the writer knew the reader but not yet the other way round was
+/// held back seconds (until a reliable repair); an armed service has provably received a
+/// command of that writer, so its run command arrives at once.
+void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb) noexcept;
 
 }  // namespace heli::runtime
