@@ -200,7 +200,14 @@
       </qos>
     </data_reader>
 
-    <!-- latched: state that a late joiner must still get (mode commands, run status). -->
+    <!--
+      latched: state that a late joiner must still get (mode commands, run status).
+      heartbeatPeriod 0.1 s instead of 2.9's 3 s: discovery matches the two sides one at a time,
+      so a sample written when the writer already knows the reader but the reader does not yet
+      know the writer is dropped by the reader and repaired only at the writer's next periodic
+      heartbeat. With 3 s that held a mode=run back 2.5 s in a CI run (the supervisor then failed
+      safe on the plant's heartbeat); 0.1 s bounds the repair to one heartbeat of the services.
+    -->
     <data_writer profile_name="latched">
       <topic>
         <historyQos>
@@ -216,6 +223,12 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="latched">
       <topic>

@@ -135,6 +135,8 @@ TEST(Profiles, GivenParticipant_WhenEndpointQosRead_ThenMatchesTheDocumentedProf
   EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(w.history().depth, 1);
+  // a sample the reader dropped before it knew the writer is repaired within 0.1 s, not 3 s
+  EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod, eprosima::fastrtps::Duration_t(0.1));
   ASSERT_EQ(p.subscriber().get_datareader_qos_from_profile(kQosLatched, r),
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
   EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
