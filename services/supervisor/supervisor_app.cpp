@@ -140,6 +140,7 @@ class Supervisor {
   void publish_mode(dds::Mode m);
   void publish_status(dds::RunState s, dds::Failsafe f);
   bool wait_for_services();
+  bool serve_until(const std::function<bool()>& done, double timeout_s);
   bool wait_for_matches();
   bool wait_for_armed();
   /// The run loop; returns the exit code the run deserves so far.
@@ -363,19 +364,30 @@ void Supervisor::publish_status(dds::RunState s, dds::Failsafe f) {
   status_writer_->write(st);
 }
 
-bool Supervisor::wait_for_services() {
+// The pre-run loop: heartbeats taken and sent, loop topics drained (nothing should flow yet;
+// keeps the wait-set from spinning) until `done` holds (true), `timeout_s` [s] passes or a stop
+// signal arrives (false; interrupted_ says which).
+bool Supervisor::serve_until(const std::function<bool()>& done, double timeout_s) {
   const auto start = Clock::now();
-  while (seconds_since(start) < o_.startup_timeout_s) {
+  while (true) {
+    poll_heartbeats();
+    if (done()) return true;
+    if (seconds_since(start) > timeout_s) return false;
     if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
       interrupted_ = true;
       return false;
     }
-    poll_heartbeats();
+    drain_loop_topics();
     heartbeat_tick();
-    bool all = true;
-    for (const Watch& w : watches_) all = all && w.seen;
-    if (all) return true;
   }
+}
+
+bool Supervisor::wait_for_services() {
+  const auto seen = [this] {
+    return std::all_of(watches_.begin(), watches_.end(), [](const Watch& w) { return w.seen; });
+  };
+  if (serve_until(seen, o_.startup_timeout_s)) return true;
+  if (interrupted_) return false;
   std::string missing;
   for (const Watch& w : watches_) {
     if (!w.seen) missing += std::string(missing.empty() ? "" : ", ") + runtime::to_string(w.id);
@@ -395,20 +407,12 @@ bool Supervisor::wait_for_armed() {
     return w.seen && (s == dds::ServiceState::kArmed || s == dds::ServiceState::kRunning);
   };
   const auto start = Clock::now();
-  while (true) {
-    poll_heartbeats();
-    if (std::all_of(watches_.begin(), watches_.end(), armed)) {
-      log_->info("arm acknowledged by every service after {:.3f} s", seconds_since(start));
-      return true;
-    }
-    if (seconds_since(start) > o_.match_timeout_s) break;
-    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
-      interrupted_ = true;
-      return false;
-    }
-    drain_loop_topics();
-    heartbeat_tick();
+  if (serve_until([&] { return std::all_of(watches_.begin(), watches_.end(), armed); },
+                  o_.match_timeout_s)) {
+    log_->info("arm acknowledged by every service after {:.3f} s", seconds_since(start));
+    return true;
   }
+  if (interrupted_) return false;
   std::string missing;
   for (const Watch& w : watches_) {
     if (armed(w)) continue;
@@ -438,22 +442,14 @@ bool Supervisor::wait_for_matches() {
        [this] { return telemetry_reader_->matched() >= 1; }},
   };
   const auto start = Clock::now();
-  while (true) {
-    bool all = true;
-    for (const Need& n : needs) all = all && n.ok();
-    if (all) {
-      log_->info("all loop topics matched after {:.3f} s", seconds_since(start));
-      return true;
-    }
-    if (seconds_since(start) > o_.match_timeout_s) break;
-    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
-      interrupted_ = true;
-      return false;
-    }
-    poll_heartbeats();
-    drain_loop_topics();  // nothing should flow yet; keeps the wait-set from spinning
-    heartbeat_tick();
+  const auto all = [&] {
+    return std::all_of(needs.begin(), needs.end(), [](const Need& n) { return n.ok(); });
+  };
+  if (serve_until(all, o_.match_timeout_s)) {
+    log_->info("all loop topics matched after {:.3f} s", seconds_since(start));
+    return true;
   }
+  if (interrupted_) return false;
   for (const Need& n : needs) {
     if (!n.ok()) log_->error("not matched after {:.1f} s: {}", o_.match_timeout_s, n.what);
   }
