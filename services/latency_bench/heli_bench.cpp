@@ -396,14 +396,16 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(plan.count));
       std::fflush(stdout);
       std::vector<PingRecord> recs;
+      heli::bench::PingCost cost;
       try {
         if (t->participant[0] == '\0') {
-          recs = heli::bench::run_udp_pinger({exe, "--role", "udp-echo", "--pinger-port"}, plan);
+          recs = heli::bench::run_udp_pinger({exe, "--role", "udp-echo", "--pinger-port"}, plan,
+                                             &cost);
         } else {
           recs = heli::bench::run_dds_pinger(
               {exe, "--role", "dds-echo", "--echo-profile", t->participant, "--echo-qos", t->qos,
                "--domain", std::to_string(domain), "--profiles", profiles},
-              setup_for(t->participant, t->qos), plan);
+              setup_for(t->participant, t->qos), plan, &cost);
         }
         write_csv(fs::path(out_dir) / (run + ".csv"), recs);
       } catch (const std::exception& e) {
@@ -420,11 +422,18 @@ int main(int argc, char** argv) {
       fig["qos_profile"] = t->qos;
       fig["rate_hz"] = rate;
       fig["csv"] = run + ".csv";
-      std::printf(" one-way p50 %.1f us, p99 %.1f us, max %.1f us, lost %llu\n",
+      // What one reader + one writer at this rate cost, the floor under a service's CPU.
+      const double wall_s = std::max(cost.wall_s, 1e-9);
+      fig["cpu_pct_of_one_core"] = {{"pinger", 100.0 * cost.pinger_cpu_s / wall_s},
+                                    {"echo", 100.0 * cost.echo_cpu_s / wall_s},
+                                    {"wall_s", cost.wall_s}};
+      std::printf(" one-way p50 %.1f us, p99 %.1f us, max %.1f us, lost %llu, CPU %.1f / %.1f %%\n",
                   fig["one_way_ping_us"]["p50"].get<double>(),
                   fig["one_way_ping_us"]["p99"].get<double>(),
                   fig["one_way_ping_us"]["max"].get<double>(),
-                  static_cast<unsigned long long>(fig["lost"].get<std::uint64_t>()));
+                  static_cast<unsigned long long>(fig["lost"].get<std::uint64_t>()),
+                  fig["cpu_pct_of_one_core"]["pinger"].get<double>(),
+                  fig["cpu_pct_of_one_core"]["echo"].get<double>());
       report["baselines"].push_back(fig);
     }
   }
@@ -471,24 +480,27 @@ int main(int argc, char** argv) {
     if (!j) throw std::runtime_error((fs::path(out_dir) / "bench.json").string() + ": write error");
     std::ofstream md(fs::path(out_dir) / "bench.md");
     md << "| transport | rate [Hz] | pings | lost | one-way p50 [us] | p90 | p99 | p99.9 | max | "
-          "round trip p50 [us] | ratio p50 to UDP socket "
-          "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "round trip p50 [us] | ratio p50 to UDP socket | CPU pinger / echo [% core] "
+          "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& b : report["baselines"]) {
       const auto& o = b["one_way_ping_us"];
       char line[512];
-      std::snprintf(line, sizeof line,
-                    "| %s | %.0f | %llu | %llu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %s |\n",
-                    b["transport_label"].get<std::string>().c_str(), b["rate_hz"].get<double>(),
-                    static_cast<unsigned long long>(b["pings"].get<std::uint64_t>()),
-                    static_cast<unsigned long long>(b["lost"].get<std::uint64_t>()),
-                    o["p50"].get<double>(), o["p90"].get<double>(), o["p99"].get<double>(),
-                    o["p99_9"].get<double>(), o["max"].get<double>(),
-                    b["round_trip_us"]["p50"].get<double>(),
-                    b.contains("one_way_p50_ratio_to_udp_socket")
-                        ? std::to_string(b["one_way_p50_ratio_to_udp_socket"].get<double>())
-                              .substr(0, 4)
-                              .c_str()
-                        : "-");
+      std::snprintf(
+          line, sizeof line,
+          "| %s | %.0f | %llu | %llu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %s | %.1f / "
+          "%.1f |\n",
+          b["transport_label"].get<std::string>().c_str(), b["rate_hz"].get<double>(),
+          static_cast<unsigned long long>(b["pings"].get<std::uint64_t>()),
+          static_cast<unsigned long long>(b["lost"].get<std::uint64_t>()), o["p50"].get<double>(),
+          o["p90"].get<double>(), o["p99"].get<double>(), o["p99_9"].get<double>(),
+          o["max"].get<double>(), b["round_trip_us"]["p50"].get<double>(),
+          b.contains("one_way_p50_ratio_to_udp_socket")
+              ? std::to_string(b["one_way_p50_ratio_to_udp_socket"].get<double>())
+                    .substr(0, 4)
+                    .c_str()
+              : "-",
+          b["cpu_pct_of_one_core"]["pinger"].get<double>(),
+          b["cpu_pct_of_one_core"]["echo"].get<double>());
       md << line;
     }
     if (!report["system"].empty()) {

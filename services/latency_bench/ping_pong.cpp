@@ -12,7 +12,9 @@
 
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -55,6 +57,57 @@ static_assert(sizeof(RawPing) == 256, "RawPing must match BenchPing's 256 bytes"
 double seconds_until(std::int64_t t_ns) {
   return static_cast<double>(t_ns - dds::steady_now_ns()) * 1e-9;
 }
+
+/// CPU time [s] of this process (every thread) so far.
+double own_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+/// CPU time [s] (utime + stime) of another process so far, from /proc/<pid>/stat; 0 if unreadable.
+double process_cpu_s(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(f, line)) return 0.0;
+  // Fields after the command name, which is in parentheses and may contain spaces.
+  const auto close = line.rfind(')');
+  if (close == std::string::npos) return 0.0;
+  std::istringstream rest(line.substr(close + 2));
+  std::string field;
+  unsigned long long utime = 0;
+  unsigned long long stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {  // field 3 is the state
+    if (i == 14) utime = std::stoull(field);
+    if (i == 15) stime = std::stoull(field);
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+/// Measures both processes' CPU over the ping phase: start() before the first ping, stop() after
+/// the last one.
+class CostMeter {
+ public:
+  CostMeter(PingCost* out, pid_t echo) : out_(out), echo_(echo) {}
+  void start() {
+    t0_ns_ = dds::steady_now_ns();
+    own0_ = own_cpu_s();
+    echo0_ = process_cpu_s(echo_);
+  }
+  void stop() {
+    if (out_ == nullptr) return;
+    out_->wall_s = static_cast<double>(dds::steady_now_ns() - t0_ns_) * 1e-9;
+    out_->pinger_cpu_s = own_cpu_s() - own0_;
+    out_->echo_cpu_s = process_cpu_s(echo_) - echo0_;
+  }
+
+ private:
+  PingCost* out_;
+  pid_t echo_;
+  std::int64_t t0_ns_{0};
+  double own0_{0.0};
+  double echo0_{0.0};
+};
 
 pid_t spawn_echo(std::vector<std::string> argv_s) {
   std::vector<char*> argv;
@@ -143,7 +196,7 @@ class UdpSocket {
 }  // namespace
 
 std::vector<PingRecord> run_udp_pinger(const std::vector<std::string>& echo_command,
-                                       const PingPlan& plan) {
+                                       const PingPlan& plan, PingCost* cost) {
   UdpSocket sock;
   const int port = sock.bind_loopback(0);
   std::vector<std::string> cmd = echo_command;
@@ -166,6 +219,8 @@ std::vector<PingRecord> run_udp_pinger(const std::vector<std::string>& echo_comm
   const auto period_ns = static_cast<std::int64_t>(1e9 / plan.rate_hz);
   const std::int64_t t0 = dds::steady_now_ns() + period_ns;
   sockaddr_in from{};
+  CostMeter meter(cost, echo);
+  meter.start();
   for (std::uint64_t i = 0; i < plan.count; ++i) {
     const std::int64_t planned = t0 + static_cast<std::int64_t>(i) * period_ns;
     // Take pongs while waiting for the ping's planned time.
@@ -183,6 +238,7 @@ std::vector<PingRecord> run_udp_pinger(const std::vector<std::string>& echo_comm
     r.sent_ns = ping.sent_ns = dds::steady_now_ns();
     sock.send_to(ping, echo_addr);
   }
+  meter.stop();
   const std::int64_t drain_end = dds::steady_now_ns() + static_cast<std::int64_t>(kDrainS * 1e9);
   for (double w = seconds_until(drain_end); w > 0.0; w = seconds_until(drain_end)) {
     if (sock.receive(p, from, w)) {
@@ -222,7 +278,8 @@ int run_udp_echo(int pinger_port) {
 }
 
 std::vector<PingRecord> run_dds_pinger(const std::vector<std::string>& echo_command,
-                                       const DdsSetup& setup, const PingPlan& plan) {
+                                       const DdsSetup& setup, const PingPlan& plan,
+                                       PingCost* cost) {
   std::vector<PingRecord> out(plan.count);
   pid_t echo = -1;
   {
@@ -254,6 +311,8 @@ std::vector<PingRecord> run_dds_pinger(const std::vector<std::string>& echo_comm
     };
     const auto period_ns = static_cast<std::int64_t>(1e9 / plan.rate_hz);
     const std::int64_t t0 = dds::steady_now_ns() + period_ns;
+    CostMeter meter(cost, echo);
+    meter.start();
     for (std::uint64_t i = 0; i < plan.count; ++i) {
       const std::int64_t planned = t0 + static_cast<std::int64_t>(i) * period_ns;
       for (double w = seconds_until(planned); w > 0.0; w = seconds_until(planned)) {
@@ -269,6 +328,7 @@ std::vector<PingRecord> run_dds_pinger(const std::vector<std::string>& echo_comm
       ping.sent_ns(r.sent_ns);
       writer.write(ping);
     }
+    meter.stop();
     const std::int64_t drain_end = dds::steady_now_ns() + static_cast<std::int64_t>(kDrainS * 1e9);
     for (double w = seconds_until(drain_end); w > 0.0; w = seconds_until(drain_end)) {
       ws.wait(std::max(w, kMinWaitS));

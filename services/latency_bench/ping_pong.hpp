@@ -22,6 +22,14 @@ struct PingRecord {
   std::int64_t recv_ns{0};       ///< when the pinger took the pong (0: lost)
 };
 
+/// CPU time both processes used while the pings were sent (from the first ping's plan to the
+/// last ping), to compare a service's CPU with what a bare reader + writer pair costs.
+struct PingCost {
+  double wall_s{0.0};        ///< [s] length of that phase
+  double pinger_cpu_s{0.0};  ///< [s] user + system CPU of the pinger process (all its threads)
+  double echo_cpu_s{0.0};    ///< [s] the echo's, from /proc/<pid>/stat (clock-tick resolution)
+};
+
 struct PingPlan {
   double rate_hz{1000.0};        ///< pings per second [Hz]
   std::uint64_t count{0};        ///< pings to send [-]
@@ -38,14 +46,15 @@ struct DdsSetup {
 /// argument (see run_udp_echo). Returns one record per ping. Throws std::runtime_error when the
 /// echo cannot be started or reached.
 std::vector<PingRecord> run_udp_pinger(const std::vector<std::string>& echo_command,
-                                       const PingPlan& plan);
+                                       const PingPlan& plan, PingCost* cost = nullptr);
 /// The echo side: answers pings from 127.0.0.1:`pinger_port` until told to stop or idle 10 s.
 int run_udp_echo(int pinger_port);
 
 /// Runs the pinger over DDS against an echo process started with `echo_command` (which must
 /// join the same domain and profiles). Throws std::runtime_error if the echo does not match.
 std::vector<PingRecord> run_dds_pinger(const std::vector<std::string>& echo_command,
-                                       const DdsSetup& setup, const PingPlan& plan);
+                                       const DdsSetup& setup, const PingPlan& plan,
+                                       PingCost* cost = nullptr);
 /// The echo side: answers pings until the pinger goes away or idle 10 s.
 int run_dds_echo(const DdsSetup& setup);
 

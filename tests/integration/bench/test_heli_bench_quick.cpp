@@ -77,6 +77,13 @@ TEST(HeliBenchQuick, GivenQuickMode_WhenRun_ThenEveryBaselineAndSystemRunReporte
         << name;
     EXPECT_TRUE(b.contains("one_way_p50_ratio_to_udp_socket")) << name;
     EXPECT_EQ(lines(out / b.at("csv").get<std::string>()), pings + 1) << name;
+    // both ends' CPU over the ping phase: the pinger's own clock cannot read zero for 1000
+    // sends; the echo's is read in clock ticks (may round to 0), never negative; the phase
+    // lasted about the planned second
+    const auto& cpu = b.at("cpu_pct_of_one_core");
+    EXPECT_GT(cpu.at("pinger").get<double>(), 0.0) << name;
+    EXPECT_GE(cpu.at("echo").get<double>(), 0.0) << name;
+    EXPECT_GT(cpu.at("wall_s").get<double>(), 0.5) << name;
   }
   EXPECT_EQ(seen, (std::set<std::string>{"udp_socket", "dds_shm_datasharing", "dds_shm_copy",
                                          "dds_udp_loopback"}));
