@@ -41,8 +41,10 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
       reference_reader_(p, dds::kTopicAttitudeReference, opts.loop_qos),
       command_writer_(p, dds::kTopicActuatorCommand, opts.loop_qos,
                       dds::deadline_for_rate(inputs.scenario.controller_rate_hz)),
-      telemetry_writer_(p, dds::kTopicControllerTelemetry, opts.loop_qos,
-                        dds::deadline_for_rate(inputs.scenario.controller_rate_hz)) {
+      // No deadline on telemetry: it is written in the same step as the command, whose deadline
+      // already times this loop, and in 2.9 each write to a deadline-monitored writer wakes the
+      // participant's event thread twice (timer cancel + restart), ~2 % of a core at 1 kHz.
+      telemetry_writer_(p, dds::kTopicControllerTelemetry, opts.loop_qos) {
   ws_.attach(sample_reader_);
   ws_.attach(reference_reader_);
   const scenario::Scenario& sc = inputs.scenario;

@@ -191,6 +191,7 @@ json run_system(const SystemRun& run, const SystemSetup& setup) {
     e["status"] = summary.value("status", "?");
     std::uint64_t total = 0;
     for (const auto& [topic, t] : summary["timing"]["topics"].items()) {
+      if (t["requested_deadline_missed"].is_null()) continue;  // no deadline on that topic
       const auto n = t["requested_deadline_missed"].get<std::uint64_t>();
       e["deadline_missed"][topic] = n;
       total += n;

@@ -173,7 +173,8 @@ class Supervisor {
   std::unique_ptr<CommandReader> command_reader_;
   std::unique_ptr<TelemetryReader> telemetry_reader_;
   std::array<Watch, 3> watches_{};
-  std::array<DeadlineLog, kLoopTopicCount> deadline_logs_{};
+  // plant state, sensor samples, commands: the loop topics with a deadline (see setup())
+  std::array<DeadlineLog, 3> deadline_logs_{};
   std::unique_ptr<Recorder> recorder_;
   std::unique_ptr<HeartbeatLog> heartbeat_log_;
 
@@ -250,9 +251,12 @@ void Supervisor::setup() {
                                                        dds::kQosLatched);
   status_writer_ =
       std::make_unique<RunStatusWriter>(*participant_, dds::kTopicRunStatus, dds::kQosLatched);
+  // Deadline QoS on the three topics that time the loop (plant state, sensor samples, commands)
+  // only: in 2.9 every sample of a deadline-monitored endpoint wakes the participant's event
+  // thread twice (timer cancel + restart, ~2 % of a core per 1 kHz endpoint). The reference is
+  // this process's own output, and telemetry is written in the command's step.
   reference_writer_ = std::make_unique<ReferenceWriter>(*participant_, dds::kTopicAttitudeReference,
-                                                        o_.common.loop_qos,
-                                                        dds::deadline_for_rate(sc.plant_rate_hz));
+                                                        o_.common.loop_qos);
   // Reader deadlines only in realtime: lockstep is not paced, its gaps are not misses.
   const bool rt = o_.common.clock == dds::ClockMode::kRealtime;
   auto dl = [rt](double rate) {
@@ -264,8 +268,8 @@ void Supervisor::setup() {
                                                   kQosRecord, dl(sc.plant_rate_hz));
   command_reader_ = std::make_unique<CommandReader>(*participant_, dds::kTopicActuatorCommand,
                                                     kQosRecord, dl(sc.controller_rate_hz));
-  telemetry_reader_ = std::make_unique<TelemetryReader>(
-      *participant_, dds::kTopicControllerTelemetry, kQosRecord, dl(sc.controller_rate_hz));
+  telemetry_reader_ =
+      std::make_unique<TelemetryReader>(*participant_, dds::kTopicControllerTelemetry, kQosRecord);
   // Only the plant state wakes the loop (it publishes the next reference); the other three
   // are drained at each wake-up from their kRecordDepth-deep histories, which saves three
   // thread wake-ups per step at 1 kHz (issue 4: CPU per service).
@@ -274,9 +278,7 @@ void Supervisor::setup() {
       DeadlineLog(LoopTopic::kPlantState, dds::kTopicPlantState, plant_reader_->counters()),
       DeadlineLog(LoopTopic::kSensorSample, dds::kTopicSensorSample, sensor_reader_->counters()),
       DeadlineLog(LoopTopic::kActuatorCommand, dds::kTopicActuatorCommand,
-                  command_reader_->counters()),
-      DeadlineLog(LoopTopic::kControllerTelemetry, dds::kTopicControllerTelemetry,
-                  telemetry_reader_->counters())};
+                  command_reader_->counters())};
   for (std::size_t i = 0; i < kWatched.size(); ++i) {
     watches_[i].id = kWatched[i];
     // One reader per heartbeat topic (notes/fastdds-2.9.md, pitfall 5).
@@ -633,12 +635,15 @@ nlohmann::json Supervisor::timing_json() const {
                       LoopTopic::kControllerTelemetry}) {
     const TopicTiming& tt = recorder_->timing(t);
     const PeriodFigures f = period_figures(tt.periods_us);
-    topics[to_string(t)] = {
-        {"samples", tt.samples},     {"duplicates", tt.duplicates},
-        {"invalid", tt.invalid},     {"out_of_range", tt.out_of_range},
-        {"seq_gaps", tt.seq_gaps},   {"requested_deadline_missed", tt.deadline_missed},
-        {"period_p50_us", f.p50_us}, {"period_p99_us", f.p99_us},
-        {"period_max_us", f.max_us}};
+    // null: no deadline monitored on that topic (telemetry, see setup())
+    const nlohmann::json missed = t == LoopTopic::kControllerTelemetry
+                                      ? nlohmann::json(nullptr)
+                                      : nlohmann::json(tt.deadline_missed);
+    topics[to_string(t)] = {{"samples", tt.samples},     {"duplicates", tt.duplicates},
+                            {"invalid", tt.invalid},     {"out_of_range", tt.out_of_range},
+                            {"seq_gaps", tt.seq_gaps},   {"requested_deadline_missed", missed},
+                            {"period_p50_us", f.p50_us}, {"period_p99_us", f.p99_us},
+                            {"period_max_us", f.max_us}};
   }
   j["topics"] = topics;
   nlohmann::json services = nlohmann::json::object();
@@ -686,11 +691,14 @@ int Supervisor::write_outputs() {
                       LoopTopic::kControllerTelemetry}) {
     const TopicTiming& tt = recorder_->timing(t);
     const PeriodFigures f = period_figures(tt.periods_us);
+    const std::string missed = t == LoopTopic::kControllerTelemetry
+                                   ? std::string("no deadline")
+                                   : std::to_string(tt.deadline_missed) + " deadline missed";
     log_->info(
-        "{}: {} samples, {} duplicates, {} invalid, {} seq gaps, {} deadline missed, "
-        "period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
-        to_string(t), tt.samples, tt.duplicates, tt.invalid, tt.seq_gaps, tt.deadline_missed,
-        f.p50_us, f.p99_us, f.max_us);
+        "{}: {} samples, {} duplicates, {} invalid, {} seq gaps, {}, period p50 {:.1f} us p99 "
+        "{:.1f} us max {:.1f} us",
+        to_string(t), tt.samples, tt.duplicates, tt.invalid, tt.seq_gaps, missed, f.p50_us,
+        f.p99_us, f.max_us);
   }
   try {
     report::write_csv((out / "timeseries.csv").string(), rows);
