@@ -16,3 +16,10 @@ add_test(NAME bench.plot_bench
                  ${CMAKE_SOURCE_DIR}/services/latency_bench/plot_bench.py)
 set_tests_properties(bench.plot_bench PROPERTIES TIMEOUT 600 LABELS "bench.plot_bench"
                                                  SKIP_RETURN_CODE 77)
+
+# The per-thread cost script (services/latency_bench/thread_cost.py, README Benchmarks) against
+# stand-in processes named like the services: a spinning one reads as CPU, a sleeping one not.
+add_test(NAME bench.thread_cost
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/thread_cost_test.py
+                 ${CMAKE_SOURCE_DIR}/services/latency_bench/thread_cost.py)
+set_tests_properties(bench.thread_cost PROPERTIES TIMEOUT 300 LABELS "bench.thread_cost")
