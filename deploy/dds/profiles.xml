@@ -4,11 +4,12 @@
   (load_XML_profiles_file, then create_participant_with_profile): never through
   FASTRTPS_DEFAULT_PROFILES_FILE, which 2.9 reads lazily and applies only to PARTICIPANT_QOS_DEFAULT.
 
-  Network confinement: no participant defined here can send a packet off the machine. Both
-  participant profiles disable the built-in transports (which would announce by UDP multicast on
+  Network confinement: no participant defined here can send a packet off the machine. The two
+  host profiles (shm, udp_loopback) disable the built-in transports (which would announce by UDP multicast on
   every interface) and name their own: SHM only, or UDPv4 restricted to 127.0.0.1 with unicast
   discovery on 127.0.0.1. The domain id below is the default; HELI_DOMAIN_ID or the program's
-  argument overrides it (ports follow the domain id: 7400 + 250 * domain + offsets).
+  argument overrides it (ports follow the domain id: 7400 + 250 * domain + offsets). The
+  compose_ profiles are for the heli containers on a bridge network, refused elsewhere (below).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -25,6 +26,10 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>heli_udpv4_compose</transport_id>
+        <type>UDPv4</type>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -76,6 +81,59 @@
       </rtps>
     </participant>
 
+    <!--
+      compose_bridge, compose_bridge_ds: for the services in containers on a compose bridge
+      network only (deploy/compose/). Such a container has two interfaces, lo and the bridge's
+      veth, and UDPv4 without a whitelist uses both: discovery multicast reaches only the
+      containers of that network (2.9's whitelist takes addresses, and the bridge address is
+      known only at run time). On a host the same profile would multicast on every interface,
+      so heli::dds::Participant refuses the compose_ profiles outside the heli image (which sets
+      HELI_IN_CONTAINER=1).
+      compose_bridge: simple discovery, SPDP multicast inside the bridge network.
+    -->
+    <participant profile_name="compose_bridge">
+      <domainId>0</domainId>
+      <rtps>
+        <name>heli_compose_bridge</name>
+        <userTransports>
+          <transport_id>heli_udpv4_compose</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!--
+      compose_bridge_ds: discovery through the Discovery Server container (`fastdds discovery -i 0`
+      at 172.30.42.2:11811, the compose file's static address): no multicast at all. The
+      server's GUID prefix is the one 2.9 derives from server id 0.
+    -->
+    <participant profile_name="compose_bridge_ds">
+      <domainId>0</domainId>
+      <rtps>
+        <name>heli_compose_bridge_ds</name>
+        <userTransports>
+          <transport_id>heli_udpv4_compose</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator>
+                    <udpv4>
+                      <address>172.30.42.2</address>
+                      <port>11811</port>
+                    </udpv4>
+                  </locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
     <!--
       loop_stream: the 1 kHz loop topics (plant state, sensors, commands, references, telemetry).
       Only the newest sample matters and a late one is useless, so no retransmission and no

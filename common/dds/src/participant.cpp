@@ -69,6 +69,11 @@ bool reader_profile_exists(const std::string& name) {
              name, attr, false) == eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK;
 }
 
+bool in_heli_container() noexcept {
+  const char* v = std::getenv(kInContainerEnv);
+  return v != nullptr && std::string(v) == "1";
+}
+
 std::optional<int> domain_id_from_env() {
   const char* env = std::getenv(kDomainIdEnv);
   if (env == nullptr || *env == '\0') {
@@ -94,6 +99,15 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     throw std::invalid_argument("DDS participant profile '" + options_.profile +
                                 "': not found in '" + options_.profiles_file +
                                 "', accepted: a <participant profile_name=...> of that file");
+  }
+  if (options_.profile.rfind(kContainerProfilePrefix, 0) == 0 && !in_heli_container()) {
+    throw std::invalid_argument(
+        "DDS participant profile '" + options_.profile +
+        "': for the heli containers on a compose bridge network only (it uses every interface "
+        "of its network namespace, which on a host means every interface of the machine; the "
+        "image sets " +
+        std::string(kInContainerEnv) + "=1); accepted here: shm or udp_loopback (" +
+        options_.profiles_file + ")");
   }
   std::optional<int> domain = options_.domain_id;
   if (!domain) {

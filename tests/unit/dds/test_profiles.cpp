@@ -164,6 +164,35 @@ TEST(Participant, GivenUnknownProfile_WhenCreated_ThenThrowsWithTheName) {
   EXPECT_NE(msg.find("profiles.xml"), std::string::npos) << msg;
 }
 
+TEST(Participant, GivenComposeProfileOutsideTheImage_WhenCreated_ThenRefusedNamingWhy) {
+  // GIVEN a process not marked as the heli image
+  ::unsetenv(kInContainerEnv);
+  for (const char* name : {"compose_bridge", "compose_bridge_ds"}) {
+    // the profile exists in the file ...
+    load_profiles_file(kProfilesFile);
+    ASSERT_TRUE(participant_profile_exists(name)) << name;
+    // WHEN a participant is created with it
+    const std::string msg = message_of([&] { Participant p(options(name)); });
+    // THEN it is refused with the profile, the reason, the mark and what is accepted
+    EXPECT_NE(msg.find(name), std::string::npos) << msg;
+    EXPECT_NE(msg.find("containers"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("HELI_IN_CONTAINER=1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("accepted here: shm or udp_loopback"), std::string::npos) << msg;
+  }
+}
+
+TEST(Participant, GivenContainerMark_WhenChecked_ThenOnlyOneCounts) {
+  // GIVEN each value of the mark  WHEN checked  THEN only "1" marks the heli image (a
+  // participant is not created here: on this machine it would use every interface)
+  ::unsetenv(kInContainerEnv);
+  EXPECT_FALSE(in_heli_container());
+  ::setenv(kInContainerEnv, "0", 1);
+  EXPECT_FALSE(in_heli_container());
+  ::setenv(kInContainerEnv, "1", 1);
+  EXPECT_TRUE(in_heli_container());
+  ::unsetenv(kInContainerEnv);
+}
+
 TEST(Participant, GivenDomainArgument_WhenCreated_ThenThatDomain) {
   // GIVEN domain 101 as argument  WHEN created on each profile  THEN in domain 101
   for (const char* name : {kProfileShm, kProfileUdpLoopback}) {

@@ -34,6 +34,16 @@ bool participant_profile_exists(const std::string& name);
 bool writer_profile_exists(const std::string& name);
 bool reader_profile_exists(const std::string& name);
 
+/// Participant profiles whose name starts with this are for containers on a compose bridge
+/// network (deploy/compose/): UDPv4 on every interface of the network namespace.
+constexpr const char* kContainerProfilePrefix = "compose_";
+/// Set to 1 by the heli image (deploy/Dockerfile): only then are the compose_ profiles
+/// accepted. An explicit mark rather than /.dockerenv, which a CI sandbox has as well.
+constexpr const char* kInContainerEnv = "HELI_IN_CONTAINER";
+
+/// True when kInContainerEnv is "1".
+bool in_heli_container() noexcept;
+
 /// The domain id from HELI_DOMAIN_ID, if set. Throws std::invalid_argument when it is not an
 /// integer in [0, kMaxDomainId].
 std::optional<int> domain_id_from_env();
