@@ -58,6 +58,7 @@ if(HELI_BUILD_SERVICES)
   add_subdirectory(integration/distributed)  # heli-launch runs vs heli-sim
   add_subdirectory(service)          # service binaries: smoke tests (heartbeat, SIGTERM, /dev/shm)
   add_subdirectory(integration/bench)  # heli-bench --quick: structure and sanity of its report
+  add_subdirectory(deploy)  # compose files: validated by docker-compose, profiles they name
 endif()
 if(HELI_BUILD_BENCHMARKS)
   add_subdirectory(bench)  # heli-microbench: every benchmark runs once and reports sane JSON

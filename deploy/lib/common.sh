@@ -11,6 +11,8 @@ HELI_PACKAGES=(
   # Fast DDS 2.9.1 (services); fastddsgen is a Java program whose package depends on no JRE.
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   python3 python3-matplotlib python3-numpy
+  # deploy/compose/: validated by docker-compose (Debian's 1.29) in deploy.compose_config
+  docker-compose
 )
 
 heli_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }

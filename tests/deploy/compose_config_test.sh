@@ -1,0 +1,47 @@
+#!/bin/bash
+# deploy.compose_config: the compose files validate (`docker-compose config -q`, no engine
+# needed), hold the four services (and the Discovery Server only on request), and name DDS
+# profiles that deploy/dds/profiles.xml defines. The containers are run for real by a later
+# test (issue 5); this one checks what can be checked without an engine.
+set -u
+root="$1"
+compose_dir="$root/deploy/compose"
+fail=0
+check() {  # check DESCRIPTION COMMAND...
+  if "${@:2}"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi
+}
+contains() { grep -qx -- "$2" <<<"$1"; }
+
+command -v docker-compose >/dev/null || { echo "FAIL docker-compose not installed (tests/run.sh installs it)"; exit 1; }
+for f in docker-compose.yml docker-compose.host.yml; do
+  check "$f validates" docker-compose -f "$compose_dir/$f" config -q
+  services="$(docker-compose -f "$compose_dir/$f" config --services)"
+  for s in plant sensors controller supervisor; do
+    check "$f has service $s" contains "$services" "$s"
+  done
+done
+# the Discovery Server is behind a compose profile (started only with --profile discovery-server)
+bridge="$compose_dir/docker-compose.yml"
+check "discovery service under compose profile discovery-server" bash -c \
+  "docker-compose -f '$bridge' config --profiles | grep -qx discovery-server"
+# every DDS participant profile the files default to exists in the profiles file
+for p in $(grep -ho 'HELI_PROFILE:-[a-z_]*' "$compose_dir"/*.yml | sed 's/.*:-//' | sort -u) \
+         compose_bridge_ds; do
+  check "participant profile $p in deploy/dds/profiles.xml" \
+    grep -q "<participant profile_name=\"$p\">" "$root/deploy/dds/profiles.xml"
+done
+# the settings reach every service's command line (rendered YAML read by python3-yaml, which
+# docker-compose itself depends on)
+rendered="$(HELI_MODE=realtime HELI_SCENARIO=doublets.yaml HELI_DOMAIN=7 \
+  docker-compose -f "$bridge" config)"
+check "HELI_MODE / HELI_SCENARIO / HELI_DOMAIN reach the four services" /usr/bin/python3 -c '
+import sys, yaml
+doc = yaml.safe_load(sys.argv[1])
+want = "--scenario deploy/scenarios/doublets.yaml --mode realtime --domain 7"
+for s in ("plant", "sensors", "controller", "supervisor"):
+    args = doc["services"][s]["environment"]["HELI_ARGS"]
+    assert want in args, (s, args)
+' "$rendered"
+# the scenario a compose run defaults to exists
+check "default scenario deploy/scenarios/paper.yaml exists" test -f "$root/deploy/scenarios/paper.yaml"
+exit $fail
