@@ -14,6 +14,10 @@
 namespace heli::runtime {
 namespace {
 
+// Participant profiles of deploy/dds/profiles.xml for the containers of deploy/compose/.
+constexpr const char* kProfileComposeBridge = "compose_bridge";
+constexpr const char* kProfileComposeBridgeDs = "compose_bridge_ds";
+
 std::string default_profiles_file() {
   if (const char* dir = std::getenv(kDeployDirEnv); dir != nullptr && dir[0] != '\0') {
     return (std::filesystem::path(dir) / "dds" / "profiles.xml").string();
@@ -51,7 +55,8 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
                  "DDS domain id 0..232 (default: env HELI_DOMAIN_ID, else 42)");
   app.add_option("--profile", o.profile,
                  "participant profile in the profiles file: shm or udp_loopback (both stay on "
-                 "this host)")
+                 "this host); in the heli container image also compose_bridge or "
+                 "compose_bridge_ds (deploy/compose/)")
       ->capture_default_str();
   app.add_option("--loop-qos", o.loop_qos,
                  "QoS profile of the loop topics (plant state, sensor samples, commands, "
@@ -119,9 +124,21 @@ void resolve(ServiceOptions& o) {
     throw std::invalid_argument("--domain: got " + std::to_string(o.domain_id) + ", accepted: 0.." +
                                 std::to_string(dds::kMaxDomainId));
   }
-  if (o.profile != dds::kProfileShm && o.profile != dds::kProfileUdpLoopback) {
-    throw std::invalid_argument("--profile: got \"" + o.profile + "\", accepted: " +
-                                dds::kProfileShm + ", " + dds::kProfileUdpLoopback);
+  // The compose_ profiles (deploy/compose/) only in the heli image: they use every interface of
+  // their network namespace, which on a host is every interface of the machine.
+  const bool compose_profile =
+      o.profile == kProfileComposeBridge || o.profile == kProfileComposeBridgeDs;
+  if (compose_profile && !dds::in_heli_container()) {
+    throw std::invalid_argument("--profile: got \"" + o.profile +
+                                "\", which only the heli image accepts (it sets " +
+                                dds::kInContainerEnv + "=1); accepted here: " + dds::kProfileShm +
+                                ", " + dds::kProfileUdpLoopback);
+  }
+  if (!compose_profile && o.profile != dds::kProfileShm && o.profile != dds::kProfileUdpLoopback) {
+    throw std::invalid_argument("--profile: got \"" + o.profile +
+                                "\", accepted: " + dds::kProfileShm + ", " +
+                                dds::kProfileUdpLoopback + " (in the " + "heli image also " +
+                                kProfileComposeBridge + ", " + kProfileComposeBridgeDs + ")");
   }
   if (o.loop_qos != dds::kQosLoopStream && o.loop_qos != dds::kQosLoopStreamCopy) {
     throw std::invalid_argument("--loop-qos: got \"" + o.loop_qos + "\", accepted: " +

@@ -175,6 +175,28 @@ TEST(ServiceOptions, GivenLoopQos_WhenResolved_ThenTheTwoLoopProfilesAcceptedOth
   }
 }
 
+TEST(ServiceOptions, GivenComposeProfile_WhenResolved_ThenAcceptedOnlyInTheHeliImage) {
+  // GIVEN each compose profile, outside and then inside the heli image (its environment mark)
+  ServiceOptions base;
+  base.scenario_file = kScenario;
+  for (const char* profile : {"compose_bridge", "compose_bridge_ds"}) {
+    ServiceOptions o = base;
+    o.profile = profile;
+    // WHEN resolved without the mark  THEN refused naming the value, the mark and what is
+    // accepted here
+    ::unsetenv(dds::kInContainerEnv);
+    const std::string msg = message_of(o);
+    EXPECT_NE(msg.find("--profile: got \"" + std::string(profile) + "\""), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("HELI_IN_CONTAINER=1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("accepted here: shm, udp_loopback"), std::string::npos) << msg;
+    // WHEN resolved with it  THEN accepted
+    ::setenv(dds::kInContainerEnv, "1", 1);
+    EXPECT_EQ(message_of(o), "") << profile;
+    ::unsetenv(dds::kInContainerEnv);
+  }
+}
+
 TEST(ServiceOptions, GivenDuration_WhenResolved_ThenZeroOrPositiveAcceptedOthersRefused) {
   // GIVEN --duration absent (0) or a positive number of seconds
   ServiceOptions base;
