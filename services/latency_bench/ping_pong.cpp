@@ -23,6 +23,7 @@
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/wait_set.hpp"
+#include "heli/probe/loop_probe.hpp"
 
 extern char** environ;
 
@@ -58,13 +59,6 @@ double seconds_until(std::int64_t t_ns) {
   return static_cast<double>(t_ns - dds::steady_now_ns()) * 1e-9;
 }
 
-/// CPU time [s] of this process (every thread) so far.
-double own_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
-
 /// CPU time [s] (utime + stime) of another process so far, from /proc/<pid>/stat; 0 if unreadable.
 double process_cpu_s(pid_t pid) {
   std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
@@ -91,13 +85,14 @@ class CostMeter {
   CostMeter(PingCost* out, pid_t echo) : out_(out), echo_(echo) {}
   void start() {
     t0_ns_ = dds::steady_now_ns();
-    own0_ = own_cpu_s();
+    own0_ = probe::snapshot(t0_ns_).cpu_s;
     echo0_ = process_cpu_s(echo_);
   }
   void stop() {
     if (out_ == nullptr) return;
-    out_->wall_s = static_cast<double>(dds::steady_now_ns() - t0_ns_) * 1e-9;
-    out_->pinger_cpu_s = own_cpu_s() - own0_;
+    const std::int64_t now_ns = dds::steady_now_ns();
+    out_->wall_s = static_cast<double>(now_ns - t0_ns_) * 1e-9;
+    out_->pinger_cpu_s = probe::snapshot(now_ns).cpu_s - own0_;
     out_->echo_cpu_s = process_cpu_s(echo_) - echo0_;
   }
 

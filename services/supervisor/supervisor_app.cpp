@@ -91,6 +91,12 @@ constexpr double kStopAckS = 2.0;
 /// misses its 5 ms deadline 200 times a second, one line each would drown the log.
 constexpr double kDeadlineLogIntervalS = 1.0;
 
+/// The loop topics whose readers request a deadline (see setup()): telemetry is written in
+/// the command's step and carries none.
+constexpr bool deadline_monitored(LoopTopic t) {
+  return t != LoopTopic::kControllerTelemetry;
+}
+
 constexpr std::array<dds::ServiceId, 3> kWatched{dds::ServiceId::kPlant, dds::ServiceId::kSensors,
                                                  dds::ServiceId::kController};
 
@@ -635,10 +641,9 @@ nlohmann::json Supervisor::timing_json() const {
                       LoopTopic::kControllerTelemetry}) {
     const TopicTiming& tt = recorder_->timing(t);
     const PeriodFigures f = period_figures(tt.periods_us);
-    // null: no deadline monitored on that topic (telemetry, see setup())
-    const nlohmann::json missed = t == LoopTopic::kControllerTelemetry
-                                      ? nlohmann::json(nullptr)
-                                      : nlohmann::json(tt.deadline_missed);
+    // null: no deadline monitored on that topic
+    const nlohmann::json missed =
+        deadline_monitored(t) ? nlohmann::json(tt.deadline_missed) : nlohmann::json(nullptr);
     topics[to_string(t)] = {{"samples", tt.samples},     {"duplicates", tt.duplicates},
                             {"invalid", tt.invalid},     {"out_of_range", tt.out_of_range},
                             {"seq_gaps", tt.seq_gaps},   {"requested_deadline_missed", missed},
@@ -691,9 +696,9 @@ int Supervisor::write_outputs() {
                       LoopTopic::kControllerTelemetry}) {
     const TopicTiming& tt = recorder_->timing(t);
     const PeriodFigures f = period_figures(tt.periods_us);
-    const std::string missed = t == LoopTopic::kControllerTelemetry
-                                   ? std::string("no deadline")
-                                   : std::to_string(tt.deadline_missed) + " deadline missed";
+    const std::string missed = deadline_monitored(t)
+                                   ? std::to_string(tt.deadline_missed) + " deadline missed"
+                                   : std::string("no deadline");
     log_->info(
         "{}: {} samples, {} duplicates, {} invalid, {} seq gaps, {}, period p50 {:.1f} us p99 "
         "{:.1f} us max {:.1f} us",

@@ -74,6 +74,10 @@ bool in_heli_container() noexcept {
   return v != nullptr && std::string(v) == "1";
 }
 
+bool container_only_profile(const std::string& name) noexcept {
+  return name.rfind(kContainerProfilePrefix, 0) == 0;
+}
+
 std::optional<int> domain_id_from_env() {
   const char* env = std::getenv(kDomainIdEnv);
   if (env == nullptr || *env == '\0') {
@@ -100,7 +104,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
                                 "': not found in '" + options_.profiles_file +
                                 "', accepted: a <participant profile_name=...> of that file");
   }
-  if (options_.profile.rfind(kContainerProfilePrefix, 0) == 0 && !in_heli_container()) {
+  if (container_only_profile(options_.profile) && !in_heli_container()) {
     throw std::invalid_argument(
         "DDS participant profile '" + options_.profile +
         "': for the heli containers on a compose bridge network only (it uses every interface "

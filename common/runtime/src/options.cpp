@@ -128,7 +128,7 @@ void resolve(ServiceOptions& o) {
   // their network namespace, which on a host is every interface of the machine.
   const bool compose_profile =
       o.profile == kProfileComposeBridge || o.profile == kProfileComposeBridgeDs;
-  if (compose_profile && !dds::in_heli_container()) {
+  if (dds::container_only_profile(o.profile) && !dds::in_heli_container()) {
     throw std::invalid_argument("--profile: got \"" + o.profile +
                                 "\", which only the heli image accepts (it sets " +
                                 dds::kInContainerEnv + "=1); accepted here: " + dds::kProfileShm +

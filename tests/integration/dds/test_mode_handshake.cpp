@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "dds_test.hpp"
 #include "heli/dds/codes.hpp"
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/participant.hpp"
@@ -25,26 +26,13 @@ constexpr int kDomain = 117;
 constexpr std::uint32_t kRunId = 7;
 constexpr std::chrono::seconds kSafetyTimeout{10};
 
-dds::ParticipantOptions shm() {
-  dds::ParticipantOptions o;
-  o.profiles_file = std::string(HELI_DEPLOY_DIR) + "/dds/profiles.xml";
-  o.profile = "shm";
-  o.domain_id = kDomain;
-  return o;
-}
-
 bool wait_until(const std::function<bool()>& pred) {
-  const auto end = std::chrono::steady_clock::now() + kSafetyTimeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return true;
+  return test::wait_until(pred, kSafetyTimeout);
 }
 
 /// The supervisor's mode writer and heartbeat reader, and one service's follower and heartbeat.
 struct Handshake : ::testing::Test {
-  dds::Participant p{shm()};
+  dds::Participant p{test::participant_options("shm", kDomain)};
   dds::WaitSet ws;
   ModeWriter mode_writer{p, dds::kTopicModeCommand, dds::kQosLatched};
   HeartbeatReader beats{p, heartbeat_topic(dds::ServiceId::kPlant), dds::kQosHeartbeat};

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "dds_test.hpp"
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
@@ -70,17 +71,7 @@ using heli::test::new_files;
 
 // --- Child side ----------------------------------------------------------------------------------
 
-template <typename Pred>
-bool wait_until(Pred pred, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > end) {
-      return false;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return true;
-}
+using heli::test::wait_until;
 
 // Publishes kSamples PlantStates at 1 kHz once a reader has matched, then stays until the
 // reader has gone, so that nothing is torn down under the parent's feet.

@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "dds_test.hpp"
 #include "heartbeatPubSubTypes.h"
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/endpoint.hpp"
@@ -36,20 +37,11 @@ constexpr int kSamplesBeforeSilence = 50;
 constexpr double kLoopDeadlineS = 0.005;  // deadline_for_rate(1 kHz), the loop topics' deadline
 
 ParticipantOptions shm(int domain) {
-  ParticipantOptions o;
-  o.profiles_file = std::string(HELI_DEPLOY_DIR) + "/dds/profiles.xml";
-  o.profile = "shm";
-  o.domain_id = domain;
-  return o;
+  return test::participant_options("shm", domain);
 }
 
 bool wait_until(const std::function<bool()>& pred) {
-  const auto end = std::chrono::steady_clock::now() + kStatusTimeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return true;
+  return test::wait_until(pred, kStatusTimeout);
 }
 
 TEST(QosStatus,

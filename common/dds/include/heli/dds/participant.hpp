@@ -43,6 +43,8 @@ constexpr const char* kInContainerEnv = "HELI_IN_CONTAINER";
 
 /// True when kInContainerEnv is "1".
 bool in_heli_container() noexcept;
+/// True for a participant profile meant for the heli containers only (kContainerProfilePrefix).
+bool container_only_profile(const std::string& name) noexcept;
 
 /// The domain id from HELI_DOMAIN_ID, if set. Throws std::invalid_argument when it is not an
 /// integer in [0, kMaxDomainId].
