@@ -5,6 +5,7 @@ add_library(heli_dds STATIC
   src/conversions.cpp
   src/participant.cpp
   src/endpoint.cpp
+  src/thread_fault.cpp
   src/wait_set.cpp)
 target_include_directories(heli_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(heli_dds PUBLIC heli_idl heli_math heli_model heli_sensors heli_control

@@ -27,6 +27,7 @@
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
+#include "heli/dds/thread_fault.hpp"
 #include "heli/dds/topics.hpp"
 #include "heli/dds/wait_set.hpp"
 #include "heli/model/trim.hpp"
@@ -100,6 +101,14 @@ constexpr bool deadline_monitored(LoopTopic t) {
 constexpr std::array<dds::ServiceId, 3> kWatched{dds::ServiceId::kPlant, dds::ServiceId::kSensors,
                                                  dds::ServiceId::kController};
 
+/// Why the wait-set was stopped: SIGINT/SIGTERM, or a Fast DDS thread lost to a dead peer
+/// (dds/thread_fault.hpp), which stops the process the same way.
+std::string stop_cause() {
+  if (!dds::thread_fault()) return "stop signal received";
+  return std::string("a Fast DDS thread was lost (") + dds::thread_fault_what() +
+         "): a peer process died holding a shared-memory lock";
+}
+
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -135,6 +144,9 @@ class Supervisor {
  public:
   explicit Supervisor(const SupervisorOptions& o) : o_(o) {}
   int run();
+  /// After a lost Fast DDS thread (dds/thread_fault.hpp): says so in the log and ends the
+  /// process with `rc` (results are written by then) without deleting any DDS entity.
+  [[noreturn]] void exit_after_thread_fault(int rc);
 
  private:
   void setup();
@@ -537,18 +549,26 @@ void Supervisor::drain_loop_topics() {
   }
 }
 
+// Every watched service that failed, not only the first: a dead controller stalls the
+// sensors' writes to its readers (a data-sharing lock the dead reader held times out after 1 s
+// per write, WriterCore::write), so both heartbeats can lapse in the same poll and the first in
+// kWatched order need not be the cause.
 std::optional<std::string> Supervisor::watch_failure() {
+  std::string reasons;
   for (const Watch& w : watches_) {
+    std::string why;
     if (w.not_alive_seen > w.not_alive_baseline) {
-      return std::string(runtime::to_string(w.id)) + ": heartbeat liveliness lost";
+      why = "heartbeat liveliness lost";
+    } else if (const double silent = seconds_since(w.last); silent > kHeartbeatSilenceS) {
+      why = "no heartbeat for " + std::to_string(silent) + " s";
+    } else {
+      continue;
     }
-    const double silent = seconds_since(w.last);
-    if (silent > kHeartbeatSilenceS) {
-      return std::string(runtime::to_string(w.id)) + ": no heartbeat for " +
-             std::to_string(silent) + " s";
-    }
+    if (!reasons.empty()) reasons += "; ";
+    reasons += std::string(runtime::to_string(w.id)) + ": " + why;
   }
-  return std::nullopt;
+  if (reasons.empty()) return std::nullopt;
+  return reasons;
 }
 
 void Supervisor::run_loop() {
@@ -564,7 +584,7 @@ void Supervisor::run_loop() {
       interrupted_ = true;
       // What has already arrived is part of the recording that write_outputs() keeps.
       drain_loop_topics();
-      log_->warn("stop signal received: stopping the run at step {}", recorder_->plant_step());
+      log_->warn("{}: stopping the run at step {}", stop_cause(), recorder_->plant_step());
       break;
     }
     probe_.iteration();
@@ -677,7 +697,7 @@ int Supervisor::write_outputs() {
               : finished_                            ? sim::RunStatus::kCompleted
                                                      : sim::RunStatus::kRunning;
   oc.divergence_reason = failsafe_      ? "failsafe: " + failsafe_reason_
-                         : interrupted_ ? std::string("interrupted by a stop signal")
+                         : interrupted_ ? "interrupted: " + stop_cause()
                                         : divergence_reason_;
   oc.divergence_time_s =
       failsafe_ || interrupted_ ? runtime::step_time_s(end_step_, dt_s_) : divergence_time_s_;
@@ -787,6 +807,18 @@ int Supervisor::run() {
   return write_outputs();
 }
 
+void Supervisor::exit_after_thread_fault(int rc) {
+  const int code = dds::thread_fault_exit_code(rc);
+  if (log_) {
+    log_->error(
+        "a Fast DDS thread of the supervisor was lost ({}): a peer process died holding a "
+        "shared-memory lock of ours (Fast DDS 2.9.1 data-sharing); results written, exit {}",
+        dds::thread_fault_what(), code);
+    log_->flush();
+  }
+  dds::exit_after_thread_fault(code);
+}
+
 }  // namespace
 
 void validate(const SupervisorOptions& o) {
@@ -805,7 +837,10 @@ void validate(const SupervisorOptions& o) {
 
 int run_supervisor(const SupervisorOptions& o) {
   Supervisor s(o);
-  return s.run();
+  const int rc = s.run();
+  dds::results_written(rc);  // a fault while ~Supervisor deletes the entities exits with rc
+  if (dds::thread_fault()) s.exit_after_thread_fault(rc);
+  return rc;
 }
 
 }  // namespace heli::supervisor

@@ -5,6 +5,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <stdexcept>
 
+#include "heli/dds/thread_fault.hpp"
 #include "heli/dds/topics.hpp"
 
 namespace heli::dds::detail {
@@ -125,7 +126,8 @@ WriterCore::~WriterCore() {
 
 void WriterCore::detach() noexcept {
   if (writer_ != nullptr) {
-    participant_->publisher().delete_datawriter(writer_);
+    // After a thread fault deletion would block on a dead peer's lock: the process exits next.
+    if (!thread_fault()) participant_->publisher().delete_datawriter(writer_);
     writer_ = nullptr;
   }
 }
@@ -181,7 +183,7 @@ ReaderCore::~ReaderCore() {
 
 void ReaderCore::detach() noexcept {
   if (reader_ != nullptr) {
-    participant_->subscriber().delete_datareader(reader_);
+    if (!thread_fault()) participant_->subscriber().delete_datareader(reader_);
     reader_ = nullptr;
   }
 }

@@ -14,6 +14,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "heli/dds/thread_fault.hpp"
+
 namespace heli::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -121,6 +123,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     throw std::invalid_argument("DDS domain id: got " + std::to_string(*domain) +
                                 ", accepted: [0, " + std::to_string(kMaxDomainId) + "]");
   }
+  install_thread_fault_guard();  // before Fast DDS starts its threads
   // No participant listener: every writer and reader has its own (pitfall 1).
   participant_ = domain ? factory->create_participant_with_profile(
                               static_cast<fdds::DomainId_t>(*domain), options_.profile, nullptr,
@@ -151,6 +154,7 @@ Participant::~Participant() {
     endpoints_.pop_back();
     e->detach();
   }
+  if (thread_fault()) return;  // deleting would block on the dead peer's lock (thread_fault.hpp)
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

@@ -4,6 +4,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "heli/dds/thread_fault.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/pacer.hpp"
 
@@ -62,6 +63,17 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
     } catch (const std::invalid_argument& e) {
       log->error("{}", e.what());
       rc = kExitConfig;
+    }
+    dds::results_written(rc);
+    if (dds::thread_fault()) {
+      // The body stopped as on SIGTERM and wrote its results; no DDS entity may be deleted.
+      rc = dds::thread_fault_exit_code(rc);
+      log->error(
+          "{}: a Fast DDS thread was lost ({}): a peer process died holding a shared-memory "
+          "lock of ours (Fast DDS 2.9.1 data-sharing); exit {}",
+          spec.name, dds::thread_fault_what(), rc);
+      log->flush();
+      dds::exit_after_thread_fault(rc);
     }
   } catch (const std::exception& e) {
     log->error("{}", e.what());

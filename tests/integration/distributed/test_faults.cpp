@@ -228,8 +228,9 @@ class DistributedFaults : public ::testing::Test {
   /// Everything the run wrote, for failure messages.
   std::string logs() const {
     std::string all;
-    for (const char* f : {"launch.txt", "out/launch.log", "out/supervisor.log", "out/plant.log",
-                          "out/sensors.log", "out/controller.log"}) {
+    for (const char* f :
+         {"launch.txt", "out/launch.log", "out/supervisor.log", "out/supervisor.console.log",
+          "out/plant.log", "out/sensors.log", "out/controller.log"}) {
       all += std::string("--- ") + f + "\n" + slurp(dir_ / f);
     }
     return all;

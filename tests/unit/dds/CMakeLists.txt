@@ -4,5 +4,6 @@
 heli_add_test(unit.dds.conversions SOURCES test_conversions.cpp LIBS heli_dds)
 heli_add_test(unit.dds.profiles SOURCES test_profiles.cpp LIBS heli_dds)
 set_tests_properties(unit.dds.profiles PROPERTIES RESOURCE_LOCK heli_dev_shm)
+heli_add_test(unit.dds.thread_fault SOURCES test_thread_fault.cpp LIBS heli_dds)
 
 heli_dds_sanitizer_env()
