@@ -19,6 +19,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   shift 2
 fi
 
+HELI_PACKAGES+=("${HELI_TEST_PACKAGES[@]}")
 heli_ensure_packages
 heli_build "$dir" "${cmake_args[@]}"
 heli_log "running tests in $dir"

@@ -14,6 +14,9 @@ HELI_PACKAGES=(
   # deploy/compose/: validated by docker-compose (Debian's 1.29) in deploy.compose_config
   docker-compose
 )
+# Only the tests need these: deploy.compose_run runs the compose files for real with podman (runc:
+# crun fails on these machines' hybrid cgroups) on a base image made by debootstrap.
+HELI_TEST_PACKAGES=(podman runc debootstrap)
 
 heli_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 

@@ -1,8 +1,8 @@
 #!/bin/bash
 # deploy.compose_config: the compose files validate (`docker-compose config -q`, no engine
 # needed), hold the four services (and the Discovery Server only on request), and name DDS
-# profiles that deploy/dds/profiles.xml defines. The containers are run for real by a later
-# test (issue 5); this one checks what can be checked without an engine.
+# profiles that deploy/dds/profiles.xml defines. deploy.compose_run runs the containers for real;
+# this one checks what can be checked without an engine.
 set -u
 root="$1"
 compose_dir="$root/deploy/compose"

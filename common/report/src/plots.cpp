@@ -1,6 +1,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,7 +23,11 @@ int write_plots(const std::string& run_dir, std::string& error) {
   }
   // No shell: the folder name reaches the script as one argument, whatever it contains.
   std::string python = kPython;
-  std::string script = HELI_PLOT_SCRIPT;
+  // HELI_PLOT_SCRIPT in the environment replaces the source tree's script compiled in: binaries
+  // moved elsewhere (the heli image's prebuilt stage) name where the script went.
+  const char* env_script = std::getenv("HELI_PLOT_SCRIPT");
+  std::string script =
+      (env_script != nullptr && *env_script != '\0') ? env_script : HELI_PLOT_SCRIPT;
   std::string dir = run_dir;
   std::vector<char*> argv{python.data(), script.data(), dir.data(), nullptr};
   pid_t pid = 0;

@@ -1,0 +1,166 @@
+#!/bin/bash
+# deploy.compose_run: the compose deployment run for real on this machine. podman drives the
+# containers, Debian's docker-compose (1.29) drives podman through its docker-compatible socket
+# (notes: ../shared/notes/containers.md). Steps, each logged with its time:
+#   1. the engine's tools are there (else FAIL naming the apt-get line: never a silent pass)
+#   2. base image localhost/localbase from debootstrap (minbase bookworm, mirror read from apt's
+#      own configuration), made once and kept in podman's image store (the cache)
+#   3. image localhost/heli:latest, deploy/Dockerfile's `prebuilt` stage on that base with the
+#      binaries of this build (podman's layer cache makes a rerun on unchanged binaries instant)
+#   4. docker-compose config -q, then `up -d` of deploy/compose/docker-compose.yml (bridge
+#      network, volume heli-out), the paper scenario in lockstep to completion
+#   5. the report in the volume: supervisor exit 0, status completed, every criterion passed,
+#      plots written, and metrics and timeseries.csv identical to a local heli-launch lockstep
+#      run (the same tolerance as heli-sim against lockstep: exact, integration.distributed.
+#      lockstep_paper)
+#   6. `down -v` removes containers, network and volume; the podman service is stopped
+# Usage: compose_run_test.sh SOURCE_DIR BIN_DIR [WORK_DIR]
+set -u
+root="$1"
+bin="$2"
+work="${3:-/tmp/heli_compose_run}"
+project=heliconly
+compose_file="$root/deploy/compose/docker-compose.yml"
+domain=44              # DDS domain inside the compose network (its own network namespace)
+local_domain=164       # the local reference run on this host
+base_image=localhost/localbase
+image=localhost/heli:latest
+supervisor_timeout_s=600
+t0=$(date +%s)
+
+say() { echo "[$(($(date +%s) - t0)) s] $*"; }
+fail() { echo "FAIL $*"; exit 1; }
+
+# --- 1. tools -------------------------------------------------------------------------------
+for tool in podman runc debootstrap docker-compose; do
+  command -v "$tool" >/dev/null || fail "'$tool' not found: this test runs the compose \
+deployment with podman and docker-compose; ./tests/run.sh installs them \
+(apt-get install -y podman runc debootstrap docker-compose)"
+done
+[ "$(id -u)" -eq 0 ] || fail "needs root (debootstrap, podman bridge networks); run as root"
+[ -x "$bin/heli-supervisor" ] || fail "no binaries in $bin: build first (./tests/run.sh)"
+
+rm -rf "$work"
+mkdir -p "$work"
+# runc: crun fails on this machine's hybrid cgroups; default nofile exceeds the hard limit.
+cat >"$work/containers.conf" <<'EOF'
+[containers]
+default_ulimits = ["nofile=20000:20000", "nproc=32768:32768"]
+[engine]
+runtime = "runc"
+EOF
+export CONTAINERS_CONF="$work/containers.conf"
+podman info >/dev/null 2>"$work/podman_info.err" ||
+  fail "podman cannot run containers on this machine: $(tail -3 "$work/podman_info.err")"
+
+# --- 2. base image ----------------------------------------------------------------------------
+if podman image exists "$base_image"; then
+  say "base image $base_image cached"
+else
+  # The mirror apt already uses (deb822 URIs: lines, else a one-line sources.list entry).
+  mirror="$(grep -hs '^URIs:' /etc/apt/sources.list.d/*.sources | awk '{print $2}' | head -1)"
+  [ -n "$mirror" ] || mirror="$(grep -hs '^deb ' /etc/apt/sources.list | awk '{print $2}' | head -1)"
+  [ -n "$mirror" ] || fail "no Debian mirror in apt's configuration (/etc/apt/sources.list*)"
+  say "making $base_image: debootstrap --variant=minbase bookworm from $mirror"
+  debootstrap --variant=minbase bookworm "$work/rootfs" "$mirror" >"$work/debootstrap.log" 2>&1 ||
+    fail "debootstrap failed: $(tail -5 "$work/debootstrap.log")"
+  tar -C "$work/rootfs" -c . | podman import - "$base_image" >"$work/import.log" 2>&1 ||
+    fail "podman import of the debootstrap tree failed: $(tail -5 "$work/import.log")"
+  rm -rf "$work/rootfs"
+  say "base image $base_image made"
+fi
+
+# --- 3. heli image ----------------------------------------------------------------------------
+# A small build context: the Dockerfile's prebuilt stage needs build/bin, deploy/ and the plot
+# script only.
+ctx="$work/context"
+mkdir -p "$ctx/build" "$ctx/common/report"
+cp -a "$bin" "$ctx/build/bin"
+cp -a "$root/deploy" "$ctx/deploy"
+cp "$root/common/report/plot_run.py" "$ctx/common/report/"
+say "building $image (Dockerfile target prebuilt, base $base_image)"
+podman build -q --build-arg BASE_IMAGE="$base_image" --target prebuilt -t "$image" \
+  -f "$root/deploy/Dockerfile" "$ctx" >"$work/build.log" 2>&1 ||
+  fail "podman build failed: $(tail -10 "$work/build.log")"
+say "image built"
+
+# --- 4. compose up --------------------------------------------------------------------------
+sock="$work/podman.sock"
+podman system service --time=0 "unix://$sock" >"$work/podman_service.log" 2>&1 &
+service_pid=$!
+export DOCKER_HOST="unix://$sock"
+compose() { docker-compose -p "$project" -f "$compose_file" "$@"; }
+cleanup() {
+  compose down -v >"$work/down.log" 2>&1
+  kill "$service_pid" 2>/dev/null
+  wait "$service_pid" 2>/dev/null
+}
+trap cleanup EXIT
+for _ in $(seq 1 100); do [ -S "$sock" ] && break; sleep 0.1; done
+[ -S "$sock" ] || fail "podman system service did not open $sock: $(cat "$work/podman_service.log")"
+compose down -v >/dev/null 2>&1  # leftovers of an interrupted earlier run
+
+export HELI_DOMAIN="$domain" HELI_MODE=lockstep HELI_SCENARIO=paper.yaml
+unset HELI_OUT_DIR  # the test reads the report from the compose volume, the default
+compose config -q || fail "docker-compose config -q rejects $compose_file"
+say "docker-compose up -d (paper scenario, lockstep, bridge network)"
+compose up -d --no-build >"$work/up.log" 2>&1 || fail "docker-compose up failed: $(tail -10 "$work/up.log")"
+supervisor="${project}_supervisor_1"
+code="$(timeout "$supervisor_timeout_s" podman wait "$supervisor")" ||
+  { compose logs --no-color >"$work/compose.log" 2>&1
+    fail "supervisor container did not finish within $supervisor_timeout_s s (logs: $work/compose.log)"; }
+compose logs --no-color >"$work/compose.log" 2>&1
+say "supervisor container exited with $code"
+
+# --- 5. the report ----------------------------------------------------------------------------
+volume="$(podman volume inspect "${project}_heli-out" --format '{{.Mountpoint}}')" ||
+  fail "compose volume ${project}_heli-out not found"
+mkdir -p "$work/report"
+cp -a "$volume/." "$work/report/"
+[ "$code" = "0" ] || fail "supervisor exited $code, expected 0 (compose logs: $work/compose.log;
+$(tail -20 "$work/compose.log"))"
+say "local reference: heli-launch --mode lockstep on the same scenario"
+"$bin/heli-launch" --scenario "$root/deploy/scenarios/paper.yaml" --mode lockstep \
+  --domain "$local_domain" --out "$work/local" --no-plots >"$work/local.log" 2>&1 ||
+  fail "local lockstep run failed: $(tail -5 "$work/local.log")"
+/usr/bin/python3 - "$work/report" "$work/local" <<'EOF' || fail "report check failed (above)"
+import filecmp, json, pathlib, sys
+compose_dir, local_dir = map(pathlib.Path, sys.argv[1:])
+c = json.loads((compose_dir / "summary.json").read_text())
+l = json.loads((local_dir / "summary.json").read_text())
+bad = []
+if c.get("status") != "completed":
+    bad.append(f"status {c.get('status')!r}, expected 'completed'")
+if not c.get("pass"):
+    bad.append("criteria: " + ", ".join(f"{x['channel']}.{x['metric']}={x['value']}"
+                                        for x in c.get("criteria", []) if not x.get("pass")))
+for ch in ("roll", "pitch", "yaw"):
+    if c.get(ch) != l.get(ch):
+        bad.append(f"{ch} metrics differ from the local lockstep run: {c.get(ch)} vs {l.get(ch)}")
+if c.get("steps") != l.get("steps"):
+    bad.append(f"steps {c.get('steps')} vs {l.get('steps')} locally")
+if not filecmp.cmp(compose_dir / "timeseries.csv", local_dir / "timeseries.csv", shallow=False):
+    bad.append("timeseries.csv differs from the local lockstep run's")
+pngs = sorted(p.name for p in compose_dir.glob("*.png"))
+if not pngs:
+    bad.append("no plots (*.png) in the report")
+for b in bad:
+    print("FAIL " + b)
+if not bad:
+    print(f"ok   status completed, criteria passed, {c['steps']} steps, plots {pngs}")
+    print("ok   roll/pitch/yaw metrics and timeseries.csv identical to the local lockstep run")
+    print(f"     real-time factor {c.get('real_time_factor'):.2f} in containers, "
+          f"{l.get('real_time_factor'):.2f} locally")
+sys.exit(1 if bad else 0)
+EOF
+
+# --- 6. down ----------------------------------------------------------------------------------
+compose down -v >"$work/down.log" 2>&1 || fail "docker-compose down -v failed: $(tail -5 "$work/down.log")"
+left="$(podman ps -a --filter "name=${project}_" --format '{{.Names}}'; \
+        podman volume ls --format '{{.Name}}' | grep "^${project}_"; \
+        podman network ls --format '{{.Name}}' | grep "^${project}_")"
+[ -z "$left" ] || fail "left after down -v: $left"
+trap - EXIT
+kill "$service_pid" 2>/dev/null
+wait "$service_pid" 2>/dev/null
+say "ok   down -v left no container, volume or network; done"
