@@ -5,17 +5,28 @@ add_test(NAME deploy.compose_config
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compose_config_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(deploy.compose_config PROPERTIES TIMEOUT 120 LABELS "deploy.compose_config")
 
+# heli_engine_test(<name> <script> <timeout [s]>): a deploy test that runs the services for real
+# (root: containers, network namespaces) with this build's binaries, in ${CMAKE_BINARY_DIR}/<name>.
+# Release suite only: a sanitizer build's binaries would need their runtime libraries in the
+# image, and these tests already run the same programs the release build runs. Serial: they run
+# realtime loops or take the CPU from the timing-sensitive realtime tests.
+function(heli_engine_test name script timeout)
+  if(HELI_SANITIZER)
+    return()
+  endif()
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${CMAKE_SOURCE_DIR}
+                                ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} RUN_SERIAL TRUE LABELS "${name}")
+endfunction()
+
 # deploy.compose_run: the compose deployment run for real (podman + docker-compose): a base image
 # by debootstrap (cached in podman's store), deploy/Dockerfile's prebuilt stage with this build's
 # binaries, the paper scenario to completion in four containers, the report checked against a
-# local lockstep run, `down -v`. Release suite only: a sanitizer build's binaries would need
-# their runtime libraries in the image. Serial: its four containers and the local reference run
-# would take the CPU from the timing-sensitive realtime tests. Cold (debootstrap) a few minutes,
-# warm ~40 s.
-if(NOT HELI_SANITIZER)
-  add_test(NAME deploy.compose_run
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compose_run_test.sh ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/compose_run)
-  set_tests_properties(deploy.compose_run PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
-                                                     LABELS "deploy.compose_run")
-endif()
+# local lockstep run, `down -v`. Cold (debootstrap) a few minutes, warm ~40 s.
+heli_engine_test(deploy.compose_run compose_run_test.sh 1500)
+
+# deploy.multihost: the four services in four network namespaces joined by a bridge (in a fifth),
+# DDS over UDP with the lan profile of deploy/dds/make_lan_profiles.sh: lockstep (identical to a
+# local run), the Discovery Server, realtime, realtime over a lossy controller link, no RTPS out
+# of any interface but lo. ~1 min.
+heli_engine_test(deploy.multihost multihost_test.sh 900)

@@ -55,8 +55,9 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
                  "DDS domain id 0..232 (default: env HELI_DOMAIN_ID, else 42)");
   app.add_option("--profile", o.profile,
                  "participant profile in the profiles file: shm or udp_loopback (both stay on "
-                 "this host); in the heli container image also compose_bridge or "
-                 "compose_bridge_ds (deploy/compose/)")
+                 "this host); lan (one interface, unicast to named peer hosts) from a file made "
+                 "by deploy/dds/make_lan_profiles.sh; in the heli container image also "
+                 "compose_bridge or compose_bridge_ds (deploy/compose/)")
       ->capture_default_str();
   app.add_option("--loop-qos", o.loop_qos,
                  "QoS profile of the loop topics (plant state, sensor samples, commands, "
@@ -134,11 +135,13 @@ void resolve(ServiceOptions& o) {
                                 dds::kInContainerEnv + "=1); accepted here: " + dds::kProfileShm +
                                 ", " + dds::kProfileUdpLoopback);
   }
-  if (!compose_profile && o.profile != dds::kProfileShm && o.profile != dds::kProfileUdpLoopback) {
-    throw std::invalid_argument("--profile: got \"" + o.profile +
-                                "\", accepted: " + dds::kProfileShm + ", " +
-                                dds::kProfileUdpLoopback + " (in the " + "heli image also " +
-                                kProfileComposeBridge + ", " + kProfileComposeBridgeDs + ")");
+  if (!compose_profile && o.profile != dds::kProfileShm && o.profile != dds::kProfileUdpLoopback &&
+      o.profile != dds::kProfileLan) {
+    throw std::invalid_argument(
+        "--profile: got \"" + o.profile + "\", accepted: " + dds::kProfileShm + ", " +
+        dds::kProfileUdpLoopback + ", " + dds::kProfileLan +
+        " (from deploy/dds/make_lan_profiles.sh; in the " + "heli image also " +
+        kProfileComposeBridge + ", " + kProfileComposeBridgeDs + ")");
   }
   if (o.loop_qos != dds::kQosLoopStream && o.loop_qos != dds::kQosLoopStreamCopy) {
     throw std::invalid_argument("--loop-qos: got \"" + o.loop_qos + "\", accepted: " +

@@ -87,6 +87,10 @@ TEST(ServiceOptions, GivenBadValues_WhenResolved_ThenTheMessageNamesTheOption) {
   o = base;
   o.profile = "tcp";
   EXPECT_NE(message_of(o).find("--profile"), std::string::npos);
+  EXPECT_NE(message_of(o).find("lan"), std::string::npos) << "the message lists lan";
+  o = base;
+  o.profile = "lan";  // accepted by name; Participant checks that the file defines it
+  EXPECT_EQ(message_of(o), "");
   o = base;
   o.scenario_file = "/nonexistent.yaml";
   EXPECT_NE(message_of(o).find("--scenario"), std::string::npos);

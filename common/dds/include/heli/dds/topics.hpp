@@ -26,8 +26,12 @@ constexpr const char* kTopicModeCommand = "heli/mode_command";  ///< supervisor 
 constexpr const char* kTopicRunStatus = "heli/run_status";      ///< supervisor -> operators
 
 // --- QoS profile names in deploy/dds/profiles.xml ----------------------------------------------
-constexpr const char* kProfileShm = "shm";                      ///< participant: SHM transport only
-constexpr const char* kProfileUdpLoopback = "udp_loopback";     ///< participant: UDPv4 on 127.0.0.1
+constexpr const char* kProfileShm = "shm";                   ///< participant: SHM transport only
+constexpr const char* kProfileUdpLoopback = "udp_loopback";  ///< participant: UDPv4 on 127.0.0.1
+/// participant: UDPv4 on one interface address, unicast discovery of named peer hosts, no
+/// multicast. Per host, so not in deploy/dds/profiles.xml: deploy/dds/make_lan_profiles.sh
+/// writes a profiles file holding it (multi-host runs, README "Across hosts").
+constexpr const char* kProfileLan = "lan";
 constexpr const char* kQosLoopStream = "loop_stream";           ///< best effort, keep last 1
 constexpr const char* kQosLoopStreamCopy = "loop_stream_copy";  ///< loop_stream, data-sharing off
 constexpr const char* kQosLatched = "latched";                  ///< reliable, transient local

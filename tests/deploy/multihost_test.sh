@@ -1,0 +1,263 @@
+#!/bin/bash
+# deploy.multihost: the four services on four "hosts": each in its own network namespace with
+# its own address (veth pair to a bridge that lives in a fifth namespace, so the test touches no
+# interface of the machine), DDS over UDP with the `lan` profile of deploy/dds/make_lan_profiles.sh
+# (unicast to the peers, no multicast). Runs, each checked:
+#   1. lockstep, paper scenario: exit 0, completed, metrics and timeseries.csv identical to a
+#      local heli-launch lockstep run (the exact equality of integration.distributed.lockstep_paper)
+#   2. realtime, paper scenario cut to 10 s: completed, all 10000 steps, no failsafe (tracking
+#      criteria reported, not judged: they depend on the CPU the machine gives)
+#   3. realtime over a degraded controller link: tc netem delay 10 ms +- 2 ms and 5 % loss; on a
+#      kernel without sch_netem (this VM's) 5 % loss by an iptables random-drop rule in the
+#      controller's namespace, and the test says that delay and jitter were not applied. The run
+#      ends as README documents, completed or failed safe (exit 0 or 3, never a crash or a
+#      hang), and the supervisor's timing section shows the link: actuator-command sequence gaps
+#      >= 1 % of the samples and more than in run 2 (with netem also: period p99 above run 2's)
+#   4. Discovery Server: `fastdds discovery` (fastdds-tools) in a fifth namespace, the four
+#      services its clients (no peers listed, so they can only find each other through it),
+#      lockstep paper scenario: identical to the local run as in 1
+#   5. no RTPS packet left by any interface of the machine but lo while the runs went on
+#      (an iptables counter on OUTPUT of the root namespace)
+# Usage: multihost_test.sh SOURCE_DIR BIN_DIR [WORK_DIR]
+set -u
+root="$1"
+bin="$2"
+work="${3:-/tmp/heli_multihost}"
+prefix=helimh             # namespace and interface names
+subnet=10.231.7
+domain=47
+services=(plant sensors controller supervisor)
+declare -A address=([plant]=$subnet.1 [sensors]=$subnet.2 [controller]=$subnet.3 [supervisor]=$subnet.4
+                    [ds]=$subnet.5)
+chain=HELI_MH_RTPS
+profiles_suffix=""        # ".ds" while the Discovery Server run goes on
+run_timeout_s=300
+t0=$(date +%s)
+
+say() { echo "[$(($(date +%s) - t0)) s] $*"; }
+fail() { echo "FAIL $*"; exit 1; }
+
+for tool in ip tc iptables; do
+  command -v "$tool" >/dev/null || fail "'$tool' not found (apt-get install -y iproute2 iptables)"
+done
+[ "$(id -u)" -eq 0 ] || fail "needs root (network namespaces, tc, iptables)"
+[ -x "$bin/heli-supervisor" ] || fail "no binaries in $bin: build first (./tests/run.sh)"
+
+teardown() {
+  for s in "${services[@]}" ds sw; do ip netns del "${prefix}_$s" 2>/dev/null; done
+  iptables -D OUTPUT ! -o lo -p udp -m string --string RTPS --algo bm --from 28 --to 40 \
+    -j "$chain" 2>/dev/null
+  iptables -F "$chain" 2>/dev/null
+  iptables -X "$chain" 2>/dev/null
+}
+pids=()
+pids_ds=()
+cleanup() {
+  for p in "${pids[@]}" "${pids_ds[@]}"; do kill -9 "$p" 2>/dev/null; done
+  teardown
+}
+trap cleanup EXIT
+teardown
+rm -rf "$work"
+mkdir -p "$work"
+
+# --- the network: a bridge in namespace _sw, one namespace per service -----------------------
+ns_sw="${prefix}_sw"
+ip netns add "$ns_sw" || fail "cannot create network namespaces (ip netns add)"
+ip -n "$ns_sw" link add br0 type bridge
+ip -n "$ns_sw" link set br0 up
+ip -n "$ns_sw" link set lo up
+peer_list=()
+for s in "${services[@]}"; do peer_list+=("${address[$s]}"); done
+i=0
+for s in "${services[@]}" ds; do
+  ns="${prefix}_$s"
+  i=$((i + 1))
+  ip netns add "$ns"
+  ip -n "$ns" link set lo up
+  # veth: eth0 in the service's namespace, port_<service> on the bridge
+  ip link add "${prefix}$i" netns "$ns" type veth peer name "p_$s" netns "$ns_sw" ||
+    fail "cannot create a veth pair into $ns"
+  ip -n "$ns" link set "${prefix}$i" name eth0
+  ip -n "$ns" addr add "${address[$s]}/24" dev eth0
+  ip -n "$ns" link set eth0 up
+  ip -n "$ns_sw" link set "p_$s" master br0 up
+  [ "$s" = ds ] && continue
+  bash "$root/deploy/dds/make_lan_profiles.sh" "$work/$s.profiles.xml" "${address[$s]}" \
+    "${peer_list[@]}" >/dev/null || fail "make_lan_profiles.sh failed for $s"
+  bash "$root/deploy/dds/make_lan_profiles.sh" --discovery-server "${address[ds]}" \
+    "$work/$s.ds.profiles.xml" "${address[$s]}" >/dev/null ||
+    fail "make_lan_profiles.sh --discovery-server failed for $s"
+done
+# UDP datagrams from the plant's namespace to the supervisor's: the bridge carries traffic.
+/usr/bin/python3 - "${prefix}_supervisor" "${address[supervisor]}" "${prefix}_plant" <<'EOF' ||
+import subprocess, sys
+ns_rx, addr, ns_tx = sys.argv[1:]
+rx = subprocess.Popen(["ip", "netns", "exec", ns_rx, "/usr/bin/python3", "-c",
+    "import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); "
+    f"s.bind(('{addr}', 7399)); s.settimeout(5); print(s.recv(16).decode())"],
+    stdout=subprocess.PIPE, text=True)
+for _ in range(20):
+    subprocess.run(["ip", "netns", "exec", ns_tx, "/usr/bin/python3", "-c",
+        "import socket, time; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); "
+        f"s.sendto(b'heli', ('{addr}', 7399)); time.sleep(0.1)"], check=True)
+    if rx.poll() is not None:
+        break
+sys.exit(0 if rx.wait(6) == 0 and rx.stdout.read().strip() == "heli" else 1)
+EOF
+  fail "namespaces cannot reach each other over the bridge (UDP to ${address[supervisor]}:7399)"
+say "5 namespaces on a bridge: ${peer_list[*]} and the Discovery Server's ${address[ds]}"
+
+# --- RTPS counter on every interface of the machine but lo ------------------------------------
+iptables -N "$chain" && iptables -A "$chain" -j RETURN &&
+  iptables -I OUTPUT ! -o lo -p udp -m string --string RTPS --algo bm --from 28 --to 40 -j "$chain" ||
+  fail "cannot install the iptables RTPS counter"
+rtps_out() { iptables -L "$chain" -v -n -x | awk 'NR == 3 {print $1}'; }
+
+# run NAME SCENARIO MODE [OPTION...]: the four services, each in its namespace, with the
+# options for all of them; sets run_code (the supervisor's exit code)
+run() {
+  local name="$1" scenario="$2" mode="$3" out="$work/$1"
+  shift 3
+  local common=("$@")
+  mkdir -p "$out"
+  pids=()
+  local s
+  for s in "${services[@]}"; do
+    local extra=()
+    [ "$s" = supervisor ] && extra=(--out "$out" --no-plots)
+    ip netns exec "${prefix}_$s" "$bin/heli-$s" --scenario "$scenario" --mode "$mode" \
+      --domain "$domain" --profile lan --profiles "$work/$s${profiles_suffix}.profiles.xml" \
+      "${common[@]}" "${extra[@]}" \
+      >"$out/$s.console.log" 2>&1 &
+    pids+=($!)
+  done
+  local sup=${pids[3]} waited=0
+  while kill -0 "$sup" 2>/dev/null && [ $waited -lt $((run_timeout_s * 10)) ]; do
+    sleep 0.1
+    waited=$((waited + 1))
+  done
+  if kill -0 "$sup" 2>/dev/null; then
+    fail "$name: supervisor still running after $run_timeout_s s ($out/supervisor.console.log)"
+  fi
+  wait "$sup"
+  run_code=$?
+  local i
+  for i in 0 1 2; do  # the services stop on the supervisor's mode=stop
+    for _ in $(seq 1 100); do kill -0 "${pids[$i]}" 2>/dev/null || break; sleep 0.1; done
+    kill -0 "${pids[$i]}" 2>/dev/null && { kill -9 "${pids[$i]}"; echo "FAIL $name: ${services[$i]} did not stop"; return 1; }
+  done
+  pids=()
+  say "$name: supervisor exit $run_code"
+}
+
+# --- 1. lockstep ------------------------------------------------------------------------------
+paper="$root/deploy/scenarios/paper.yaml"
+run lockstep "$paper" lockstep || exit 1
+"$bin/heli-launch" --scenario "$paper" --mode lockstep --domain 165 --out "$work/local" \
+  --no-plots >"$work/local.log" 2>&1 || fail "local lockstep reference run failed"
+# --- 2. realtime (the paper scenario's first 10 s) --------------------------------------------
+run realtime "$paper" realtime --duration 10 || exit 1
+rt_code=$run_code
+# --- 3. realtime over a degraded link -----------------------------------------------------------
+ns_c="${prefix}_controller"
+if ip netns exec "$ns_c" tc qdisc add dev eth0 root netem delay 10ms 2ms loss 5% 2>/dev/null; then
+  netem=1
+  say "controller link: tc netem delay 10 ms +- 2 ms, loss 5 %"
+else
+  netem=0
+  ip netns exec "$ns_c" iptables -A OUTPUT -o eth0 -p udp -m statistic --mode random \
+    --probability 0.05 -j DROP || fail "neither tc netem nor iptables statistic drop works here"
+  say "controller link: 5 % loss (iptables); delay and jitter NOT applied: this kernel" \
+    "($(uname -r)) has no sch_netem"
+fi
+run netem "$paper" realtime --duration 10 || exit 1
+netem_code=$run_code
+if [ $netem -eq 1 ]; then
+  ip netns exec "$ns_c" tc qdisc del dev eth0 root
+else
+  ip netns exec "$ns_c" iptables -F OUTPUT
+fi
+# --- 4. Discovery Server, lockstep ----------------------------------------------------------------
+command -v fastdds >/dev/null || fail "fastdds (fastdds-tools) not found"
+ip netns exec "${prefix}_ds" fastdds discovery -i 0 -l "${address[ds]}" -p 11811 \
+  >"$work/discovery_server.log" 2>&1 &
+ds_pid=$!
+pids_ds=("$ds_pid")
+sleep 1
+kill -0 "$ds_pid" 2>/dev/null || fail "fastdds discovery did not start: $(cat "$work/discovery_server.log")"
+say "Discovery Server at ${address[ds]}:11811 (pid $ds_pid)"
+profiles_suffix=".ds"
+run ds "$paper" lockstep || { kill "$ds_pid"; exit 1; }
+ds_code=$run_code
+kill "$ds_pid" 2>/dev/null
+wait "$ds_pid" 2>/dev/null
+rtps_leaked="$(rtps_out)"
+
+/usr/bin/python3 - "$work" "$rt_code" "$netem_code" "$rtps_leaked" "$netem" "$ds_code" <<'EOF' || fail "checks failed (above)"
+import filecmp, json, pathlib, sys
+work = pathlib.Path(sys.argv[1])
+rt_code, netem_code, leaked, netem, ds_code = (int(a) for a in sys.argv[2:7])
+bad, ok = [], []
+def load(run):
+    p = work / run / "summary.json"
+    if not p.exists():
+        bad.append(f"{run}: no summary.json")
+        return {}
+    return json.loads(p.read_text())
+lock, local, rt, net, ds = (load(r) for r in ("lockstep", "local", "realtime", "netem", "ds"))
+def same_as_local(run, summary, what):
+    if summary.get("status") != "completed":
+        bad.append(f"{run}: status {summary.get('status')!r}")
+    for ch in ("roll", "pitch", "yaw"):
+        if summary.get(ch) != local.get(ch):
+            bad.append(f"{run}: {ch} metrics differ from the local lockstep run")
+    csv = work / run / "timeseries.csv"
+    if not csv.exists() or not filecmp.cmp(csv, work / "local/timeseries.csv", shallow=False):
+        bad.append(f"{run}: timeseries.csv differs from the local lockstep run's")
+    else:
+        ok.append(f"{what}: metrics and timeseries.csv identical to the local lockstep run")
+same_as_local("lockstep", lock, "lockstep over UDP between namespaces")
+if ds_code != 0:
+    bad.append(f"ds: supervisor exit {ds_code}")
+same_as_local("ds", ds, "lockstep, discovery through the Discovery Server")
+# Realtime tracking depends on the CPU the machine gives (CI: 2 noisy cores), so the test asks
+# for a complete run (every step, no failsafe) and reports the criteria without judging them.
+failed = [f"{x['channel']}.{x['metric']}" for x in rt.get("criteria", []) if not x.get("pass")]
+if rt_code not in (0, 3) or rt.get("status") != "completed" or rt.get("steps") != 10000:
+    bad.append(f"realtime: exit {rt_code}, status {rt.get('status')!r}, {rt.get('steps')} steps;"
+               " expected a completed run of 10000 steps")
+else:
+    ok.append(f"realtime: completed, 10000 steps; criteria missed: {', '.join(failed) or 'none'}"
+              " (the paper scenario cut to 10 s: yaw's step and the last settling windows are cut)")
+if netem_code not in (0, 3) or net.get("status") not in ("completed", "aborted", "diverged"):
+    bad.append(f"netem: exit {netem_code}, status {net.get('status')!r}: expected 0 or 3")
+def cmd(s):
+    return s.get("timing", {}).get("topics", {}).get("actuator_command", {})
+c_rt, c_net = cmd(rt), cmd(net)
+if c_net:
+    gaps, samples = c_net.get("seq_gaps", 0), max(1, c_net.get("samples", 0))
+    if not (gaps >= 0.01 * samples and gaps > c_rt.get("seq_gaps", 0)):
+        bad.append(f"netem: actuator_command seq_gaps {gaps} of {samples} samples "
+                   f"(clean run {c_rt.get('seq_gaps')}): the 5 % loss does not show")
+    if netem and not c_net.get("period_p99_us", 0) > c_rt.get("period_p99_us", 0):
+        bad.append(f"netem: actuator_command period p99 {c_net.get('period_p99_us')} us "
+                   f"not above the clean run's {c_rt.get('period_p99_us')} us")
+    ok.append(f"netem: exit {netem_code}, status {net.get('status')}"
+              f"{', ' + net['abort_reason'] if 'abort_reason' in net else ''}; actuator_command "
+              f"seq gaps {c_net.get('seq_gaps')} of {c_net.get('samples')} (clean "
+              f"{c_rt.get('seq_gaps')}), period p99 {c_net.get('period_p99_us', 0):.0f} us "
+              f"(clean {c_rt.get('period_p99_us', 0):.0f} us)")
+else:
+    bad.append("netem: no timing section for actuator_command")
+if leaked != 0:
+    bad.append(f"{leaked} RTPS packet(s) left this machine by an interface other than lo")
+else:
+    ok.append("0 RTPS packets out of any interface but lo")
+for line in ok:
+    print("ok   " + line)
+for line in bad:
+    print("FAIL " + line)
+sys.exit(1 if bad else 0)
+EOF
+say "done"
