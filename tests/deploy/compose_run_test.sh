@@ -8,12 +8,15 @@
 #   3. image localhost/heli:latest, deploy/Dockerfile's `prebuilt` stage on that base with the
 #      binaries of this build (podman's layer cache makes a rerun on unchanged binaries instant)
 #   4. docker-compose config -q, then `up -d` of deploy/compose/docker-compose.yml (bridge
-#      network, volume heli-out), the paper scenario in lockstep to completion
+#      network, volume heli-out), the paper scenario in lockstep to completion; twice: DDS
+#      discovery by multicast inside the bridge (compose_bridge), then through the Discovery
+#      Server container (--profile discovery-server, compose_bridge_ds)
 #   5. the report in the volume: supervisor exit 0, status completed, every criterion passed,
 #      plots written, and metrics and timeseries.csv identical to a local heli-launch lockstep
 #      run (the same tolerance as heli-sim against lockstep: exact, integration.distributed.
 #      lockstep_paper)
-#   6. `down -v` removes containers, network and volume; the podman service is stopped
+#   6. `down -v` removes containers, network and volume; the podman service is stopped; no RTPS
+#      packet left by the machine's external interface (iptables counter, OUTPUT and FORWARD)
 # Usage: compose_run_test.sh SOURCE_DIR BIN_DIR [WORK_DIR]
 set -u
 root="$1"
@@ -100,32 +103,61 @@ for _ in $(seq 1 100); do [ -S "$sock" ] && break; sleep 0.1; done
 [ -S "$sock" ] || fail "podman system service did not open $sock: $(cat "$work/podman_service.log")"
 compose down -v >/dev/null 2>&1  # leftovers of an interrupted earlier run
 
+# RTPS out of the machine's external interface (the default route's), from the host or
+# forwarded from the compose bridge: counted by iptables for the whole test, must stay 0.
+ext_if="$(ip route show default 2>/dev/null | awk '{print $5; exit}')"
+chain=HELI_COMPOSE_RTPS
+rtps_rule=(-p udp -m string --string RTPS --algo bm --from 28 --to 40 -j "$chain")
+counter_off() {
+  [ -n "$ext_if" ] || return 0
+  iptables -D OUTPUT -o "$ext_if" "${rtps_rule[@]}" 2>/dev/null
+  iptables -D FORWARD -o "$ext_if" "${rtps_rule[@]}" 2>/dev/null
+  iptables -F "$chain" 2>/dev/null
+  iptables -X "$chain" 2>/dev/null
+}
+counter_off
+if [ -n "$ext_if" ]; then
+  iptables -N "$chain" && iptables -A "$chain" -j RETURN &&
+    iptables -I OUTPUT -o "$ext_if" "${rtps_rule[@]}" &&
+    iptables -I FORWARD -o "$ext_if" "${rtps_rule[@]}" || fail "cannot install the iptables RTPS counter"
+fi
+trap 'cleanup; counter_off' EXIT
+
 export HELI_DOMAIN="$domain" HELI_MODE=lockstep HELI_SCENARIO=paper.yaml
 unset HELI_OUT_DIR  # the test reads the report from the compose volume, the default
 compose config -q || fail "docker-compose config -q rejects $compose_file"
-say "docker-compose up -d (paper scenario, lockstep, bridge network)"
-compose up -d --no-build >"$work/up.log" 2>&1 || fail "docker-compose up failed: $(tail -10 "$work/up.log")"
-supervisor="${project}_supervisor_1"
-code="$(timeout "$supervisor_timeout_s" podman wait "$supervisor")" ||
-  { compose logs --no-color >"$work/compose.log" 2>&1
-    fail "supervisor container did not finish within $supervisor_timeout_s s (logs: $work/compose.log)"; }
-compose logs --no-color >"$work/compose.log" 2>&1
-say "supervisor container exited with $code"
-
-# --- 5. the report ----------------------------------------------------------------------------
-volume="$(podman volume inspect "${project}_heli-out" --format '{{.Mountpoint}}')" ||
-  fail "compose volume ${project}_heli-out not found"
-mkdir -p "$work/report"
-cp -a "$volume/." "$work/report/"
-[ "$code" = "0" ] || fail "supervisor exited $code, expected 0 (compose logs: $work/compose.log;
-$(tail -20 "$work/compose.log"))"
 say "local reference: heli-launch --mode lockstep on the same scenario"
 "$bin/heli-launch" --scenario "$root/deploy/scenarios/paper.yaml" --mode lockstep \
   --domain "$local_domain" --out "$work/local" --no-plots >"$work/local.log" 2>&1 ||
   fail "local lockstep run failed: $(tail -5 "$work/local.log")"
-/usr/bin/python3 - "$work/report" "$work/local" <<'EOF' || fail "report check failed (above)"
+
+# compose_run NAME [docker-compose option...]: up -d, the supervisor to its end, the report from
+# the volume checked against the local run, down -v leaving nothing.
+compose_run() {
+  local name="$1"
+  shift
+  local dir="$work/$name"
+  mkdir -p "$dir/report"
+  say "$name: docker-compose $* up -d (paper scenario, lockstep, profile $HELI_PROFILE)"
+  compose "$@" up -d --no-build >"$dir/up.log" 2>&1 ||
+    fail "$name: docker-compose up failed: $(tail -10 "$dir/up.log")"
+  local supervisor="${project}_supervisor_1" code
+  code="$(timeout "$supervisor_timeout_s" podman wait "$supervisor")" ||
+    { compose "$@" logs --no-color >"$dir/compose.log" 2>&1
+      fail "$name: supervisor container did not finish within $supervisor_timeout_s s ($dir/compose.log)"; }
+  compose "$@" logs --no-color >"$dir/compose.log" 2>&1
+  say "$name: supervisor container exited with $code"
+  # --- 5. the report --------------------------------------------------------------------------
+  local volume
+  volume="$(podman volume inspect "${project}_heli-out" --format '{{.Mountpoint}}')" ||
+    fail "$name: compose volume ${project}_heli-out not found"
+  cp -a "$volume/." "$dir/report/"
+  [ "$code" = "0" ] || fail "$name: supervisor exited $code, expected 0 ($dir/compose.log;
+$(tail -20 "$dir/compose.log"))"
+  /usr/bin/python3 - "$dir/report" "$work/local" "$name" <<'EOF' || fail "$name: report check failed (above)"
 import filecmp, json, pathlib, sys
-compose_dir, local_dir = map(pathlib.Path, sys.argv[1:])
+compose_dir, local_dir = map(pathlib.Path, sys.argv[1:3])
+name = sys.argv[3]
 c = json.loads((compose_dir / "summary.json").read_text())
 l = json.loads((local_dir / "summary.json").read_text())
 bad = []
@@ -145,22 +177,38 @@ pngs = sorted(p.name for p in compose_dir.glob("*.png"))
 if not pngs:
     bad.append("no plots (*.png) in the report")
 for b in bad:
-    print("FAIL " + b)
+    print(f"FAIL {name}: {b}")
 if not bad:
-    print(f"ok   status completed, criteria passed, {c['steps']} steps, plots {pngs}")
-    print("ok   roll/pitch/yaw metrics and timeseries.csv identical to the local lockstep run")
-    print(f"     real-time factor {c.get('real_time_factor'):.2f} in containers, "
+    print(f"ok   {name}: status completed, criteria passed, {c['steps']} steps, plots {pngs}")
+    print(f"ok   {name}: roll/pitch/yaw metrics and timeseries.csv identical to the local lockstep run")
+    print(f"     {name}: real-time factor {c.get('real_time_factor'):.2f} in containers, "
           f"{l.get('real_time_factor'):.2f} locally")
 sys.exit(1 if bad else 0)
 EOF
+  # --- 6. down --------------------------------------------------------------------------------
+  compose "$@" down -v >"$dir/down.log" 2>&1 ||
+    fail "$name: docker-compose down -v failed: $(tail -5 "$dir/down.log")"
+  local left
+  left="$(podman ps -a --filter "name=${project}_" --format '{{.Names}}'; \
+          podman volume ls --format '{{.Name}}' | grep "^${project}_"; \
+          podman network ls --format '{{.Name}}' | grep "^${project}_")"
+  [ -z "$left" ] || fail "$name: left after down -v: $left"
+  say "ok   $name: down -v left no container, volume or network"
+}
 
-# --- 6. down ----------------------------------------------------------------------------------
-compose down -v >"$work/down.log" 2>&1 || fail "docker-compose down -v failed: $(tail -5 "$work/down.log")"
-left="$(podman ps -a --filter "name=${project}_" --format '{{.Names}}'; \
-        podman volume ls --format '{{.Name}}' | grep "^${project}_"; \
-        podman network ls --format '{{.Name}}' | grep "^${project}_")"
-[ -z "$left" ] || fail "left after down -v: $left"
+# DDS discovery by multicast inside the bridge network (the compose file's default)...
+HELI_PROFILE=compose_bridge compose_run bridge
+# ... and through the Discovery Server container, the four services its clients.
+HELI_PROFILE=compose_bridge_ds compose_run discovery_server --profile discovery-server
+
+if [ -n "$ext_if" ]; then
+  leaked="$(iptables -L "$chain" -v -n -x | awk 'NR == 3 {print $1}')"
+  [ "$leaked" = "0" ] || fail "$leaked RTPS packet(s) left by the external interface $ext_if"
+  say "ok   0 RTPS packets out of the external interface $ext_if (host or forwarded)"
+else
+  say "no default route: no external interface to watch"
+fi
 trap - EXIT
-kill "$service_pid" 2>/dev/null
-wait "$service_pid" 2>/dev/null
-say "ok   down -v left no container, volume or network; done"
+cleanup
+counter_off
+say "done"
