@@ -42,6 +42,16 @@ for s in ("plant", "sensors", "controller", "supervisor"):
     args = doc["services"][s]["environment"]["HELI_ARGS"]
     assert want in args, (s, args)
 ' "$rendered"
+# the HIL override replaces the plant's program and leaves the other three as they are
+hil="$(docker-compose -f "$bridge" -f "$compose_dir/docker-compose.hil.yml" config)"
+check "docker-compose.hil.yml runs heli-plant-linear in the plant container only" /usr/bin/python3 -c '
+import sys, yaml
+doc = yaml.safe_load(sys.argv[1])
+cmd = lambda s: " ".join(doc["services"][s]["command"])
+assert "heli-plant-linear" in cmd("plant"), cmd("plant")
+for s in ("sensors", "controller", "supervisor"):
+    assert "heli-plant-linear" not in cmd(s) and ("heli-" + s) in cmd(s), (s, cmd(s))
+' "$hil"
 # the scenario a compose run defaults to exists
 check "default scenario deploy/scenarios/paper.yaml exists" test -f "$root/deploy/scenarios/paper.yaml"
 exit $fail
