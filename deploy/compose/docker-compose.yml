@@ -54,7 +54,10 @@ services:
   discovery:
     <<: *heli
     profiles: [discovery-server]
-    command: ["fastdds", "discovery", "-i", "0", "-l", "172.30.42.2", "-p", "11811"]
+    # The server program itself (`fastdds discovery` is a Python wrapper that does not pass the
+    # stop signal on) and SIGINT, its clean stop: `down` then takes no 10 s kill timeout.
+    command: ["fast-discovery-server", "-i", "0", "-l", "172.30.42.2", "-p", "11811"]
+    stop_signal: SIGINT
     networks:
       heli:
         ipv4_address: 172.30.42.2

@@ -16,8 +16,8 @@ HELI_PACKAGES=(
 )
 # Only the tests need these: deploy.compose_run runs the compose files for real with podman (runc:
 # crun fails on these machines' hybrid cgroups) on a base image made by debootstrap.
-# deploy.multihost: network namespaces, tc and an iptables packet counter.
-HELI_TEST_PACKAGES=(podman runc debootstrap iproute2 iptables)
+# deploy.multihost: network namespaces, tc, an iptables packet counter, fuser (psmisc).
+HELI_TEST_PACKAGES=(podman runc debootstrap iproute2 iptables psmisc)
 
 heli_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 

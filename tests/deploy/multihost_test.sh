@@ -13,11 +13,12 @@
 #      ends as README documents, completed or failed safe (exit 0 or 3, never a crash or a
 #      hang), and the supervisor's timing section shows the link: actuator-command sequence gaps
 #      >= 1 % of the samples and more than in run 2 (with netem also: period p99 above run 2's)
-#   4. Discovery Server: `fastdds discovery` (fastdds-tools) in a fifth namespace, the four
+#   4. Discovery Server: fast-discovery-server (fastdds-tools) in a fifth namespace, the four
 #      services its clients (no peers listed, so they can only find each other through it),
 #      lockstep paper scenario: identical to the local run as in 1
 #   5. no RTPS packet left by any interface of the machine but lo while the runs went on
-#      (an iptables counter on OUTPUT of the root namespace)
+#      (an iptables counter on OUTPUT of the root namespace), and no Fast DDS file left in
+#      /dev/shm
 # Usage: multihost_test.sh SOURCE_DIR BIN_DIR [WORK_DIR]
 set -u
 root="$1"
@@ -52,14 +53,27 @@ teardown() {
 }
 pids=()
 pids_ds=()
+# SIGINT to the Discovery Server, then up to 5 s for its clean exit; false if it did not stop.
+stop_server() {
+  local p
+  for p in "${pids_ds[@]}"; do
+    kill -INT "$p" 2>/dev/null
+    for _ in $(seq 1 50); do kill -0 "$p" 2>/dev/null || break; sleep 0.1; done
+    kill -0 "$p" 2>/dev/null && { kill -9 "$p"; return 1; }
+    wait "$p" 2>/dev/null
+  done
+  pids_ds=()
+}
 cleanup() {
-  for p in "${pids[@]}" "${pids_ds[@]}"; do kill -9 "$p" 2>/dev/null; done
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
+  stop_server
   teardown
 }
 trap cleanup EXIT
 teardown
 rm -rf "$work"
 mkdir -p "$work"
+shm_before="$(ls /dev/shm | sort)"
 
 # --- the network: a bridge in namespace _sw, one namespace per service -----------------------
 ns_sw="${prefix}_sw"
@@ -179,19 +193,23 @@ else
   ip netns exec "$ns_c" iptables -F OUTPUT
 fi
 # --- 4. Discovery Server, lockstep ----------------------------------------------------------------
-command -v fastdds >/dev/null || fail "fastdds (fastdds-tools) not found"
-ip netns exec "${prefix}_ds" fastdds discovery -i 0 -l "${address[ds]}" -p 11811 \
+# The server program itself, not the `fastdds discovery` wrapper: the wrapper is a Python
+# process that does not pass signals on, so stopping it orphaned the server. SIGINT is the
+# server's clean stop (SIGTERM kills it with its /dev/shm segments left behind: the namespaces
+# share the machine's /dev/shm).
+server=/usr/bin/fast-discovery-server
+[ -x "$server" ] || fail "$server (fastdds-tools) not found"
+ip netns exec "${prefix}_ds" "$server" -i 0 -l "${address[ds]}" -p 11811 \
   >"$work/discovery_server.log" 2>&1 &
 ds_pid=$!
 pids_ds=("$ds_pid")
 sleep 1
-kill -0 "$ds_pid" 2>/dev/null || fail "fastdds discovery did not start: $(cat "$work/discovery_server.log")"
+kill -0 "$ds_pid" 2>/dev/null || fail "Discovery Server did not start: $(cat "$work/discovery_server.log")"
 say "Discovery Server at ${address[ds]}:11811 (pid $ds_pid)"
 profiles_suffix=".ds"
-run ds "$paper" lockstep || { kill "$ds_pid"; exit 1; }
+run ds "$paper" lockstep || exit 1
 ds_code=$run_code
-kill "$ds_pid" 2>/dev/null
-wait "$ds_pid" 2>/dev/null
+stop_server || fail "Discovery Server did not stop on SIGINT within 5 s"
 rtps_leaked="$(rtps_out)"
 
 /usr/bin/python3 - "$work" "$rt_code" "$netem_code" "$rtps_leaked" "$netem" "$ds_code" <<'EOF' || fail "checks failed (above)"
@@ -260,4 +278,11 @@ for line in bad:
     print("FAIL " + line)
 sys.exit(1 if bad else 0)
 EOF
-say "done"
+# Every process of the test deleted its participant: no new Fast DDS file in /dev/shm that no
+# process holds (the test runs serially, so no other test's files appear meanwhile).
+left=""
+for f in $(comm -13 <(echo "$shm_before") <(ls /dev/shm | sort) | grep fastrtps); do
+  fuser -s "/dev/shm/$f" 2>/dev/null || left+="$f "
+done
+[ -z "$left" ] || fail "left in /dev/shm by the test's processes: $left"
+say "ok   no Fast DDS file left in /dev/shm; done"
