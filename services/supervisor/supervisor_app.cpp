@@ -36,6 +36,7 @@
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/pacer.hpp"
+#include "heli/runtime/service_main.hpp"
 #include "heli/runtime/stats.hpp"
 #include "heli/scenario/reference.hpp"
 #include "heli/sim/summary.hpp"
@@ -808,15 +809,8 @@ int Supervisor::run() {
 }
 
 void Supervisor::exit_after_thread_fault(int rc) {
-  const int code = dds::thread_fault_exit_code(rc);
-  if (log_) {
-    log_->error(
-        "a Fast DDS thread of the supervisor was lost ({}): a peer process died holding a "
-        "shared-memory lock of ours (Fast DDS 2.9.1 data-sharing); results written, exit {}",
-        dds::thread_fault_what(), code);
-    log_->flush();
-  }
-  dds::exit_after_thread_fault(code);
+  if (log_) runtime::exit_after_thread_fault(*log_, "heli-supervisor", rc);
+  dds::exit_after_thread_fault(rc);
 }
 
 }  // namespace

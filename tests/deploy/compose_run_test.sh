@@ -31,8 +31,9 @@ image=localhost/heli:latest
 supervisor_timeout_s=600
 t0=$(date +%s)
 
-say() { echo "[$(($(date +%s) - t0)) s] $*"; }
-fail() { echo "FAIL $*"; exit 1; }
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# shellcheck source=lib.sh
+source "$here/lib.sh"
 
 # --- 1. tools -------------------------------------------------------------------------------
 for tool in podman runc debootstrap docker-compose; do
@@ -103,25 +104,14 @@ for _ in $(seq 1 100); do [ -S "$sock" ] && break; sleep 0.1; done
 [ -S "$sock" ] || fail "podman system service did not open $sock: $(cat "$work/podman_service.log")"
 compose down -v >/dev/null 2>&1  # leftovers of an interrupted earlier run
 
-# RTPS out of the machine's external interface (the default route's), from the host or
-# forwarded from the compose bridge: counted by iptables for the whole test, must stay 0.
-ext_if="$(ip route show default 2>/dev/null | awk '{print $5; exit}')"
+# RTPS out of the machine's external interface, from the host or forwarded from the compose
+# bridge: counted for the whole test, must stay 0.
+ext_if="$(external_interface)"
 chain=HELI_COMPOSE_RTPS
-rtps_rule=(-p udp -m string --string RTPS --algo bm --from 28 --to 40 -j "$chain")
-counter_off() {
-  [ -n "$ext_if" ] || return 0
-  iptables -D OUTPUT -o "$ext_if" "${rtps_rule[@]}" 2>/dev/null
-  iptables -D FORWARD -o "$ext_if" "${rtps_rule[@]}" 2>/dev/null
-  iptables -F "$chain" 2>/dev/null
-  iptables -X "$chain" 2>/dev/null
-}
-counter_off
 if [ -n "$ext_if" ]; then
-  iptables -N "$chain" && iptables -A "$chain" -j RETURN &&
-    iptables -I OUTPUT -o "$ext_if" "${rtps_rule[@]}" &&
-    iptables -I FORWARD -o "$ext_if" "${rtps_rule[@]}" || fail "cannot install the iptables RTPS counter"
+  rtps_counter_on "$chain" "-o $ext_if" || fail "cannot install the iptables RTPS counter"
 fi
-trap 'cleanup; counter_off' EXIT
+trap 'cleanup; rtps_counter_off "$chain" "-o $ext_if"' EXIT
 
 export HELI_DOMAIN="$domain" HELI_MODE=lockstep HELI_SCENARIO=paper.yaml
 unset HELI_OUT_DIR  # the test reads the report from the compose volume, the default
@@ -154,37 +144,8 @@ compose_run() {
   cp -a "$volume/." "$dir/report/"
   [ "$code" = "0" ] || fail "$name: supervisor exited $code, expected 0 ($dir/compose.log;
 $(tail -20 "$dir/compose.log"))"
-  /usr/bin/python3 - "$dir/report" "$work/local" "$name" <<'EOF' || fail "$name: report check failed (above)"
-import filecmp, json, pathlib, sys
-compose_dir, local_dir = map(pathlib.Path, sys.argv[1:3])
-name = sys.argv[3]
-c = json.loads((compose_dir / "summary.json").read_text())
-l = json.loads((local_dir / "summary.json").read_text())
-bad = []
-if c.get("status") != "completed":
-    bad.append(f"status {c.get('status')!r}, expected 'completed'")
-if not c.get("pass"):
-    bad.append("criteria: " + ", ".join(f"{x['channel']}.{x['metric']}={x['value']}"
-                                        for x in c.get("criteria", []) if not x.get("pass")))
-for ch in ("roll", "pitch", "yaw"):
-    if c.get(ch) != l.get(ch):
-        bad.append(f"{ch} metrics differ from the local lockstep run: {c.get(ch)} vs {l.get(ch)}")
-if c.get("steps") != l.get("steps"):
-    bad.append(f"steps {c.get('steps')} vs {l.get('steps')} locally")
-if not filecmp.cmp(compose_dir / "timeseries.csv", local_dir / "timeseries.csv", shallow=False):
-    bad.append("timeseries.csv differs from the local lockstep run's")
-pngs = sorted(p.name for p in compose_dir.glob("*.png"))
-if not pngs:
-    bad.append("no plots (*.png) in the report")
-for b in bad:
-    print(f"FAIL {name}: {b}")
-if not bad:
-    print(f"ok   {name}: status completed, criteria passed, {c['steps']} steps, plots {pngs}")
-    print(f"ok   {name}: roll/pitch/yaw metrics and timeseries.csv identical to the local lockstep run")
-    print(f"     {name}: real-time factor {c.get('real_time_factor'):.2f} in containers, "
-          f"{l.get('real_time_factor'):.2f} locally")
-sys.exit(1 if bad else 0)
-EOF
+  /usr/bin/python3 "$here/same_as_local.py" "$dir/report" "$work/local" "$name" --criteria --plots ||
+    fail "$name: report check failed (above)"
   # --- 6. down --------------------------------------------------------------------------------
   compose "$@" down -v >"$dir/down.log" 2>&1 ||
     fail "$name: docker-compose down -v failed: $(tail -5 "$dir/down.log")"
@@ -202,7 +163,7 @@ HELI_PROFILE=compose_bridge compose_run bridge
 HELI_PROFILE=compose_bridge_ds compose_run discovery_server --profile discovery-server
 
 if [ -n "$ext_if" ]; then
-  leaked="$(iptables -L "$chain" -v -n -x | awk 'NR == 3 {print $1}')"
+  leaked="$(rtps_counted "$chain")"
   [ "$leaked" = "0" ] || fail "$leaked RTPS packet(s) left by the external interface $ext_if"
   say "ok   0 RTPS packets out of the external interface $ext_if (host or forwarded)"
 else
@@ -210,5 +171,5 @@ else
 fi
 trap - EXIT
 cleanup
-counter_off
+rtps_counter_off "$chain" "-o $ext_if"
 say "done"

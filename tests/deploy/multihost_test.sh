@@ -35,8 +35,10 @@ profiles_suffix=""        # ".ds" while the Discovery Server run goes on
 run_timeout_s=300
 t0=$(date +%s)
 
-say() { echo "[$(($(date +%s) - t0)) s] $*"; }
-fail() { echo "FAIL $*"; exit 1; }
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# shellcheck source=lib.sh
+source "$here/lib.sh"
+not_lo="! -o lo"
 
 for tool in ip tc iptables; do
   command -v "$tool" >/dev/null || fail "'$tool' not found (apt-get install -y iproute2 iptables)"
@@ -46,10 +48,7 @@ done
 
 teardown() {
   for s in "${services[@]}" ds sw; do ip netns del "${prefix}_$s" 2>/dev/null; done
-  iptables -D OUTPUT ! -o lo -p udp -m string --string RTPS --algo bm --from 28 --to 40 \
-    -j "$chain" 2>/dev/null
-  iptables -F "$chain" 2>/dev/null
-  iptables -X "$chain" 2>/dev/null
+  rtps_counter_off "$chain" "$not_lo"
 }
 pids=()
 pids_ds=()
@@ -123,10 +122,7 @@ EOF
 say "5 namespaces on a bridge: ${peer_list[*]} and the Discovery Server's ${address[ds]}"
 
 # --- RTPS counter on every interface of the machine but lo ------------------------------------
-iptables -N "$chain" && iptables -A "$chain" -j RETURN &&
-  iptables -I OUTPUT ! -o lo -p udp -m string --string RTPS --algo bm --from 28 --to 40 -j "$chain" ||
-  fail "cannot install the iptables RTPS counter"
-rtps_out() { iptables -L "$chain" -v -n -x | awk 'NR == 3 {print $1}'; }
+rtps_counter_on "$chain" "$not_lo" || fail "cannot install the iptables RTPS counter"
 
 # run NAME SCENARIO MODE [OPTION...]: the four services, each in its namespace, with the
 # options for all of them; sets run_code (the supervisor's exit code)
@@ -210,10 +206,16 @@ profiles_suffix=".ds"
 run ds "$paper" lockstep || exit 1
 ds_code=$run_code
 stop_server || fail "Discovery Server did not stop on SIGINT within 5 s"
-rtps_leaked="$(rtps_out)"
+rtps_leaked="$(rtps_counted "$chain")"
+
+same=0
+/usr/bin/python3 "$here/same_as_local.py" "$work/lockstep" "$work/local" \
+  "lockstep over UDP between namespaces" || same=1
+/usr/bin/python3 "$here/same_as_local.py" "$work/ds" "$work/local" \
+  "lockstep, discovery through the Discovery Server" || same=1
 
 /usr/bin/python3 - "$work" "$rt_code" "$netem_code" "$rtps_leaked" "$netem" "$ds_code" <<'EOF' || fail "checks failed (above)"
-import filecmp, json, pathlib, sys
+import json, pathlib, sys
 work = pathlib.Path(sys.argv[1])
 rt_code, netem_code, leaked, netem, ds_code = (int(a) for a in sys.argv[2:7])
 bad, ok = [], []
@@ -223,22 +225,9 @@ def load(run):
         bad.append(f"{run}: no summary.json")
         return {}
     return json.loads(p.read_text())
-lock, local, rt, net, ds = (load(r) for r in ("lockstep", "local", "realtime", "netem", "ds"))
-def same_as_local(run, summary, what):
-    if summary.get("status") != "completed":
-        bad.append(f"{run}: status {summary.get('status')!r}")
-    for ch in ("roll", "pitch", "yaw"):
-        if summary.get(ch) != local.get(ch):
-            bad.append(f"{run}: {ch} metrics differ from the local lockstep run")
-    csv = work / run / "timeseries.csv"
-    if not csv.exists() or not filecmp.cmp(csv, work / "local/timeseries.csv", shallow=False):
-        bad.append(f"{run}: timeseries.csv differs from the local lockstep run's")
-    else:
-        ok.append(f"{what}: metrics and timeseries.csv identical to the local lockstep run")
-same_as_local("lockstep", lock, "lockstep over UDP between namespaces")
+rt, net = (load(r) for r in ("realtime", "netem"))
 if ds_code != 0:
     bad.append(f"ds: supervisor exit {ds_code}")
-same_as_local("ds", ds, "lockstep, discovery through the Discovery Server")
 # Realtime tracking depends on the CPU the machine gives (CI: 2 noisy cores), so the test asks
 # for a complete run (every step, no failsafe) and reports the criteria without judging them.
 failed = [f"{x['channel']}.{x['metric']}" for x in rt.get("criteria", []) if not x.get("pass")]
@@ -285,4 +274,5 @@ for f in $(comm -13 <(echo "$shm_before") <(ls /dev/shm | sort) | grep fastrtps)
   fuser -s "/dev/shm/$f" 2>/dev/null || left+="$f "
 done
 [ -z "$left" ] || fail "left in /dev/shm by the test's processes: $left"
+[ $same -eq 0 ] || fail "a lockstep run differs from the local one (above)"
 say "ok   no Fast DDS file left in /dev/shm; done"

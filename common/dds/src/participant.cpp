@@ -112,7 +112,8 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
         "': for the heli containers on a compose bridge network only (it uses every interface "
         "of its network namespace, which on a host means every interface of the machine; the "
         "image sets " +
-        std::string(kInContainerEnv) + "=1); accepted here: shm or udp_loopback (" +
+        std::string(kInContainerEnv) +
+        "=1); accepted here: shm or udp_loopback (or lan from deploy/dds/make_lan_profiles.sh; " +
         options_.profiles_file + ")");
   }
   std::optional<int> domain = options_.domain_id;

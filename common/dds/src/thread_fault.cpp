@@ -52,20 +52,19 @@ void remember_what() noexcept {
   const bool first = !g_claimed.exchange(true);  // a second faulted thread only parks
   if (first) remember_what();
   g_fault.store(true);
-  const bool main_thread = gettid() == getpid();
-  if (g_results_written.load() || main_thread) {
+  const bool written = g_results_written.load();
+  // The main thread cannot park: no other thread would finish its work.
+  const bool exit_now = written || gettid() == getpid();
+  if (first || exit_now) {
     std::fprintf(stderr,
-                 "heli: a Fast DDS thread lost a shared-memory lock held by a dead peer (%s)%s; "
-                 "exit %d\n",
-                 g_what, g_results_written.load() ? " after the results were written" : "",
-                 thread_fault_exit_code(g_exit_code.load()));
-    exit_after_thread_fault(g_exit_code.load());
-  }
-  if (first) {
-    std::fprintf(stderr,
-                 "heli: a Fast DDS thread lost a shared-memory lock held by a dead peer (%s); "
-                 "stopping this process as on SIGTERM\n",
+                 "heli: a Fast DDS thread lost a shared-memory lock held by a dead peer (%s)",
                  g_what);
+    if (exit_now) {
+      std::fprintf(stderr, "%s; exit %d\n", written ? " after the results were written" : "",
+                   thread_fault_exit_code(g_exit_code.load()));
+      exit_after_thread_fault(g_exit_code.load());
+    }
+    std::fprintf(stderr, "; stopping this process as on SIGTERM\n");
     std::fflush(stderr);
     // Process-directed: the StopSignals thread takes it (every other thread blocks SIGTERM).
     kill(getpid(), SIGTERM);

@@ -133,7 +133,7 @@ void resolve(ServiceOptions& o) {
     throw std::invalid_argument("--profile: got \"" + o.profile +
                                 "\", which only the heli image accepts (it sets " +
                                 dds::kInContainerEnv + "=1); accepted here: " + dds::kProfileShm +
-                                ", " + dds::kProfileUdpLoopback);
+                                ", " + dds::kProfileUdpLoopback + ", " + dds::kProfileLan);
   }
   if (!compose_profile && o.profile != dds::kProfileShm && o.profile != dds::kProfileUdpLoopback &&
       o.profile != dds::kProfileLan) {

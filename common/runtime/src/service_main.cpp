@@ -10,6 +10,16 @@
 
 namespace heli::runtime {
 
+void exit_after_thread_fault(spdlog::logger& log, const std::string& who, int rc) {
+  const int code = dds::thread_fault_exit_code(rc);
+  log.error(
+      "{}: a Fast DDS thread was lost ({}): a peer process died holding a shared-memory lock "
+      "of ours (Fast DDS 2.9.1 data-sharing); results written, exit {}",
+      who, dds::thread_fault_what(), code);
+  log.flush();
+  dds::exit_after_thread_fault(code);
+}
+
 int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBody& body) {
   CLI::App app{spec.description, spec.name};
   ServiceOptions opts;
@@ -65,16 +75,8 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
       rc = kExitConfig;
     }
     dds::results_written(rc);
-    if (dds::thread_fault()) {
-      // The body stopped as on SIGTERM and wrote its results; no DDS entity may be deleted.
-      rc = dds::thread_fault_exit_code(rc);
-      log->error(
-          "{}: a Fast DDS thread was lost ({}): a peer process died holding a shared-memory "
-          "lock of ours (Fast DDS 2.9.1 data-sharing); exit {}",
-          spec.name, dds::thread_fault_what(), rc);
-      log->flush();
-      dds::exit_after_thread_fault(rc);
-    }
+    // The body stopped as on SIGTERM and wrote its results; no DDS entity may be deleted.
+    if (dds::thread_fault()) exit_after_thread_fault(*log, spec.name, rc);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     rc = kExitRuntime;

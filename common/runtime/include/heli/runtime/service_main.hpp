@@ -36,6 +36,11 @@ struct ServiceSpec {
   std::function<void(CLI::App&)> extra_options;
 };
 
+/// Ends the process of `who` after a lost Fast DDS thread (heli/dds/thread_fault.hpp), once its
+/// results are written: logs what happened and the exit code (`rc`, or kExitRuntime for 0),
+/// flushes the log, exits without deleting any DDS entity.
+[[noreturn]] void exit_after_thread_fault(spdlog::logger& log, const std::string& who, int rc);
+
 /// Runs the whole process; returns the exit code. Exceptions of `body` that escape are logged
 /// and give kExitConfig for std::invalid_argument (configuration), else kExitRuntime.
 int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBody& body);
