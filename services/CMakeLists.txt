@@ -1,4 +1,6 @@
+add_subdirectory(cli)        # heli_cli: logger and progress bar of the offline tools
 add_subdirectory(sim)        # heli-sim: single-process closed-loop simulation
+add_subdirectory(study)      # heli-study: the control study and its report
 if(HELI_BUILD_BENCHMARKS)
   add_subdirectory(bench)    # heli-microbench: compute-part microbenchmarks
 endif()

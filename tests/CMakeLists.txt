@@ -50,7 +50,9 @@ add_subdirectory(unit/probe)
 add_subdirectory(unit/scenario)
 add_subdirectory(unit/config)
 add_subdirectory(unit/sim)
+add_subdirectory(unit/study)
 add_subdirectory(integration)
+add_subdirectory(integration/study)  # heli-study on a tiny plan: every reported number from its runs
 if(HELI_BUILD_SERVICES)
   add_subdirectory(unit/dds)         # heli_dds: conversions, profiles (Fast DDS)
   add_subdirectory(unit/runtime)     # heli_runtime: loop statistics, pacer, logging, options

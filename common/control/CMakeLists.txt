@@ -1,5 +1,6 @@
 # heli_control: Han's fhan/fal, tracking differentiator, extended state observers, NLSEF and the
-# three-channel ADRC of the reference paper (eqs 11-24). Pure library: Eigen + heli_math only;
+# three-channel ADRC of the reference paper (eqs 11-24), and the cascaded PID baseline behind the
+# same AttitudeController interface. Pure library: Eigen + heli_math only;
 # the controller's nominal helicopter model is its own struct, so this does not link heli_model.
 add_library(heli_control STATIC
   src/han.cpp
@@ -7,7 +8,10 @@ add_library(heli_control STATIC
   src/eso.cpp
   src/nlsef.cpp
   src/adrc_channel.cpp
+  src/controller_io.cpp
   src/adrc.cpp
+  src/cascaded_pid.cpp
+  src/controller.cpp
   src/presets.cpp
   src/validate_util.cpp)
 target_include_directories(heli_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -18,7 +18,7 @@ void BM_AdrcThreeChannelStep(benchmark::State& state) {
   const heli::control::NominalModel nominal =
       heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch);
   heli::control::ThreeChannelAdrc adrc;
-  adrc.configure(in.controller, nominal, heli::sim::input_limits(in.nominal));
+  adrc.configure(in.controller.adrc, nominal, heli::sim::input_limits(in.nominal));
   adrc.reset(heli::math::Euler{});
   // Measurements from a precomputed table (a slow oscillation that keeps fhan and the ESO in
   // their nonlinear ranges), so the loop times the controller, not std::sin.
@@ -29,7 +29,7 @@ void BM_AdrcThreeChannelStep(benchmark::State& state) {
     measured[i] = {0.01 * std::sin(t), 0.01 * std::cos(t), 0.0};
   }
   heli::control::AdrcInput input;
-  input.dt_s = in.controller.h_s;
+  input.dt_s = in.controller.h_s();
   input.reference.roll_rad = 0.1;
   std::size_t i = 0;
   for (auto _ : state) {

@@ -47,7 +47,7 @@ LoopSamples make_loop_samples() {
   suite.configure(in.sensors, in.scenario.plant_rate_hz);
   suite.reset();
   heli::control::ThreeChannelAdrc adrc;
-  adrc.configure(in.controller, heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch),
+  adrc.configure(in.controller.adrc, heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch),
                  heli::sim::input_limits(in.nominal));
   adrc.reset(trim.attitude);
 
@@ -56,7 +56,7 @@ LoopSamples make_loop_samples() {
   heli::control::AdrcInput input;
   input.reference = trim.attitude;
   input.reference.roll_rad += 10.0 * heli::math::kRadPerDeg;
-  input.dt_s = in.controller.h_s;
+  input.dt_s = in.controller.h_s();
   heli::dds::PlantExtras extras;
   extras.disturbance_torque_body_nm = heli::math::Vec3(0.02, -0.01, 0.005);
   heli::model::Environment env{};

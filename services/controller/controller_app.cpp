@@ -51,9 +51,9 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   dt_s_ = 1.0 / sc.plant_rate_hz;
   controller_every_ = whole_ratio(sc.plant_rate_hz, sc.controller_rate_hz);
   const double h = 1.0 / sc.controller_rate_hz;
-  if (std::abs(inputs.controller.h_s - h) > 1e-9 * h) {
-    throw std::invalid_argument("controller preset '" + inputs.controller.preset_name +
-                                "': h_s: got " + std::to_string(inputs.controller.h_s) +
+  if (std::abs(inputs.controller.h_s() - h) > 1e-9 * h) {
+    throw std::invalid_argument("controller preset '" + inputs.controller.preset_name() +
+                                "': h_s: got " + std::to_string(inputs.controller.h_s()) +
                                 ", accepted: 1 / rates.controller_hz = " + std::to_string(h));
   }
   if (!inputs.sensors.attitude.enabled) {
@@ -63,7 +63,8 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   }
   // The controller's own belief only (nominal file + mismatch): never the plant's parameters.
   nominal_ = sim::make_nominal_model(inputs.nominal, sc.mismatch);
-  adrc_.configure(inputs.controller, nominal_, sim::input_limits(inputs.nominal));
+  controller_ =
+      control::make_controller(inputs.controller, nominal_, sim::input_limits(inputs.nominal));
   trim_output_.u_rad = nominal_.trim_input_rad;
   trim_output_.collective_rad = nominal_.trim_collective_rad;
   trim_output_.input_valid = true;
@@ -76,29 +77,30 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   reference_hop_ =
       &probe_.add_channel("supervisor_to_controller",
                           "AttitudeReference stamp_ns -> taken by the controller [ns]", cap);
-  compute_ = &probe_.add_channel("adrc_update", "one ThreeChannelAdrc::update() [ns]", cap);
-  log_->info("controller: preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
-             inputs.controller.preset_name, controller_every_, h,
-             kFailsafeDeadlines * deadline_s_ * 1e3);
+  compute_ = &probe_.add_channel("adrc_update", "one AttitudeController::update() [ns]", cap);
+  log_->info(
+      "controller: {} preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
+      control::to_string(inputs.controller.type), inputs.controller.preset_name(),
+      controller_every_, h, kFailsafeDeadlines * deadline_s_ * 1e3);
 }
 
 void ControllerApp::answer(std::uint64_t k) noexcept {
   if (k % controller_every_ == 0 && have_reference_) {
     const sensors::SensorSample s = dds::from_msg(sample_);
-    if (!adrc_started_) {
+    if (!controller_started_) {
       // The controller cannot know the true trim: it starts from its first valid measurement.
-      adrc_.reset(s.attitude);
-      adrc_started_ = true;
-      log_->info("controller: ADRC reset to the first measured attitude at step {}", k);
+      controller_->reset(s.attitude);
+      controller_started_ = true;
+      log_->info("controller: reset to the first measured attitude at step {}", k);
     }
-    control::AdrcInput in;
+    control::ControllerInput in;
     const math::Euler* by_step = reference_for(k);
     in.reference = by_step != nullptr ? *by_step : dds::from_msg(reference_);
     in.measured = s.attitude;
     in.measured_rates_radps = s.gyro_radps;
     in.dt_s = dt_s_ * static_cast<double>(controller_every_);  // as sim::ClosedLoop::step
     const std::int64_t t0 = dds::steady_now_ns();
-    output_ = adrc_.update(in);
+    output_ = controller_->update(in);
     const std::int64_t t1 = dds::steady_now_ns();
     compute_->record(t1, t1 - t0);
     ++counters_.updates;
@@ -289,7 +291,7 @@ int ControllerApp::run() {
     // supervisor's start-up timeout to report.
     if (running_ && !lockstep && have_sample_) check_failsafe(dds::steady_now_ns());
     heartbeat_.counters().rejected_inputs =
-        counters_.rejected_samples + counters_.rejected_references + adrc_.rejected_inputs();
+        counters_.rejected_samples + counters_.rejected_references + controller_->rejected_inputs();
     heartbeat_.counters().deadline_missed = command_writer_.offered_deadline_missed();
     heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
   }
@@ -302,7 +304,7 @@ int ControllerApp::run() {
       "samples {} references {} by ADRC {}, failsafe entries {} hold commands {}, before run {}, "
       "seq gaps {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
       answered_step_, counters_.updates, counters_.commands, counters_.republished,
-      counters_.rejected_samples, counters_.rejected_references, adrc_.rejected_inputs(),
+      counters_.rejected_samples, counters_.rejected_references, controller_->rejected_inputs(),
       counters_.failsafe_entries, counters_.failsafe_commands, counters_.before_run,
       heartbeat_.counters().seq_gaps, s.p50_us, s.p99_us, s.max_us);
   probe_.set_counter("adrc_updates", counters_.updates);
@@ -310,7 +312,7 @@ int ControllerApp::run() {
   probe_.set_counter("republished", counters_.republished);
   probe_.set_counter("rejected_samples", counters_.rejected_samples);
   probe_.set_counter("rejected_references", counters_.rejected_references);
-  probe_.set_counter("rejected_by_adrc", adrc_.rejected_inputs());
+  probe_.set_counter("rejected_by_adrc", controller_->rejected_inputs());
   probe_.set_counter("failsafe_entries", counters_.failsafe_entries);
   probe_.set_counter("sample_seq_gaps", heartbeat_.counters().seq_gaps);
   probe_.set_counter("command_offered_deadline_missed", command_writer_.offered_deadline_missed());

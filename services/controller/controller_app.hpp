@@ -1,5 +1,6 @@
 #pragma once
-// heli-controller: the three-channel ADRC (control::ThreeChannelAdrc) as a DDS service.
+// heli-controller: the attitude controller (control::AttitudeController: the three-channel ADRC,
+// or a baseline its preset names) as a DDS service.
 //   lockstep: when it holds SensorSample(k) and AttitudeReference(k) of the same step k, it
 //             answers with ActuatorCommand(k) and ControllerTelemetry(k) (once per k: a repeated
 //             k re-publishes the cached answer, the ADRC does not run twice).
@@ -28,7 +29,7 @@
 #include "attitude_referencePubSubTypes.h"
 #include "controller_telemetry.h"
 #include "controller_telemetryPubSubTypes.h"
-#include "heli/control/adrc.hpp"
+#include "heli/control/controller.hpp"
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
@@ -96,10 +97,10 @@ class ControllerApp {
   probe::Channel* reference_hop_{nullptr};  // supervisor_to_controller [ns]
   probe::Channel* compute_{nullptr};        // adrc_update [ns]
 
-  control::ThreeChannelAdrc adrc_;
+  std::unique_ptr<control::AttitudeController> controller_;
   control::NominalModel nominal_;
-  control::AdrcOutput trim_output_{};
-  control::AdrcOutput output_{};
+  control::ControllerOutput trim_output_{};
+  control::ControllerOutput output_{};
   double dt_s_{0.001};  // plant step [s]
   std::uint64_t controller_every_{1};
   double deadline_s_{0.005};  // of the sensor stream [s]
@@ -122,7 +123,7 @@ class ControllerApp {
   bool have_reference_{false};
   bool have_answer_{false};
   bool references_wake_{true};  // the reference reader wakes the loop (until look-ahead serves)
-  bool adrc_started_{false};
+  bool controller_started_{false};
   bool running_{false};
   bool holding_{false};
   std::uint64_t answered_step_{0};

@@ -1,12 +1,11 @@
 // heli-sim: runs one scenario in one process and writes timeseries.csv, summary.json and plots.
-#include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
 
+#include "cli_log.hpp"
 #include "heli/config/run_yaml.hpp"
 #include "heli/config/yaml_reader.hpp"
 #include "heli/report/report.hpp"
@@ -20,20 +19,6 @@ constexpr int kExitOk = 0;
 constexpr int kExitConfig = 1;    // bad input: a file, a field, a value
 constexpr int kExitCriteria = 3;  // the run diverged or missed the scenario's pass criteria
 constexpr int kExitOutput = 4;    // results could not be written
-
-std::shared_ptr<spdlog::logger> make_logger(const std::string& log_file, bool quiet) {
-  std::vector<spdlog::sink_ptr> sinks;
-  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-  console->set_level(quiet ? spdlog::level::warn : spdlog::level::info);
-  sinks.push_back(console);
-  if (!log_file.empty()) {
-    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, true));
-  }
-  auto log = std::make_shared<spdlog::logger>("heli-sim", sinks.begin(), sinks.end());
-  log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
-  log->set_level(spdlog::level::info);
-  return log;
-}
 
 }  // namespace
 
@@ -72,7 +57,8 @@ int main(int argc, char** argv) {
                  ec.message().c_str());
     return kExitOutput;
   }
-  auto log = make_logger((std::filesystem::path(out_dir) / "heli-sim.log").string(), quiet);
+  auto log = heli::tools::make_cli_logger(
+      "heli-sim", (std::filesystem::path(out_dir) / "heli-sim.log").string(), quiet);
 
   heli::sim::ClosedLoop loop;
   try {
@@ -83,7 +69,7 @@ int main(int argc, char** argv) {
               inputs.scenario.plant_rate_hz, inputs.scenario.controller_rate_hz);
     log->info("plant: {}; controller's model: {}; sensors: {}", inputs.scenario.helicopter_file,
               inputs.scenario.nominal_helicopter_file, inputs.scenario.sensors_file);
-    log->info("controller preset '{}' ({}); sensor seed {}", inputs.controller.preset_name,
+    log->info("controller preset '{}' ({}); sensor seed {}", inputs.controller.preset_name(),
               inputs.scenario.controller_file, inputs.sensors.seed);
     loop.configure(inputs);
   } catch (const std::exception& e) {

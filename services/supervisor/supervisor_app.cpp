@@ -248,7 +248,7 @@ void Supervisor::setup() {
   log_->info("scenario '{}' ({}): {:.1f} s = {} plant steps at {:.0f} Hz, clock {}, run id {}",
              sc.name, o_.common.scenario_file, sc.duration_s, total_steps_, sc.plant_rate_hz,
              runtime::to_string(o_.common.clock), o_.common.run_id);
-  log_->info("controller preset '{}' ({}{})", inputs_.controller.preset_name,
+  log_->info("controller preset '{}' ({}{})", inputs_.controller.preset_name(),
              inputs_.scenario.controller_file, o_.common.preset.empty() ? "" : ", from --preset");
 
   if (!runtime::set_timer_slack()) log_->warn("timer slack not lowered (prctl refused)");
@@ -707,7 +707,7 @@ int Supervisor::write_outputs() {
   oc.sensor_dropouts = recorder_->sensor_dropouts();
   oc.wall_time_s = wall_time_s_;
   const sim::RunSummary summary =
-      sim::summarise(inputs_.scenario, inputs_.controller.preset_name, rows, oc);
+      sim::summarise(inputs_.scenario, inputs_.controller.preset_name(), rows, oc);
   const std::uint64_t incomplete = recorder_->incomplete_rows(end_step_);
   log_->info(
       "recorded {} complete rows, {} incomplete (left out), {} plant steps in {:.3f} s "

@@ -49,7 +49,7 @@ TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEsoEstimatesTheTorqueAs
   };
   const double shift = mean_z3(3000, 3900) - mean_z3(300, 900);
   // In steady state z3 = f + (b - b0) u with b = 1 after G^-1 and u = -f: z3 = b0 f, f = 1/Ixx.
-  const double b0 = loop.inputs().controller.roll.eso.b0;
+  const double b0 = loop.inputs().controller.adrc.roll.eso.b0;
   const double expected = b0 / loop.inputs().plant.inertia_kgm2.x();  // [rad/s^2]
   EXPECT_GT(shift, 0.8 * expected);
   EXPECT_LT(shift, 1.2 * expected);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "heli/control/presets.hpp"
+#include "heli/math/rotation.hpp"
 
 namespace heli::config {
 namespace {
@@ -99,9 +100,7 @@ control::ChannelParams parse_channel(const YamlNode& n, double h_s) {
   return c;
 }
 
-}  // namespace
-
-control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
+void check_rate(const YamlNode& root, double h_s) {
   if (!std::isfinite(h_s) || h_s <= 0.0) {
     std::ostringstream msg;
     msg << "controller step h_s: got " << h_s << ", accepted: finite and > 0";
@@ -116,15 +115,44 @@ control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
         << " (1/h_s of the run; a preset is only valid at its own rate)";
     root.fail("rate_hz", msg.str());
   }
+}
+
+control::RatePidParams parse_rate_pid(const YamlNode& n) {
+  n.expect_only({"kp", "ki", "kd", "kff", "d_cutoff_hz", "i_limit_deg"});
+  control::RatePidParams r;
+  r.kp = n.number("kp");
+  r.ki = n.number_or("ki", 0.0);
+  r.kd = n.number_or("kd", 0.0);
+  r.kff = n.number_or("kff", 0.0);
+  r.d_cutoff_hz = n.number_or("d_cutoff_hz", r.d_cutoff_hz);
+  r.i_limit_rad = math::deg_to_rad(n.number_or("i_limit_deg", math::rad_to_deg(r.i_limit_rad)));
+  return r;
+}
+
+control::AxisPidParams parse_axis_pid(const YamlNode& n) {
+  n.expect_only({"angle_p", "rate_limit_dps", "rate"});
+  control::AxisPidParams a;
+  a.angle_p = n.number("angle_p");
+  a.rate_limit_radps =
+      math::deg_to_rad(n.number_or("rate_limit_dps", math::rad_to_deg(a.rate_limit_radps)));
+  a.rate = parse_rate_pid(n.child("rate"));
+  return a;
+}
+
+}  // namespace
+
+control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
+  check_rate(root, h_s);
   const std::string name = root.string("preset");
 
   control::AdrcParams p;
   if (root.has("rule")) {
     root.choice("rule", {"paper"});
-    root.expect_only({"preset", "rate_hz", "rule"});
+    root.expect_only({"type", "preset", "rate_hz", "rule"});
     p = control::paper_preset(h_s);
   } else {
-    root.expect_only({"preset", "rate_hz", "rotor_rate_compensation", "roll", "pitch", "yaw"});
+    root.expect_only(
+        {"type", "preset", "rate_hz", "rotor_rate_compensation", "roll", "pitch", "yaw"});
     p.h_s = h_s;
     p.rotor_rate_compensation = root.boolean_or("rotor_rate_compensation", false);
     p.roll = parse_channel(root.child("roll"), h_s);
@@ -142,6 +170,39 @@ control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
 
 control::AdrcParams load_adrc_preset(const std::string& file, double h_s) {
   return parse_adrc_preset(YamlNode::load_file(file), h_s);
+}
+
+control::CascadedPidParams parse_pid_preset(const YamlNode& root, double h_s) {
+  check_rate(root, h_s);
+  root.expect_only({"type", "preset", "rate_hz", "roll", "pitch", "yaw"});
+  control::CascadedPidParams p;
+  p.preset_name = root.string("preset");
+  p.h_s = h_s;
+  p.roll = parse_axis_pid(root.child("roll"));
+  p.pitch = parse_axis_pid(root.child("pitch"));
+  p.yaw = parse_axis_pid(root.child("yaw"));
+  try {
+    control::validate(p);
+  } catch (const std::invalid_argument& e) {
+    rethrow_with_file(root.file(), e);
+  }
+  return p;
+}
+
+control::ControllerParams parse_controller_preset(const YamlNode& root, double h_s) {
+  control::ControllerParams p;
+  if (root.choice_or("type", {"adrc", "cascaded_pid"}, "adrc") == "cascaded_pid") {
+    p.type = control::ControllerType::kCascadedPid;
+    p.pid = parse_pid_preset(root, h_s);
+  } else {
+    p.type = control::ControllerType::kAdrc;
+    p.adrc = parse_adrc_preset(root, h_s);
+  }
+  return p;
+}
+
+control::ControllerParams load_controller_preset(const std::string& file, double h_s) {
+  return parse_controller_preset(YamlNode::load_file(file), h_s);
 }
 
 }  // namespace heli::config

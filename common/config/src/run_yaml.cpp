@@ -41,7 +41,7 @@ sim::RunInputs load_run_inputs(const std::string& scenario_file,
   in.nominal = load_helicopter_params(in.scenario.nominal_helicopter_file);
   in.sensors = load_sensor_config(in.scenario.sensors_file, in.scenario.plant_rate_hz);
   in.controller =
-      load_adrc_preset(in.scenario.controller_file, 1.0 / in.scenario.controller_rate_hz);
+      load_controller_preset(in.scenario.controller_file, 1.0 / in.scenario.controller_rate_hz);
   return in;
 }
 

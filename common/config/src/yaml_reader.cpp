@@ -68,6 +68,11 @@ std::vector<YamlNode> YamlNode::elements() const {
   return out;
 }
 
+std::string YamlNode::as_string() const {
+  if (!node_.IsScalar()) fail("", "expected text, got " + scalar_text(node_));
+  return node_.Scalar();
+}
+
 double YamlNode::as_number() const {
   if (!node_.IsScalar()) fail("", "expected a number, got " + scalar_text(node_));
   double v = 0.0;

@@ -16,20 +16,22 @@ namespace heli::report {
 // lack it, so the path is fixed (DEVELOPERS.md).
 constexpr const char* kPython = "/usr/bin/python3";
 
-int write_plots(const std::string& run_dir, std::string& error) {
+int run_python_script(const char* env_override, const std::string& compiled_in,
+                      const std::vector<std::string>& args, std::string& error) {
   if (!std::filesystem::exists(kPython)) {
     error = std::string(kPython) + " not found: install python3-matplotlib to get the plots";
     return 127;
   }
-  // No shell: the folder name reaches the script as one argument, whatever it contains.
+  // The environment variable replaces the source tree's script compiled in: binaries moved
+  // elsewhere (the heli image's prebuilt stage) name where the script went.
+  const char* env_script = env_override != nullptr ? std::getenv(env_override) : nullptr;
+  std::string script = (env_script != nullptr && *env_script != '\0') ? env_script : compiled_in;
+  // No shell: every argument reaches the script as one argument, whatever it contains.
   std::string python = kPython;
-  // HELI_PLOT_SCRIPT in the environment replaces the source tree's script compiled in: binaries
-  // moved elsewhere (the heli image's prebuilt stage) name where the script went.
-  const char* env_script = std::getenv("HELI_PLOT_SCRIPT");
-  std::string script =
-      (env_script != nullptr && *env_script != '\0') ? env_script : HELI_PLOT_SCRIPT;
-  std::string dir = run_dir;
-  std::vector<char*> argv{python.data(), script.data(), dir.data(), nullptr};
+  std::vector<std::string> storage(args);
+  std::vector<char*> argv{python.data(), script.data()};
+  for (std::string& a : storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
   pid_t pid = 0;
   if (posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ) != 0) {
     error = "cannot start " + python + " " + script;
@@ -43,6 +45,10 @@ int write_plots(const std::string& run_dir, std::string& error) {
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
   if (code != 0) error = "plot script failed (exit " + std::to_string(code) + "): " + script;
   return code;
+}
+
+int write_plots(const std::string& run_dir, std::string& error) {
+  return run_python_script("HELI_PLOT_SCRIPT", HELI_PLOT_SCRIPT, {run_dir}, error);
 }
 
 }  // namespace heli::report

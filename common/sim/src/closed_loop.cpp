@@ -144,9 +144,9 @@ void ClosedLoop::configure(const RunInputs& inputs) {
     throw std::invalid_argument("rates: controller and record rates must divide the plant rate");
   }
   const double h = 1.0 / sc.controller_rate_hz;
-  if (std::abs(inputs_.controller.h_s - h) > 1e-9 * h) {
-    throw std::invalid_argument("controller preset '" + inputs_.controller.preset_name +
-                                "' is for h = " + std::to_string(inputs_.controller.h_s) +
+  if (std::abs(inputs_.controller.h_s() - h) > 1e-9 * h) {
+    throw std::invalid_argument("controller preset '" + inputs_.controller.preset_name() +
+                                "' is for h = " + std::to_string(inputs_.controller.h_s()) +
                                 " s, the scenario runs the controller at h = " + std::to_string(h) +
                                 " s");
   }
@@ -158,10 +158,10 @@ void ClosedLoop::configure(const RunInputs& inputs) {
                                 ": attitude.enabled: got false, accepted: true (the ADRC "
                                 "measures the attitude through the AHRS)");
   }
-  if (inputs_.controller.rotor_rate_compensation && !inputs_.sensors.gyro.enabled) {
+  if (inputs_.controller.uses_body_rates() && !inputs_.sensors.gyro.enabled) {
     throw std::invalid_argument(sc.sensors_file + ": gyro.enabled: got false, accepted: true (" +
-                                "preset '" + inputs_.controller.preset_name +
-                                "' uses rotor_rate_compensation, which needs body rates)");
+                                "preset '" + inputs_.controller.preset_name() +
+                                "' flies on measured body rates)");
   }
   plant_.configure(inputs_.plant);
   plant_trim_ = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);
@@ -172,7 +172,8 @@ void ClosedLoop::configure(const RunInputs& inputs) {
   plant_.reset(plant_trim_.state);
 
   nominal_ = make_nominal_model(inputs_.nominal, sc.mismatch);
-  adrc_.configure(inputs_.controller, nominal_, input_limits(inputs_.nominal));
+  controller_ =
+      control::make_controller(inputs_.controller, nominal_, input_limits(inputs_.nominal));
 
   sensor_suite_.configure(scale_noise(inputs_.sensors, sc.sensor_noise_scale), sc.plant_rate_hz);
   sensor_suite_.reset();
@@ -190,7 +191,7 @@ void ClosedLoop::configure(const RunInputs& inputs) {
   divergence_reason_.reserve(128);
   rows_.clear();
   rows_.reserve(static_cast<std::size_t>(total_steps_ / record_every_ + 2));
-  last_output_ = control::AdrcOutput{};
+  last_output_ = control::ControllerOutput{};
 }
 
 void ClosedLoop::diverge(const char* reason) noexcept {
@@ -221,13 +222,13 @@ bool ClosedLoop::step() noexcept {
   if (step_ % controller_every_ == 0) {
     // The controller starts from its first measurement, not from the plant's true trim: it
     // cannot know the latter, and the DDS controller service does the same.
-    if (step_ == 0) adrc_.reset(sample.attitude);
-    control::AdrcInput in;
+    if (step_ == 0) controller_->reset(sample.attitude);
+    control::ControllerInput in;
     in.reference = references_.at(t);
     in.measured = sample.attitude;
     in.measured_rates_radps = sample.gyro_radps;
     in.dt_s = dt_s_ * static_cast<double>(controller_every_);
-    last_output_ = adrc_.update(in);
+    last_output_ = controller_->update(in);
     command_.collective_rad = last_output_.collective_rad;
     command_.pedal_rad = last_output_.u_rad[0];
     command_.lon_cyclic_rad = last_output_.u_rad[1];

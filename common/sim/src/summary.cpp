@@ -85,7 +85,7 @@ RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
   o.rejected_controller_inputs = loop.rejected_controller_inputs();
   o.sensor_dropouts = loop.sensor_dropouts();
   o.wall_time_s = wall_time_s;
-  return summarise(loop.inputs().scenario, loop.inputs().controller.preset_name, loop.rows(), o);
+  return summarise(loop.inputs().scenario, loop.inputs().controller.preset_name(), loop.rows(), o);
 }
 
 RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,

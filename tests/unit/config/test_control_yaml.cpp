@@ -1,4 +1,5 @@
-// ADRC preset loader: the shipped presets load at 1000 Hz; bad files fail naming file and field.
+// Controller preset loader (ADRC and cascaded PID): the shipped presets load at 1000 Hz; bad
+// files fail naming file and field.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -219,6 +220,96 @@ TEST(ControlYaml, GivenBadRateCompensationOrLag_WhenLoaded_ThenConfigErrorNamesF
   text.replace(text.find("  u_limit: 200"), 0, "  input_lag_s: slow\n");
   expect_config_error(write_temp("textlag.yaml", text), kH,
                       {"textlag.yaml", "roll.input_lag_s", "'slow'"});
+}
+
+const char* const kPid = R"(type: cascaded_pid
+preset: custom_pid
+rate_hz: 1000
+roll:
+  angle_p: 4
+  rate_limit_dps: 180
+  rate: {kp: 0.01, ki: 0.1, kd: 0.0005, kff: 0.0238, d_cutoff_hz: 25, i_limit_deg: 3}
+pitch:
+  angle_p: 5
+  rate: {kp: 0.02}
+yaw:
+  angle_p: 3
+  rate: {kp: 0.4, ki: 0.3, kff: 0.05}
+)";
+
+TEST(ControlYaml, GivenPidPreset_WhenLoaded_ThenEveryFieldInSiUnitsAndDefaultsFilled) {
+  // GIVEN a cascaded PID preset with degrees in the file
+  // WHEN loaded through the generic loader
+  const control::ControllerParams p = load_controller_preset(write_temp("pid.yaml", kPid), kH);
+  // THEN it is a PID with the file's numbers, degrees turned into radians, defaults elsewhere
+  ASSERT_EQ(p.type, control::ControllerType::kCascadedPid);
+  EXPECT_EQ(p.preset_name(), "custom_pid");
+  EXPECT_DOUBLE_EQ(p.h_s(), kH);
+  EXPECT_TRUE(p.uses_body_rates());
+  EXPECT_DOUBLE_EQ(p.pid.roll.angle_p, 4.0);
+  EXPECT_NEAR(p.pid.roll.rate_limit_radps, 180.0 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(p.pid.roll.rate.kff, 0.0238);
+  EXPECT_DOUBLE_EQ(p.pid.roll.rate.d_cutoff_hz, 25.0);
+  EXPECT_NEAR(p.pid.roll.rate.i_limit_rad, 3.0 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(p.pid.pitch.rate.ki, 0.0);
+  EXPECT_DOUBLE_EQ(p.pid.pitch.rate.d_cutoff_hz, control::RatePidParams{}.d_cutoff_hz);
+  EXPECT_DOUBLE_EQ(p.pid.yaw.rate.kff, 0.05);
+}
+
+TEST(ControlYaml, GivenAdrcPresetWithOrWithoutType_WhenLoaded_ThenAdrc) {
+  // GIVEN the shipped tuned preset (no type key) and the same text with type: adrc
+  const control::ControllerParams plain = load_controller_preset(kDir + "tuned.yaml", kH);
+  std::ifstream in(kDir + "tuned.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const control::ControllerParams typed =
+      load_controller_preset(write_temp("typed.yaml", "type: adrc\n" + text), kH);
+  // THEN both are the ADRC with the same gains
+  EXPECT_EQ(plain.type, control::ControllerType::kAdrc);
+  EXPECT_EQ(typed.type, control::ControllerType::kAdrc);
+  EXPECT_EQ(plain.preset_name(), "tuned");
+  EXPECT_DOUBLE_EQ(typed.adrc.roll.nlsef.kp, plain.adrc.roll.nlsef.kp);
+}
+
+TEST(ControlYaml, GivenShippedBaselines_WhenLoadedAt1kHz_ThenValid) {
+  // GIVEN the shipped pid and ladrc presets WHEN loaded THEN they are what the study compares
+  const control::ControllerParams pid = load_controller_preset(kDir + "pid.yaml", kH);
+  EXPECT_EQ(pid.type, control::ControllerType::kCascadedPid);
+  EXPECT_EQ(pid.preset_name(), "pid");
+  const control::ControllerParams ladrc = load_controller_preset(kDir + "ladrc.yaml", kH);
+  ASSERT_EQ(ladrc.type, control::ControllerType::kAdrc);
+  EXPECT_FALSE(ladrc.adrc.rotor_rate_compensation);
+  EXPECT_DOUBLE_EQ(ladrc.adrc.roll.eso.b0, 1.0);
+  EXPECT_DOUBLE_EQ(ladrc.adrc.roll.input_lag_s, 0.0);
+  EXPECT_FALSE(ladrc.adrc.roll.reference_feedforward);
+}
+
+TEST(ControlYaml, GivenBadPidPresets_WhenLoaded_ThenErrorNamesFileFieldAndValue) {
+  // GIVEN a negative gain, an unknown key, a D filter above Nyquist and an unknown type
+  std::string text = kPid;
+  const std::string neg =
+      write_temp("pid_neg.yaml", text.replace(text.find("kp: 0.02"), 8, "kp: -0.02"));
+  text = kPid;
+  const std::string typo =
+      write_temp("pid_typo.yaml", text.replace(text.find("kff: 0.05"), 3, "kf"));
+  text = kPid;
+  const std::string nyq = write_temp(
+      "pid_nyq.yaml", text.replace(text.find("d_cutoff_hz: 25"), 15, "d_cutoff_hz: 900"));
+  const std::string type = write_temp("pid_type.yaml", std::string("type: lqr\n") + (kPid + 19));
+  // WHEN loaded THEN each message names the file and the field
+  auto expect = [](const std::string& file, std::initializer_list<std::string> fragments) {
+    try {
+      load_controller_preset(file, kH);
+      ADD_FAILURE() << "accepted " << file;
+    } catch (const ConfigError& e) {
+      for (const std::string& f : fragments) {
+        EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+      }
+    }
+  };
+  expect(neg, {neg, "pitch.rate.kp", "-0.02"});
+  expect(typo, {typo, "kf"});
+  expect(nyq, {nyq, "roll.rate.d_cutoff_hz", "900", "Nyquist"});
+  expect(type, {type, "type", "lqr", "cascaded_pid"});
 }
 
 }  // namespace

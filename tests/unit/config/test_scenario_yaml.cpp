@@ -37,7 +37,9 @@ std::string variant(const std::string& from, const std::string& to) {
 }
 
 TEST(ScenarioYaml, GivenShippedScenarios_WhenLoaded_ThenValidWithReferences) {
-  for (const auto& entry : std::filesystem::directory_iterator(kScenarios)) {
+  // Every shipped scenario, the study's own (scenarios/study/) included.
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
+    if (!entry.is_regular_file()) continue;
     SCOPED_TRACE(entry.path().string());
     const scenario::Scenario s = load_scenario(entry.path().string());
     EXPECT_FALSE(s.name.empty());

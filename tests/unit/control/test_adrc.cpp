@@ -12,31 +12,15 @@
 #include "heli/control/adrc.hpp"
 #include "heli/control/presets.hpp"
 #include "heli/probe/alloc_counter.hpp"
+#include "nominal_fixture.hpp"
 
 namespace heli::control {
 namespace {
 
 constexpr double kH = 0.001;
 
-NominalModel test_model() {
-  NominalModel m;
-  m.inertia_kgm2 = Vec3(0.18, 0.34, 0.28);  // X-Cell 60 (Gavrilets 2001)
-  // Rows L, M, N; columns [pedal, lon, lat]; cyclic ~ (K_beta + T h) * 4.2 rad/rad, with some
-  // cross-coupling so the decoupling is exercised.
-  m.control_moment_nm_per_rad << 2.0, 5.0, 300.0,  //
-      0.0, 280.0, -10.0,                           //
-      25.0, 0.0, 0.0;
-  m.trim_input_rad = Vec3(0.05, 0.01, -0.02);
-  m.trim_collective_rad = 0.09;
-  return m;
-}
-
-InputLimits wide_limits() {
-  InputLimits l;
-  l.min_rad = Vec3(-0.5, -0.3, -0.3);
-  l.max_rad = Vec3(0.5, 0.3, 0.3);
-  return l;
-}
+using testing::test_model;
+using testing::wide_limits;
 
 AdrcParams tuned_like() {
   AdrcParams p;

@@ -1,14 +1,15 @@
 #pragma once
-// Loader for ADRC controller presets (deploy/config/controller/*.yaml).
+// Loader for controller presets (deploy/config/controller/*.yaml): ADRC and cascaded PID.
 #include <string>
 
 #include "heli/config/yaml_reader.hpp"
-#include "heli/control/adrc.hpp"
+#include "heli/control/controller.hpp"
 
 namespace heli::config {
 
 /// Builds AdrcParams for controller step h_s [s] from a parsed preset file. Layout:
 ///
+///   type: adrc               # optional (adrc); cascaded_pid: see parse_pid_preset
 ///   preset: tuned            # name, copied to AdrcParams::preset_name
 ///   rate_hz: 1000            # the rate the numbers are valid for; must equal 1/h_s (1e-9 rel.)
 ///   rule: paper              # optional: derive everything from h (paper section 4.1) and list
@@ -30,5 +31,22 @@ control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s);
 
 /// Loads and parses `file` (see parse_adrc_preset).
 control::AdrcParams load_adrc_preset(const std::string& file, double h_s);
+
+/// Builds CascadedPidParams from a preset with `type: cascaded_pid`. Layout:
+///
+///   type: cascaded_pid
+///   preset: pid
+///   rate_hz: 1000
+///   roll:                    # pitch and yaw alike; all three required
+///     angle_p: 4             # Euler-rate setpoint per angle error [1/s]
+///     rate_limit_dps: 200    # optional (200)
+///     rate: {kp: .., ki: .., kd: .., kff: .., d_cutoff_hz: 20, i_limit_deg: 5}
+///                            # kp, kff [rad per rad/s], ki [rad per rad], kd [rad per rad/s^2];
+///                            # ki, kd, kff optional (0), d_cutoff_hz (20), i_limit_deg (5.7)
+control::CascadedPidParams parse_pid_preset(const YamlNode& root, double h_s);
+
+/// Any preset: `type` (adrc when absent) chooses the parser above.
+control::ControllerParams parse_controller_preset(const YamlNode& root, double h_s);
+control::ControllerParams load_controller_preset(const std::string& file, double h_s);
 
 }  // namespace heli::config

@@ -56,6 +56,8 @@ class YamlNode {
                         const std::string& fallback) const;
   /// This node's own scalar as a finite number (for sequence elements).
   double as_number() const;
+  /// This node's own scalar as text (for sequence elements).
+  std::string as_string() const;
 
   /// Throws if the mapping holds a key not in `known` (catches typos such as 'colective').
   void expect_only(std::initializer_list<const char*> known) const;

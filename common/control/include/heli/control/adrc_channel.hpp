@@ -12,6 +12,7 @@
 // when the actuators saturate (Gao 2003 / MATLAB ADRC practice).
 #include <string>
 
+#include "heli/control/controller_io.hpp"
 #include "heli/control/eso.hpp"
 #include "heli/control/nlsef.hpp"
 #include "heli/control/td.hpp"
@@ -41,16 +42,6 @@ struct ChannelParams {
 /// Validates every member, naming `<path>.td.r`, `<path>.eso.delta`, `<path>.u_limit`, ...
 /// h_s [s] is the controller step the ESO stability check uses.
 void validate(const ChannelParams& p, double h_s, const std::string& path = "channel");
-
-struct ChannelTelemetry {
-  double v1{0.0};  ///< TD reference [rad]
-  double v2{0.0};  ///< TD reference rate [rad/s]
-  double z1{0.0};  ///< ESO angle estimate [rad]
-  double z2{0.0};  ///< ESO rate estimate [rad/s]
-  double z3{0.0};  ///< ESO total-disturbance estimate [rad/s^2]
-  double u0{0.0};  ///< NLSEF output, plus the TD acceleration if reference_feedforward [rad/s^2]
-  double u{0.0};   ///< channel command after the u_limit clamp [rad/s^2]
-};
 
 class AdrcChannel {
  public:

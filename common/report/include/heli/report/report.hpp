@@ -24,4 +24,10 @@ void write_json(const std::string& path, const nlohmann::json& j);
 /// `error`, and leaves the CSV and summary untouched.
 int write_plots(const std::string& run_dir, std::string& error);
 
+/// Runs /usr/bin/python3 SCRIPT ARGS... without a shell and waits. SCRIPT is the value of the
+/// environment variable `env_override` when set and not empty, else `compiled_in`. Returns the
+/// exit code (127: no python); `error` says what failed.
+int run_python_script(const char* env_override, const std::string& compiled_in,
+                      const std::vector<std::string>& args, std::string& error);
+
 }  // namespace heli::report

@@ -5,10 +5,11 @@
 // configure() allocates everything (recording included); step() allocates nothing.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "heli/control/adrc.hpp"
+#include "heli/control/controller.hpp"
 #include "heli/model/disturbance.hpp"
 #include "heli/model/params.hpp"
 #include "heli/model/plant.hpp"
@@ -27,7 +28,7 @@ struct RunInputs {
   model::HelicopterParams plant;    ///< the "true" helicopter
   model::HelicopterParams nominal;  ///< the controller's own belief, before mismatch scaling
   sensors::SensorConfig sensors;
-  control::AdrcParams controller;
+  control::ControllerParams controller;  ///< ADRC or baseline preset
 };
 
 /// One recorded sample. Angles [rad], rates [rad/s], blade pitch [rad], torque [N·m].
@@ -75,7 +76,7 @@ class ClosedLoop {
   const control::NominalModel& nominal_model() const { return nominal_; }
   const scenario::ReferenceGenerator& references() const { return references_; }
   const RunInputs& inputs() const { return inputs_; }
-  std::uint64_t rejected_controller_inputs() const { return adrc_.rejected_inputs(); }
+  std::uint64_t rejected_controller_inputs() const { return controller_->rejected_inputs(); }
   std::uint64_t sensor_dropouts() const { return sensor_suite_.dropped_count(); }
 
  private:
@@ -87,10 +88,10 @@ class ClosedLoop {
   model::TrimResult plant_trim_;
   model::DisturbanceSet disturbances_;
   sensors::SensorSuite sensor_suite_;
-  control::ThreeChannelAdrc adrc_;
+  std::unique_ptr<control::AttitudeController> controller_;
   control::NominalModel nominal_;
   scenario::ReferenceGenerator references_;
-  control::AdrcOutput last_output_{};
+  control::ControllerOutput last_output_{};
   math::Euler last_measured_{};
   model::ActuatorCommand command_{};
   double dt_s_{0.001};

@@ -1,0 +1,87 @@
+#pragma once
+// What every attitude controller of heli_control takes and gives (ThreeChannelAdrc and the
+// baselines it is compared with): the same nominal model, the same actuator limits, the same
+// measured input and the same output, so the closed loop and the controller service can fly
+// any of them unchanged.
+#include <array>
+
+#include "heli/math/rotation.hpp"
+
+namespace heli::control {
+
+using heli::math::Euler;
+using heli::math::Mat3;
+using heli::math::Vec3;
+
+/// The controller's own model of the helicopter about hover.
+struct NominalModel {
+  Vec3 inertia_kgm2{Vec3::Ones()};  ///< Ixx, Iyy, Izz [kg·m^2]
+  /// d[L, M, N]/du [N·m/rad]: rows roll/pitch/yaw moment, columns [pedal, lon_cyclic, lat_cyclic].
+  Mat3 control_moment_nm_per_rad{Mat3::Identity()};
+  Vec3 trim_input_rad{Vec3::Zero()};  ///< [pedal, lon, lat] at hover trim [rad]
+  double trim_collective_rad{0.0};    ///< passed through: the collective holds hover [rad]
+  /// Input [rad] per body rate [rad/s] that cancels the rotor's flap-back from body rates:
+  /// the tip-path plane lags the fuselage (Gavrilets 2001: a1s' = -q - a1s/tau_e + A_lon lon/tau_e,
+  /// b1s' = -p - b1s/tau_e + B_lat lat/tau_e), so a rate p tilts the disc by -tau_e p and
+  /// the rotor acts as a strong rate damper. Rows [pedal, lon, lat], columns [p, q, r].
+  Mat3 rate_to_input_rad_per_radps{Mat3::Zero()};
+  /// Servo time constant [s]: the rate term is applied to the rate predicted this far ahead
+  /// (omega + lead * omega_dot, omega_dot from the ESO), since the servo delays it by that much.
+  double rate_lead_s{0.0};
+};
+
+/// Actuator limits [rad], order [pedal, lon, lat].
+struct InputLimits {
+  Vec3 min_rad{Vec3::Constant(-1.0)};
+  Vec3 max_rad{Vec3::Constant(1.0)};
+};
+
+/// Names `nominal.inertia_kgm2[1]`, `nominal.control_moment_nm_per_rad`, ...: inertias finite > 0,
+/// all entries finite, B (hence G at level attitude) invertible.
+void validate(const NominalModel& m);
+/// Names `limits.min_rad[0]`, ...: finite, min < max.
+void validate(const InputLimits& l);
+/// Names `nominal.trim_input_rad[i]`: the trim input must lie inside the limits.
+void require_trim_inside(const NominalModel& m, const InputLimits& l);
+
+/// The decoupling matrix G(x) = W(roll, pitch) diag(I)^-1 B [rad/s^2 per rad of input] (eq 24).
+Mat3 decoupling_matrix(const NominalModel& m, double roll_rad, double pitch_rad) noexcept;
+
+struct ControllerInput {
+  Euler reference{};            ///< wanted attitude [rad]
+  Euler measured{};             ///< measured attitude [rad]; yaw may wrap at +-pi
+  Vec3 measured_rates_radps{};  ///< body rates p, q, r [rad/s] (gyro); checked only by
+                                ///< controllers that use them
+  double dt_s{0.0};             ///< time since the previous update [s]
+};
+
+/// One channel's internal signals, for recording and plots. The ADRC meaning is given; a
+/// controller without a TD or an ESO states in its header what it puts here instead.
+struct ChannelTelemetry {
+  double v1{0.0};  ///< TD reference [rad]
+  double v2{0.0};  ///< TD reference rate [rad/s]
+  double z1{0.0};  ///< ESO angle estimate [rad]
+  double z2{0.0};  ///< ESO rate estimate [rad/s]
+  double z3{0.0};  ///< ESO total-disturbance estimate [rad/s^2]
+  double u0{0.0};  ///< NLSEF output, plus the TD acceleration if reference_feedforward [rad/s^2]
+  double u{0.0};   ///< channel command after the u_limit clamp [rad/s^2]
+};
+
+struct ControllerOutput {
+  Vec3 u_rad{Vec3::Zero()};                   ///< [pedal, lon, lat] after saturation [rad]
+  double collective_rad{0.0};                 ///< trim collective [rad]
+  std::array<ChannelTelemetry, 3> channel{};  ///< roll, pitch, yaw
+  bool input_valid{false};  ///< false: input rejected, this is the last valid output held
+  bool saturated{false};    ///< an input limit (or a channel's own clamp) acted this step
+};
+
+/// dt_s accepted when |dt_s - h_s| <= kDtRelTolerance * h_s: the discrete gains (fhan's h, the
+/// ESO's pole radius, the PID's filter) are designed for h_s; a larger deviation means a missed
+/// or doubled tick.
+constexpr double kDtRelTolerance = 0.5;
+
+/// |cos(pitch)| below this (pitch within ~1e-4 rad of +-90 deg) is rejected by every
+/// controller: there the Euler angles of eqs 8-10 are singular.
+constexpr double kMinCosPitch = 1e-4;
+
+}  // namespace heli::control

@@ -1,0 +1,131 @@
+// heli-study: flies every controller of a study file through every cell (scenario + one
+// change), many seeds per cell, in parallel, and writes the runs, their statistics, figures and
+// a markdown report to one folder.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "cli_log.hpp"
+#include "heli/study/plan_yaml.hpp"
+#include "heli/study/study.hpp"
+#include "heli/study/study_report.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitConfig = 1;      // bad input: a file, a field, a value
+constexpr int kExitRun = 2;         // a run could not be configured (named in the log)
+constexpr int kExitOutput = 4;      // results could not be written
+constexpr int kProgressSteps = 10;  // log lines over a study: every 10 %
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "heli-study: control-quality study. Flies every controller of the study file (ADRC\n"
+      "presets and the PID / linear-ADRC baselines) through every cell (a scenario and one\n"
+      "change: sensor noise, sensor delay, true inertia or mass, actuator travel, random\n"
+      "mismatch), with up to runs_per_cell seeds per cell, on all cores. Writes OUT/report.md\n"
+      "(tables of mean ± std, the targets judged, figures), OUT/runs.csv (one row per run),\n"
+      "OUT/stats.json, OUT/series/ (run 0 of each pair), OUT/figures/*.png, OUT/heli-study.log."};
+  std::string study_file = std::string(HELI_DEPLOY_DIR) + "/study/default.yaml";
+  std::string out_dir;
+  int runs = 0;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  bool no_plots = false;
+  bool quiet = false;
+  app.add_option("--study", study_file, "study YAML")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder (created if missing)")->required();
+  app.add_option("--runs", runs, "replace the file's runs_per_cell (e.g. 3 for a quick look)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--jobs", jobs, "parallel runs (default: the cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 256u));
+  app.add_flag("--no-plots", no_plots, "skip the PNG figures");
+  app.add_flag("-q,--quiet", quiet, "only warnings and errors on the terminal");
+  app.footer(
+      "Exit codes: 0 study done (the report says whether the targets were met); 1 bad input\n"
+      "(the message names file, field, value and what is accepted); 2 a run could not be set\n"
+      "up; 4 results could not be written.");
+  CLI11_PARSE(app, argc, argv);
+
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "heli-study: --out %s: cannot create folder: %s\n", out_dir.c_str(),
+                 ec.message().c_str());
+    return kExitOutput;
+  }
+  const std::filesystem::path out(out_dir);
+  auto log = heli::tools::make_cli_logger("heli-study", (out / "heli-study.log").string(), quiet);
+
+  heli::study::StudyPlan plan;
+  std::vector<std::vector<heli::sim::RunInputs>> prepared;
+  try {
+    plan = heli::study::load_plan(study_file);
+    if (runs > 0) plan.runs_per_cell = runs;
+    prepared = heli::study::prepare_all(plan);
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitConfig;
+  }
+  const std::vector<heli::study::RunSpec> specs = heli::study::expand(plan);
+  std::string command = "build/bin/heli-study";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  log->info("study '{}' ({}): {} controllers, {} cells, {} runs on {} threads", plan.name,
+            plan.source_file, plan.controllers.size(), plan.cells.size(), specs.size(), jobs);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<heli::study::RunRecord> records;
+  std::vector<std::vector<std::vector<heli::sim::Row>>> examples;
+  std::size_t next_report = 0;
+  try {
+    records = heli::study::run_all(
+        plan, prepared, specs, jobs, examples, [&](std::size_t done, std::size_t total) {
+          if (done * kProgressSteps >= next_report * total) {
+            const double s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            log->info("{:>6}/{} runs ({:.0f} %), {:.0f} s", done, total,
+                      100.0 * static_cast<double>(done) / static_cast<double>(total), s);
+            next_report = done * kProgressSteps / total + 1;
+          }
+        });
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitRun;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t diverged = 0;
+  for (const auto& r : records) diverged += r.completed ? 0 : 1;
+  log->info("{} runs in {:.1f} s ({} diverged)", records.size(), wall, diverged);
+
+  heli::study::StudyInfo info;
+  info.command = command;
+  info.jobs = jobs;
+  info.wall_time_s = wall;
+  info.total_runs = records.size();
+  const heli::study::StudyStats stats = heli::study::aggregate(plan, records);
+  const std::vector<std::string> figures =
+      no_plots ? std::vector<std::string>{} : heli::study::figure_files(plan);
+  try {
+    // The raw runs first: whatever fails later, they are on disk.
+    heli::study::write_runs_csv((out / "runs.csv").string(), plan, records);
+    heli::study::write_stats_json((out / "stats.json").string(), plan, stats, info);
+    heli::study::write_series((out / "series").string(), plan, examples);
+    heli::study::write_report((out / "report.md").string(), plan, stats, info, figures);
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitOutput;
+  }
+  if (!no_plots) {
+    std::string err;
+    if (heli::study::write_figures(out.string(), err) != 0) log->warn("figures not drawn: {}", err);
+  }
+  log->info("report: {}", (out / "report.md").string());
+  return kExitOk;
+}
