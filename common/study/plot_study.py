@@ -20,7 +20,8 @@ import numpy as np  # noqa: E402
 
 CHANNELS = ("roll", "pitch", "yaw")
 DEG = 180.0 / np.pi
-COLORS = {"tuned": "tab:blue", "ladrc": "tab:green", "pid": "tab:red", "paper": "0.55"}
+COLORS = {"tuned": "tab:blue", "ladrc": "tab:green", "pid": "tab:red", "paper": "0.55",
+          "paper_literal": "tab:brown"}
 
 
 def color(label, i):

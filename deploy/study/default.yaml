@@ -1,4 +1,4 @@
-# The default control study (docs/control-study.md is its report). Four controllers on the
+# The default control study (docs/control-study.md is its report). Five controllers on the
 # same X-Cell 60 class model, sensors, actuator limits and 1 kHz rate:
 #   tuned  the shipped ADRC (TD + linear ESO + linear NLSEF + eq 24 decoupling, with rotor
 #          rate compensation and input-lag model: docs/tuning.md)
@@ -6,7 +6,9 @@
 #   pid    cascaded PID of the PX4 / ArduPilot kind, tuned to the ADRC's rise time
 #   paper  the paper's section 4.1 preset as written (NLSEF sign corrected): only where it is
 #          informative, since it never settles
-# Run: build/bin/heli-study --study deploy/study/default.yaml --out docs/control-study
+#   paper_literal  the same with eq (23)'s sign as printed (defect 1): the paper test only
+# Run: build/bin/heli-study --study deploy/study/default.yaml --out build/control-study \
+#        --publish docs/control-study.md
 name: default
 description: >-
   ADRC against a cascaded PID and a linear ADRC on the X-Cell 60 class helicopter model:
@@ -14,13 +16,14 @@ description: >-
   away from the design model, reduced actuator travel, and random parameter draws.
 seed: 1
 runs_per_cell: 50
-controllers: [tuned, ladrc, pid, paper]
+controllers: [tuned, ladrc, pid, paper, ../config/controller/ablation/paper_literal.yaml]
 cells:
   # Tracking and disturbance scenarios as shipped.
   - {name: paper_test, group: tracking, scenario: ../scenarios/paper.yaml}
   - {name: doublets_sines, group: tracking, scenario: ../scenarios/doublets.yaml,
      controllers: [tuned, ladrc, pid]}
-  - {name: torque_step, group: disturbance, scenario: ../scenarios/disturbance.yaml}
+  - {name: torque_step, group: disturbance, scenario: ../scenarios/disturbance.yaml,
+     controllers: [tuned, ladrc, pid, paper]}
   - {name: gust_dryden, group: disturbance, scenario: ../scenarios/gust.yaml,
      controllers: [tuned, ladrc, pid]}
   # Sweeps on the step + torque scenario.

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   int runs = 0;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::string publish;
   bool no_plots = false;
   bool quiet = false;
   app.add_option("--study", study_file, "study YAML")
@@ -46,6 +47,9 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", jobs, "parallel runs (default: the cores)")
       ->capture_default_str()
       ->check(CLI::Range(1u, 256u));
+  app.add_option("--publish", publish,
+                 "also write the report to this .md file, its figures to a folder of the same "
+                 "name beside it (docs/control-study.md -> docs/control-study/*.png)");
   app.add_flag("--no-plots", no_plots, "skip the PNG figures");
   app.add_flag("-q,--quiet", quiet, "only warnings and errors on the terminal");
   app.footer(
@@ -127,5 +131,26 @@ int main(int argc, char** argv) {
     if (heli::study::write_figures(out.string(), err) != 0) log->warn("figures not drawn: {}", err);
   }
   log->info("report: {}", (out / "report.md").string());
+  if (!publish.empty()) {
+    // The report and its pictures only: runs.csv, stats.json and series/ stay in --out.
+    const std::filesystem::path md(publish);
+    const std::filesystem::path fig_dir = md.parent_path() / md.stem();
+    std::vector<std::string> published;
+    try {
+      std::filesystem::create_directories(fig_dir);
+      for (const std::string& f : figures) {
+        const std::filesystem::path src = out / f;
+        if (!std::filesystem::exists(src)) continue;
+        std::filesystem::copy_file(src, fig_dir / src.filename(),
+                                   std::filesystem::copy_options::overwrite_existing);
+        published.push_back((std::filesystem::path(md.stem()) / src.filename()).string());
+      }
+      heli::study::write_report(publish, plan, stats, info, published);
+    } catch (const std::exception& e) {
+      log->error("--publish {}: {}", publish, e.what());
+      return kExitOutput;
+    }
+    log->info("published: {} and {} figures in {}/", publish, published.size(), fig_dir.string());
+  }
   return kExitOk;
 }

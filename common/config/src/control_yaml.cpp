@@ -148,8 +148,13 @@ control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
   control::AdrcParams p;
   if (root.has("rule")) {
     root.choice("rule", {"paper"});
-    root.expect_only({"type", "preset", "rate_hz", "rule"});
+    root.expect_only({"type", "preset", "rate_hz", "rule", "literal_paper_sign"});
     p = control::paper_preset(h_s);
+    // Defect 1 reproduced on demand: eq (23)'s U0 = -fhan(e1, e2, ...) exactly as printed.
+    const bool literal = root.boolean_or("literal_paper_sign", false);
+    for (control::ChannelParams* c : {&p.roll, &p.pitch, &p.yaw}) {
+      c->nlsef.literal_paper_sign = literal;
+    }
   } else {
     root.expect_only(
         {"type", "preset", "rate_hz", "rotor_rate_compensation", "roll", "pitch", "yaw"});

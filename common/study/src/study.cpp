@@ -42,9 +42,10 @@ double uniform(sensors::Rng& rng, double half_width) {
 const std::array<const char*, kMetricCount> kMetricNames{
     "rms_error_deg",   "max_error_deg",          "overshoot_pct",     "rise_time_s",
     "settling_time_s", "steady_state_error_deg", "eso_rms_error_deg", "dist_peak_deg",
-    "dist_recovery_s", "dist_iae_deg_s",         "effort_rms_deg",    "saturation_time_s"};
-const std::array<const char*, kMetricCount> kMetricUnits{"deg", "deg", "%", "s",     "s",   "deg",
-                                                         "deg", "deg", "s", "deg·s", "deg", "s"};
+    "dist_recovery_s", "dist_iae_deg_s",         "effort_rms_deg",    "saturation_time_s",
+    "final_error_deg"};
+const std::array<const char*, kMetricCount> kMetricUnits{
+    "deg", "deg", "%", "s", "s", "deg", "deg", "deg", "s", "deg·s", "deg", "s", "deg"};
 
 const char* to_string(Change c) noexcept {
   switch (c) {
@@ -219,6 +220,21 @@ void add_effort(const sim::ClosedLoop& loop, RunRecord& record) {
   }
 }
 
+void add_final_error(const std::vector<sim::Row>& rows, RunRecord& record) {
+  if (rows.empty()) return;
+  const double t0 = rows.back().t_s - kFinalWindowS;
+  for (std::size_t c = 0; c < 3; ++c) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (auto it = rows.rbegin(); it != rows.rend() && it->t_s >= t0; ++it) {
+      // Yaw wraps at +-pi: its error is the short way round.
+      sum += std::fabs(math::wrap_pi(it->angle[c] - it->reference[c]));
+      ++n;
+    }
+    record.channels[c][kFinalErrorDeg] = math::rad_to_deg(sum / static_cast<double>(n));
+  }
+}
+
 RunRecord run_one(const sim::RunInputs& inputs, const RunSpec& spec,
                   std::vector<sim::Row>* rows_out) {
   sim::ClosedLoop loop;
@@ -251,9 +267,21 @@ RunRecord run_one(const sim::RunInputs& inputs, const RunSpec& spec,
       m[kDistIaeDegS] = first_or_nan(ch.disturbances, &sim::DisturbanceResult::iae_deg_s);
     }
   }
-  if (r.completed) add_effort(loop, r);
+  if (r.completed) {
+    add_effort(loop, r);
+    add_final_error(loop.rows(), r);
+  }
   if (rows_out != nullptr) *rows_out = loop.rows();
   return r;
+}
+
+std::vector<bool> example_cells(const StudyPlan& plan) {
+  std::vector<bool> keep(plan.cells.size(), false);
+  for (std::size_t k = 0; k < plan.cells.size(); ++k) {
+    keep[k] = plan.cells[k].name == plan.targets.tracking_cell ||
+              plan.cells[k].name == plan.targets.disturbance_cell;
+  }
+  return keep;
 }
 
 std::vector<RunRecord> run_all(const StudyPlan& plan,
@@ -263,6 +291,7 @@ std::vector<RunRecord> run_all(const StudyPlan& plan,
                                const std::function<void(std::size_t, std::size_t)>& on_done) {
   std::vector<RunRecord> records(specs.size());
   examples.assign(plan.controllers.size(), std::vector<std::vector<sim::Row>>(plan.cells.size()));
+  const std::vector<bool> keep_cell = example_cells(plan);
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex mutex;
@@ -275,7 +304,8 @@ std::vector<RunRecord> run_all(const StudyPlan& plan,
       try {
         const sim::RunInputs in =
             inputs_for_run(prepared[s.controller][s.cell], plan.cells[s.cell], s.seed);
-        std::vector<sim::Row>* keep = s.run == 0 ? &examples[s.controller][s.cell] : nullptr;
+        std::vector<sim::Row>* keep =
+            s.run == 0 && keep_cell[s.cell] ? &examples[s.controller][s.cell] : nullptr;
         records[i] = run_one(in, s, keep);
       } catch (const std::exception& e) {
         const std::lock_guard<std::mutex> lock(mutex);

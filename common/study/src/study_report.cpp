@@ -160,10 +160,11 @@ void targets_section(std::ostream& md, const StudyPlan& plan, const StudyStats& 
   md << '\n';
 
   md << "### Stability over `" << t.robustness_group << "`\n\n"
-     << "Stable: the run completed and, on every channel with a step, the mean |error| over the "
-        "last 0.5 s of the step's window is below " << fmt("%g", kStableResidualDeg)
-     << " deg: the loop came to rest near its reference instead of diverging or "
-        "oscillating.\n\n| value | "
+     << "Stable: the run completed and the mean |error| over the last 0.5 s of every step's "
+        "window and of the run is below "
+     << fmt("%g", kStableResidualDeg)
+     << " deg on every channel: the loop came to rest near its reference instead of diverging "
+        "or oscillating.\n\n| value | "
      << t.adrc << " stable | " << t.pid << " stable | verdict |\n|---|---|---|---|\n";
   for (std::size_t k = 0; k < plan.cells.size(); ++k) {
     if (plan.cells[k].group != t.robustness_group) continue;
@@ -206,6 +207,7 @@ StudyStats aggregate(const StudyPlan& plan, const std::vector<RunRecord>& record
       const ChannelMetrics& m = r.channels[ch];
       const bool has_step = std::isfinite(m[kOvershootPct]);
       if (has_step && !(m[kSteadyErrorDeg] <= kStableResidualDeg)) stable = false;
+      if (!(m[kFinalErrorDeg] <= kStableResidualDeg)) stable = false;
       for (std::size_t i = 0; i < kMetricCount; ++i) {
         values[r.spec.controller][r.spec.cell][ch][i].push_back(m[i]);
       }

@@ -1,6 +1,7 @@
 // integration.distributed.lockstep_paper: heli-launch --mode lockstep on the paper scenario (four
 // processes over DDS, domain 141) must reproduce heli-sim's run of the same scenario: exit 0, every
-// row recorded, and every per-channel metric of summary.json equal within kTolerance.
+// row recorded, and every per-channel metric of summary.json equal within kTolerance. The same
+// holds with the cascaded PID baseline in the controller service (domain 145).
 //
 // Why equality is expected: in lockstep each service calls the same library functions in the same
 // order as sim::ClosedLoop (trim, sensor suite with the same seed, ADRC reset from the first
@@ -112,6 +113,35 @@ TEST(DistributedLockstep, GivenPaperScenario_WhenRunAsFourProcesses_ThenMetricsE
   for (const char* svc : {"plant", "sensors", "controller"}) {
     EXPECT_TRUE(contains(beats, std::string(",") + svc + ",")) << svc << " has no heartbeat row";
   }
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+TEST(DistributedLockstep, GivenPidPreset_WhenRunAsFourProcesses_ThenTimeseriesEqualsHeliSim) {
+  // GIVEN the paper scenario flown by the cascaded PID baseline in one process
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("heli_lockstep_pid_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto sim_out = dir / "sim";
+  const auto dist_out = dir / "distributed";
+  const int sim_code = run_program(kBin + "/heli-sim",
+                                   {"--scenario", kScenario, "--preset", "pid", "--out",
+                                    sim_out.string(), "--no-plots", "-q"},
+                                   dir / "sim.txt");
+  // WHEN heli-launch runs it with the same preset in the controller service
+  const int code = run_program(kBin + "/heli-launch",
+                               {"--scenario", kScenario, "--preset", "pid", "--mode", "lockstep",
+                                "--domain", "145", "--out", dist_out.string(), "--no-plots"},
+                               dir / "launch.txt");
+  // THEN both end alike (the PID misses some of the paper's criteria: exit 3 for both), the
+  // controller said it flew the PID, and the recordings are byte-identical
+  EXPECT_EQ(code, sim_code) << slurp(dir / "launch.txt") << slurp(dist_out / "supervisor.log");
+  EXPECT_TRUE(contains(slurp(dist_out / "controller.log"), "cascaded_pid preset 'pid'"));
+  const nlohmann::json dist = load(dist_out / "summary.json");
+  EXPECT_EQ(dist.at("status"), "completed");
+  EXPECT_EQ(dist.at("preset"), "pid");
+  EXPECT_TRUE(slurp(sim_out / "timeseries.csv") == slurp(dist_out / "timeseries.csv"))
+      << "timeseries.csv differs from heli-sim's";
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 

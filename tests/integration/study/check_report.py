@@ -61,6 +61,8 @@ def stable_count(rows):
             if number(r[f"{ch}.overshoot_pct"]) is not None:
                 sse = number(r[f"{ch}.steady_state_error_deg"])
                 ok = ok and sse is not None and sse <= STABLE_RESIDUAL_DEG
+            final = number(r[f"{ch}.final_error_deg"])
+            ok = ok and final is not None and final <= STABLE_RESIDUAL_DEG
         n += 1 if ok else 0
     return n
 
@@ -110,7 +112,7 @@ def main():
 
     # THEN its files exist and the report names the figures it drew
     for f in ("report.md", "runs.csv", "stats.json", "heli-study.log",
-              "series/torque_step/tuned.csv", "series/noise_0/pid.csv"):
+              "series/torque_step/tuned.csv", "series/noise_1/pid.csv"):
         check(os.path.exists(os.path.join(a.out, f)), f"missing {f}")
     with open(os.path.join(a.out, "report.md")) as f:
         text = f.read()

@@ -312,5 +312,18 @@ TEST(ControlYaml, GivenBadPidPresets_WhenLoaded_ThenErrorNamesFileFieldAndValue)
   expect(type, {type, "type", "lqr", "cascaded_pid"});
 }
 
+TEST(ControlYaml, GivenShippedLiteralPaperPreset_WhenLoaded_ThenPaperGainsWithThePrintedSign) {
+  // GIVEN ablation/paper_literal.yaml (rule: paper, literal_paper_sign: true)
+  const control::AdrcParams lit = load_adrc_preset(kDir + "ablation/paper_literal.yaml", kH);
+  const control::AdrcParams paper = load_adrc_preset(kDir + "paper.yaml", kH);
+  // THEN the paper's numbers with eq (23)'s sign as printed on every channel
+  for (const control::ChannelParams* c : {&lit.roll, &lit.pitch, &lit.yaw}) {
+    EXPECT_TRUE(c->nlsef.literal_paper_sign);
+    EXPECT_DOUBLE_EQ(c->nlsef.r1, paper.roll.nlsef.r1);
+    EXPECT_DOUBLE_EQ(c->eso.beta3, paper.roll.eso.beta3);
+  }
+  EXPECT_FALSE(paper.roll.nlsef.literal_paper_sign);
+}
+
 }  // namespace
 }  // namespace heli::config

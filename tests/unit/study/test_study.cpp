@@ -36,7 +36,18 @@ StudyPlan two_controller_plan() {
   b.runs = 1;
   b.flown_by = {false, true};
   p.cells = {a, b};
+  p.targets.tracking_cell = "noise_1";
+  p.targets.disturbance_cell = "quiet";
   return p;
+}
+
+TEST(Metrics, GivenTheTables_WhenRead_ThenEveryMetricHasANameAndAUnit) {
+  // A std::array initialiser one short compiles; a missing entry would be a null string.
+  for (std::size_t m = 0; m < kMetricCount; ++m) {
+    ASSERT_NE(kMetricNames[m], nullptr) << m;
+    ASSERT_NE(kMetricUnits[m], nullptr) << m;
+    EXPECT_GT(std::string(kMetricNames[m]).size(), 0u);
+  }
 }
 
 TEST(Stats, GivenValuesWithNan_WhenSummarised_ThenNanCountedApartAndMomentsHandComputed) {
@@ -186,6 +197,28 @@ TEST(RunOne, GivenShortStepRun_WhenRun_ThenStepAndEffortFiguresExistDisturbanceO
   EXPECT_GE(roll[kSaturationTimeS], 0.0);
   EXPECT_TRUE(std::isnan(roll[kDistIaeDegS]));
   EXPECT_TRUE(std::isnan(r.channels[2][kOvershootPct]));  // yaw steps at 5.5 s
+  EXPECT_LT(r.channels[0][kFinalErrorDeg], 1.0);
+}
+
+TEST(FinalError, GivenRowsWithYawAcrossPi_WhenMeasured_ThenLastHalfSecondShortWayRound) {
+  // GIVEN 1 s of rows at 100 Hz: roll 1 deg off until 0.5 s, then 0.2 deg off; yaw at +179 deg
+  // against a reference of -179 deg (2 deg the short way)
+  std::vector<sim::Row> rows;
+  const double deg = math::kRadPerDeg;
+  for (int i = 0; i <= 100; ++i) {
+    sim::Row r;
+    r.t_s = 0.01 * i;
+    r.angle = {(r.t_s < 0.5 ? 1.0 : 0.2) * deg, 0.0, 179.0 * deg};
+    r.reference = {0.0, 0.0, -179.0 * deg};
+    rows.push_back(r);
+  }
+  RunRecord rec;
+  // WHEN the final error is taken
+  add_final_error(rows, rec);
+  // THEN it is the last 0.5 s only, and yaw's is 2 deg, not 358
+  EXPECT_NEAR(rec.channels[0][kFinalErrorDeg], 0.2, 1e-9);
+  EXPECT_NEAR(rec.channels[1][kFinalErrorDeg], 0.0, 1e-12);
+  EXPECT_NEAR(rec.channels[2][kFinalErrorDeg], 2.0, 1e-9);
 }
 
 TEST(RunOne, GivenQuarterCyclicTravel_WhenStepped_ThenSaturationTimeCounted) {
@@ -220,7 +253,7 @@ TEST(RunAll, GivenTwoThreads_WhenRun_ThenEachRecordEqualsItsSerialRun) {
   const std::vector<RunRecord> records =
       run_all(plan, prepared, specs, 2, examples, [&](std::size_t, std::size_t) { ++calls; });
   // THEN every record equals the serial run of its spec, progress came once per run, and only
-  // run 0 of each flown pair kept its recording
+  // run 0 of each flown pair of the figures' cells kept its recording
   ASSERT_EQ(records.size(), specs.size());
   EXPECT_EQ(calls, specs.size());
   for (std::size_t i = 0; i < specs.size(); ++i) {

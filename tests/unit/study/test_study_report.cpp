@@ -42,6 +42,7 @@ RunRecord record(std::size_t controller, int run, double iae, double sse, bool c
   r.channels[0][kSteadyErrorDeg] = sse;
   r.channels[0][kDistIaeDegS] = iae;
   r.channels[0][kDistPeakDeg] = 1.0;
+  for (auto& ch : r.channels) ch[kFinalErrorDeg] = 0.2;
   if (!completed) {
     for (auto& ch : r.channels) ch.fill(kNaN);
   }

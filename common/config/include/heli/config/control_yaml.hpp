@@ -13,7 +13,8 @@ namespace heli::config {
 ///   preset: tuned            # name, copied to AdrcParams::preset_name
 ///   rate_hz: 1000            # the rate the numbers are valid for; must equal 1/h_s (1e-9 rel.)
 ///   rule: paper              # optional: derive everything from h (paper section 4.1) and list
-///                            # no channels; otherwise roll, pitch and yaw are all required:
+///                            # no channels (literal_paper_sign: true beside it reproduces
+///                            # defect 1); otherwise roll, pitch and yaw are all required:
 ///   roll:
 ///     td: {r: 10, h_s: 0.001}                  # h_s optional (fhan filter step, default h)
 ///     eso: {type: linear, omega0: 60, b0: 1}   # or beta1/beta2/beta3 instead of omega0

@@ -107,6 +107,7 @@ enum Metric : int {
   kDistIaeDegS,      ///< integrated |error| over the disturbance window [deg·s]
   kEffortRmsDeg,     ///< RMS of the axis's actuator minus trim, whole run [deg]
   kSaturationTimeS,  ///< time the axis's actuator command sat at a travel limit [s]
+  kFinalErrorDeg,    ///< mean |error| over the run's last kFinalWindowS [deg]
   kMetricCount
 };
 
@@ -114,6 +115,9 @@ enum Metric : int {
 extern const std::array<const char*, kMetricCount> kMetricNames;
 /// Units for table headers, same order.
 extern const std::array<const char*, kMetricCount> kMetricUnits;
+
+/// The window of kFinalErrorDeg [s]: where the run ends, whatever is still acting.
+constexpr double kFinalWindowS = 0.5;
 
 using ChannelMetrics = std::array<double, kMetricCount>;  ///< NaN where it does not apply
 
@@ -160,14 +164,22 @@ sim::RunInputs inputs_for_run(const sim::RunInputs& prepared, const Cell& cell, 
 /// nominal trim [deg] and time at a travel limit [s] (from the commands recorded).
 void add_effort(const sim::ClosedLoop& loop, RunRecord& record);
 
+/// Mean |true angle - reference| over the recording's last kFinalWindowS, per channel [deg].
+void add_final_error(const std::vector<sim::Row>& rows, RunRecord& record);
+
 /// Runs one run to the end; returns its record and (if `keep_rows`) leaves its recording in
 /// `rows_out`.
 RunRecord run_one(const sim::RunInputs& inputs, const RunSpec& spec,
                   std::vector<sim::Row>* rows_out = nullptr);
 
+/// The cells whose run-0 recordings the figures need: the targets' tracking and disturbance
+/// cells.
+std::vector<bool> example_cells(const StudyPlan& plan);
+
 /// Runs every spec on `jobs` threads. `prepared[controller][cell]` are the prepare() results.
 /// `on_done(done, total)` is called (from worker threads, serialised) after each run; run 0 of
-/// every (controller, cell) keeps its recording in `examples[controller][cell]`.
+/// every (controller, cell) with example_cells(plan)[cell] keeps its recording in
+/// `examples[controller][cell]` (the others stay empty: a recording is ~0.4 MB per second).
 std::vector<RunRecord> run_all(const StudyPlan& plan,
                                const std::vector<std::vector<sim::RunInputs>>& prepared,
                                const std::vector<RunSpec>& specs, unsigned jobs,

@@ -15,10 +15,10 @@
 
 namespace heli::study {
 
-/// A run is "stable" when it completed and, on every channel with a reference step, the mean
-/// |error| over the last 0.5 s of the step's window is below this [deg] (a tenth of the 10 deg
-/// steps): the loop came to rest near its reference. Settling into +-2 % is performance, not
-/// stability, and is reported as such.
+/// A run is "stable" when it completed and, on every channel, the mean |error| over the last
+/// 0.5 s of each reference step's window and of the run (kFinalErrorDeg) is below this [deg] (a
+/// tenth of the 10 deg steps): the loop came to rest near its reference. Settling into +-2 % is
+/// performance, not stability, and is reported as such.
 constexpr double kStableResidualDeg = 1.0;
 
 /// Aggregate of one (controller, cell) pair.
