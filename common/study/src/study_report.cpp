@@ -358,11 +358,13 @@ void write_report(const std::string& path, const StudyPlan& plan, const StudySta
   if (!plan.description.empty()) md << plan.description << "\n\n";
   md << "Regenerate with:\n\n```sh\n"
      << info.command << "\n```\n\n"
-     << info.total_runs << " closed-loop runs (" << plan.cells.size() << " cells x "
-     << plan.controllers.size() << " controllers, up to " << plan.runs_per_cell
+     << info.total_runs << " closed-loop runs (" << plan.cells.size() << " cells, "
+     << plan.controllers.size()
+     << " controllers, each cell flown by the controllers it lists, up to " << plan.runs_per_cell
      << " seeds per cell) on " << info.jobs << " threads in " << fmt("%.0f", info.wall_time_s)
      << " s. Each entry is the mean ± standard deviation (n - 1) over the cell's runs, "
-        "computed from `runs.csv` (one row per run); `—` means the metric does not exist there "
+        "computed from `runs.csv` (one row per run, in the `--out` folder); `—` means the metric "
+        "does not exist there "
         "(no step, no disturbance, never settled, or every run diverged). A cell with nothing "
         "random in it (no sensor noise, no turbulence, no parameter draw) is run once. All "
         "controllers meet the same seeds, sensors, actuator limits and 1 kHz rate. Angles in "
