@@ -61,6 +61,12 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
                                 ": attitude.enabled: got false, accepted: true (the ADRC "
                                 "measures the attitude through the AHRS)");
   }
+  // As sim::ClosedLoop: a controller that flies on body rates needs the gyro.
+  if (inputs.controller.uses_body_rates() && !inputs.sensors.gyro.enabled) {
+    throw std::invalid_argument(sc.sensors_file + ": gyro.enabled: got false, accepted: true (" +
+                                "preset '" + inputs.controller.preset_name() +
+                                "' flies on measured body rates)");
+  }
   // The controller's own belief only (nominal file + mismatch): never the plant's parameters.
   nominal_ = sim::make_nominal_model(inputs.nominal, sc.mismatch);
   controller_ =
@@ -77,7 +83,7 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   reference_hop_ =
       &probe_.add_channel("supervisor_to_controller",
                           "AttitudeReference stamp_ns -> taken by the controller [ns]", cap);
-  compute_ = &probe_.add_channel("adrc_update", "one AttitudeController::update() [ns]", cap);
+  compute_ = &probe_.add_channel("controller_update", "one AttitudeController::update() [ns]", cap);
   log_->info(
       "controller: {} preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
       control::to_string(inputs.controller.type), inputs.controller.preset_name(),
@@ -300,19 +306,20 @@ int ControllerApp::run() {
   heartbeat_.publish_now(&periods_);
   const runtime::PeriodSummary s = periods_.summary();
   log_->info(
-      "controller: stopping at step {}; ADRC updates {}, commands {}, republished {}, rejected "
-      "samples {} references {} by ADRC {}, failsafe entries {} hold commands {}, before run {}, "
+      "controller: stopping at step {}; updates {}, commands {}, republished {}, rejected "
+      "samples {} references {} by the controller {}, failsafe entries {} hold commands {}, "
+      "before run {}, "
       "seq gaps {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
       answered_step_, counters_.updates, counters_.commands, counters_.republished,
       counters_.rejected_samples, counters_.rejected_references, controller_->rejected_inputs(),
       counters_.failsafe_entries, counters_.failsafe_commands, counters_.before_run,
       heartbeat_.counters().seq_gaps, s.p50_us, s.p99_us, s.max_us);
-  probe_.set_counter("adrc_updates", counters_.updates);
+  probe_.set_counter("controller_updates", counters_.updates);
   probe_.set_counter("commands", counters_.commands);
   probe_.set_counter("republished", counters_.republished);
   probe_.set_counter("rejected_samples", counters_.rejected_samples);
   probe_.set_counter("rejected_references", counters_.rejected_references);
-  probe_.set_counter("rejected_by_adrc", controller_->rejected_inputs());
+  probe_.set_counter("rejected_by_controller", controller_->rejected_inputs());
   probe_.set_counter("failsafe_entries", counters_.failsafe_entries);
   probe_.set_counter("sample_seq_gaps", heartbeat_.counters().seq_gaps);
   probe_.set_counter("command_offered_deadline_missed", command_writer_.offered_deadline_missed());

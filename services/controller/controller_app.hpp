@@ -48,7 +48,7 @@ namespace heli::services {
 constexpr double kFailsafeDeadlines = 5.0;
 
 struct ControllerCounters {
-  std::uint64_t updates{0};              ///< ADRC updates [-]
+  std::uint64_t updates{0};              ///< controller updates [-]
   std::uint64_t commands{0};             ///< commands published (new steps) [-]
   std::uint64_t republished{0};          ///< cached answers re-sent for a repeated step [-]
   std::uint64_t rejected_samples{0};     ///< SensorSamples refused by validation [-]
@@ -95,7 +95,7 @@ class ControllerApp {
   probe::LoopProbe probe_{"controller"};
   probe::Channel* sample_hop_{nullptr};     // sensors_to_controller [ns]
   probe::Channel* reference_hop_{nullptr};  // supervisor_to_controller [ns]
-  probe::Channel* compute_{nullptr};        // adrc_update [ns]
+  probe::Channel* compute_{nullptr};        // controller_update [ns]
 
   std::unique_ptr<control::AttitudeController> controller_;
   control::NominalModel nominal_;

@@ -41,7 +41,7 @@ constexpr Source kSources[] = {
     {"end_to_end", "loop_round", "plant", "loop_round"},
     {"loop", "plant_tick_lateness", "plant", "plant_tick_lateness"},
     {"loop", "plant_period", "plant", "plant_period"},
-    {"compute", "adrc_update", "controller", "adrc_update"},
+    {"compute", "controller_update", "controller", "controller_update"},
     {"compute", "sensor_update", "sensors", "sensor_update"},
 };
 /// The three hops of the control loop (the per-hop targets).

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
       "change: sensor noise, sensor delay, true inertia or mass, actuator travel, random\n"
       "mismatch), with up to runs_per_cell seeds per cell, on all cores. Writes OUT/report.md\n"
       "(tables of mean ± std, the targets judged, figures), OUT/runs.csv (one row per run),\n"
-      "OUT/stats.json, OUT/series/ (run 0 of each pair), OUT/figures/*.png, OUT/heli-study.log."};
+      "OUT/stats.json, OUT/series/ (run 0 of the figures' cells), OUT/figures/*.png,\n"
+      "OUT/heli-study.log. OUT/figures and OUT/series are replaced on every run."};
   std::string study_file = std::string(HELI_DEPLOY_DIR) + "/study/default.yaml";
   std::string out_dir;
   int runs = 0;
@@ -114,21 +115,32 @@ int main(int argc, char** argv) {
   info.wall_time_s = wall;
   info.total_runs = records.size();
   const heli::study::StudyStats stats = heli::study::aggregate(plan, records);
-  const std::vector<std::string> figures =
-      no_plots ? std::vector<std::string>{} : heli::study::figure_files(plan);
   try {
-    // The raw runs first: whatever fails later, they are on disk.
+    // The raw runs first: whatever fails later, they are on disk. Figures and recordings of an
+    // earlier study in the same folder go first, so nothing stale is drawn or shown.
+    std::filesystem::remove_all(out / "figures");
+    std::filesystem::remove_all(out / "series");
     heli::study::write_runs_csv((out / "runs.csv").string(), plan, records);
     heli::study::write_stats_json((out / "stats.json").string(), plan, stats, info);
     heli::study::write_series((out / "series").string(), plan, examples);
-    heli::study::write_report((out / "report.md").string(), plan, stats, info, figures);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return kExitOutput;
   }
+  std::vector<std::string> figures;
   if (!no_plots) {
     std::string err;
-    if (heli::study::write_figures(out.string(), err) != 0) log->warn("figures not drawn: {}", err);
+    if (heli::study::write_figures(out.string(), err) == 0) {
+      figures = heli::study::figure_files(plan);
+    } else {
+      log->warn("figures not drawn (the report shows none): {}", err);
+    }
+  }
+  try {
+    heli::study::write_report((out / "report.md").string(), plan, stats, info, figures);
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitOutput;
   }
   log->info("report: {}", (out / "report.md").string());
   if (!publish.empty()) {
@@ -138,6 +150,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> published;
     try {
       std::filesystem::create_directories(fig_dir);
+      // Only this study's figures beside the report: earlier PNGs go, nothing else is touched.
+      for (const auto& e : std::filesystem::directory_iterator(fig_dir)) {
+        if (e.is_regular_file() && e.path().extension() == ".png") std::filesystem::remove(e);
+      }
       for (const std::string& f : figures) {
         const std::filesystem::path src = out / f;
         if (!std::filesystem::exists(src)) continue;

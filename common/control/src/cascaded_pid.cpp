@@ -8,8 +8,6 @@
 namespace heli::control {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
-
 bool finite(const Euler& e) {
   return std::isfinite(e.roll_rad) && std::isfinite(e.pitch_rad) && std::isfinite(e.yaw_rad);
 }
@@ -46,7 +44,7 @@ void validate(const CascadedPidParams& p) {
 void RatePid::configure(const RatePidParams& p, double h_s, const std::string& path) {
   validate(p, h_s, path);
   params_ = p;
-  tau_s_ = 1.0 / (kTwoPi * p.d_cutoff_hz);
+  tau_s_ = 1.0 / (2.0 * heli::math::kPi * p.d_cutoff_hz);
   reset(0.0);
 }
 
@@ -54,10 +52,17 @@ void RatePid::reset(double measured_radps) noexcept {
   integrator_rad_ = 0.0;
   derivative_ = 0.0;
   previous_radps_ = measured_radps;
+  last_output_rad_ = 0.0;
 }
 
 double RatePid::update(double setpoint_radps, double measured_radps, double dt_s,
                        int saturation) noexcept {
+  // A zero or non-finite step would turn the derivative (and then every state) into inf/NaN for
+  // good: such a call holds the last output and changes nothing.
+  if (!std::isfinite(setpoint_radps) || !std::isfinite(measured_radps) || !std::isfinite(dt_s) ||
+      dt_s <= 0.0) {
+    return last_output_rad_;
+  }
   const double error = setpoint_radps - measured_radps;
   // Anti-windup: no integration towards a limit the actuator already sits at (PX4
   // mc_rate_control's saturation flags); integration away from it is allowed.
@@ -71,8 +76,9 @@ double RatePid::update(double setpoint_radps, double measured_radps, double dt_s
   const double raw = (measured_radps - previous_radps_) / dt_s;
   previous_radps_ = measured_radps;
   derivative_ += dt_s / (dt_s + tau_s_) * (raw - derivative_);
-  return params_.kp * error + integrator_rad_ - params_.kd * derivative_ +
-         params_.kff * setpoint_radps;
+  last_output_rad_ = params_.kp * error + integrator_rad_ - params_.kd * derivative_ +
+                     params_.kff * setpoint_radps;
+  return last_output_rad_;
 }
 
 void CascadedPid::configure(const CascadedPidParams& p, const NominalModel& m,

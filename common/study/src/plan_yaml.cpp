@@ -1,6 +1,7 @@
 #include "heli/study/plan_yaml.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +45,13 @@ std::string leading_comment(const std::string& file) {
   return out;
 }
 
+// Cell names and controller labels become folder names, file names and runs.csv fields.
+bool safe_name(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '-' || ch == '.';
+  });
+}
+
 std::string value_name(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -75,6 +83,11 @@ StudyPlan load_plan(const std::string& file) {
     e.label = fs::path(resolved).stem().string();
     e.preset_file = resolved;
     e.how_tuned = leading_comment(resolved);
+    if (!safe_name(e.label)) {
+      root.fail("controllers", "got '" + e.label +
+                                   "', accepted: a preset file whose name is letters, digits, "
+                                   "'_', '-', '.'");
+    }
     if (std::find(labels.begin(), labels.end(), e.label) != labels.end()) {
       root.fail("controllers", "'" + e.label + "' listed twice");
     }
@@ -106,9 +119,16 @@ StudyPlan load_plan(const std::string& file) {
         }
         base.flown_by[static_cast<std::size_t>(it - labels.begin())] = true;
       }
+      if (std::none_of(base.flown_by.begin(), base.flown_by.end(), [](bool b) { return b; })) {
+        n.fail("controllers", "got an empty list, accepted: >= 1 label (or no key: all)");
+      }
     }
     std::vector<double> values{0.0};
     const ChangeRange* range = nullptr;
+    if (!n.has("change") && (n.has("values") || n.has("value"))) {
+      n.fail(n.has("values") ? "values" : "value",
+             "given without 'change', which says what they set");
+    }
     if (n.has("change")) {
       const std::string ch =
           n.choice("change", {"noise_scale", "sensor_delay_ms", "inertia_scale", "mass_scale",
@@ -139,6 +159,12 @@ StudyPlan load_plan(const std::string& file) {
       Cell c = base;
       c.value = v;
       c.name = n.has("values") ? base.group + "_" + value_name(v) : n.string_or("name", base.group);
+      if (!safe_name(c.name)) {
+        n.fail(n.has("name") ? "name" : "group",
+               "got '" + c.name +
+                   "', accepted: letters, digits, '_', '-', '.' (it names files "
+                   "and CSV fields)");
+      }
       if (!names.insert(c.name).second) n.fail("name", "'" + c.name + "' names two cells");
       plan.cells.push_back(c);
     }
@@ -174,6 +200,21 @@ StudyPlan load_plan(const std::string& file) {
     plan.targets.adrc = label("adrc");
     plan.targets.pid = label("pid");
     plan.targets.min_iae_ratio = t.number_in_or("min_iae_ratio", 1.0, 100.0, 2.0);
+    // A verdict needs both controllers in every cell it is judged on: 0 runs of 0 is no result.
+    for (const char* key : {"adrc", "pid"}) {
+      const std::string& who = std::string(key) == "adrc" ? plan.targets.adrc : plan.targets.pid;
+      const std::size_t c =
+          static_cast<std::size_t>(std::find(labels.begin(), labels.end(), who) - labels.begin());
+      for (const Cell& cell : plan.cells) {
+        const bool judged = cell.name == plan.targets.tracking_cell ||
+                            cell.name == plan.targets.disturbance_cell ||
+                            cell.group == plan.targets.robustness_group;
+        if (judged && !cell.flown_by[c]) {
+          t.fail(key, "'" + who + "' does not fly cell '" + cell.name +
+                          "', accepted: a controller that flies the targets' cells");
+        }
+      }
+    }
   }
   if (root.has("discussion")) {
     plan.discussion_file = fs::weakly_canonical(dir / root.string("discussion")).string();

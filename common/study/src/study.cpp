@@ -154,12 +154,17 @@ bool is_random(const sim::RunInputs& in, const Cell& cell) {
   for (const auto& d : in.scenario.disturbances) {
     if (d.kind == scenario::DisturbanceKind::kDryden) return true;
   }
+  for (const sensors::ChannelConfig* ch :
+       {&in.sensors.gyro, &in.sensors.accel, &in.sensors.attitude}) {
+    // Dropouts are drawn whatever the noise scale (scale_noise leaves them alone).
+    if (ch->enabled && ch->dropout_probability > 0.0) return true;
+  }
   if (in.scenario.sensor_noise_scale == 0.0) return false;
   for (const sensors::ChannelConfig* ch :
        {&in.sensors.gyro, &in.sensors.accel, &in.sensors.attitude}) {
     const sensors::AxisNoise& n = ch->noise;
-    if (ch->enabled && (n.white_noise_std > 0.0 || n.bias_initial_std > 0.0 ||
-                        n.bias_random_walk_std > 0.0 || ch->dropout_probability > 0.0)) {
+    if (ch->enabled &&
+        (n.white_noise_std > 0.0 || n.bias_initial_std > 0.0 || n.bias_random_walk_std > 0.0)) {
       return true;
     }
   }
@@ -176,6 +181,17 @@ std::vector<std::vector<sim::RunInputs>> prepare_all(StudyPlan& plan) {
       if (!cell.flown_by.at(c)) continue;
       prepared[c][k] = prepare(plan, c, k);
       random = random || is_random(prepared[c][k], cell);
+      // Configure once here, so a cell whose change makes the run impossible (no hover trim
+      // within the travel, say) is refused before the study starts, naming the cell.
+      try {
+        sim::ClosedLoop dry;
+        dry.configure(prepared[c][k]);
+      } catch (const std::exception& e) {
+        throw std::invalid_argument(plan.source_file + ": cell '" + cell.name + "' (" +
+                                    to_string(cell.change) + " = " + std::to_string(cell.value) +
+                                    ") with controller '" + plan.controllers[c].label +
+                                    "': " + e.what());
+      }
     }
     cell.runs = random ? plan.runs_per_cell : 1;
   }

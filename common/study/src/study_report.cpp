@@ -131,8 +131,11 @@ void targets_section(std::ostream& md, const StudyPlan& plan, const StudyStats& 
 
   const std::size_t kt = cell_index(plan, t.tracking_cell);
   md << "### Equal bandwidth: first-step rise time in `" << t.tracking_cell << "`\n\n"
-     << "The baselines were tuned to the ADRC's 10-90 % rise time (the closed-loop bandwidth "
-        "a pilot sees); this is the check.\n\n"
+     << "Equal closed-loop bandwidth is judged by the 10-90 % rise time of the first step on "
+        "each axis; a baseline tuned to `"
+     << t.adrc
+     << "`'s rise time should match it here, and where it does not the comparison on that axis "
+        "is not at equal bandwidth.\n\n"
      << "| controller | roll [s] | pitch [s] | yaw [s] |\n|---|---|---|---|\n";
   for (std::size_t c = 0; c < plan.controllers.size(); ++c) {
     if (!stats[c][kt].flown) continue;
@@ -160,11 +163,11 @@ void targets_section(std::ostream& md, const StudyPlan& plan, const StudyStats& 
   md << '\n';
 
   md << "### Stability over `" << t.robustness_group << "`\n\n"
-     << "Stable: the run completed and the mean |error| over the last 0.5 s of every step's "
-        "window and of the run is below "
-     << fmt("%g", kStableResidualDeg)
-     << " deg on every channel: the loop came to rest near its reference instead of diverging "
-        "or oscillating.\n\n| value | "
+     << "Stable: the run completed, and the mean |error| over the last 0.5 s of the first "
+        "step's window (on each channel with a step) and over the run's last "
+     << fmt("%g", kFinalWindowS) << " s (every channel) is below " << fmt("%g", kStableResidualDeg)
+     << " deg: the loop came to rest near its reference. A bounded but larger error (a limit "
+        "cycle, a loop held at its travel limits) counts as not stable.\n\n| value | "
      << t.adrc << " stable | " << t.pid << " stable | verdict |\n|---|---|---|---|\n";
   for (std::size_t k = 0; k < plan.cells.size(); ++k) {
     if (plan.cells[k].group != t.robustness_group) continue;
@@ -172,9 +175,10 @@ void targets_section(std::ostream& md, const StudyPlan& plan, const StudyStats& 
     const PairStats& sp = stats[p][k];
     const bool pid_stable = sp.stable == sp.runs;
     const bool adrc_stable = sa.stable == sa.runs;
-    const char* verdict = !pid_stable   ? "PID not stable here: not judged"
-                          : adrc_stable ? "met"
-                                        : "**not met**";
+    const char* verdict = sa.runs == 0 || sp.runs == 0 ? "no runs: not judged"
+                          : !pid_stable                ? "PID not stable here: not judged"
+                          : adrc_stable                ? "met"
+                                                       : "**not met**";
     md << "| " << fmt("%g", plan.cells[k].value) << " | " << sa.stable << "/" << sa.runs << " | "
        << sp.stable << "/" << sp.runs << " | " << verdict << " |\n";
   }
@@ -362,12 +366,14 @@ void write_report(const std::string& path, const StudyPlan& plan, const StudySta
      << plan.controllers.size()
      << " controllers, each cell flown by the controllers it lists, up to " << plan.runs_per_cell
      << " seeds per cell) on " << info.jobs << " threads in " << fmt("%.0f", info.wall_time_s)
-     << " s. Each entry is the mean ± standard deviation (n - 1) over the cell's runs, "
-        "computed from `runs.csv` (one row per run, in the `--out` folder); `—` means the metric "
+     << " s. Each entry is the mean ± standard deviation (n - 1) over the cell's completed runs "
+        "(a diverged run has no figures; `completed` says how many ran to the end), computed from "
+        "`runs.csv` (one row per run, in the `--out` folder); `—` means the metric "
         "does not exist there "
         "(no step, no disturbance, never settled, or every run diverged). A cell with nothing "
         "random in it (no sensor noise, no turbulence, no parameter draw) is run once. All "
-        "controllers meet the same seeds, sensors, actuator limits and 1 kHz rate. Angles in "
+        "controllers meet the same seeds, sensors, actuator limits and controller rate (each "
+        "scenario's). Angles in "
         "degrees, times in seconds; effort is the RMS of the axis's own actuator (roll: lateral "
         "cyclic, pitch: longitudinal cyclic, yaw: pedal) about the nominal trim.\n\n";
 

@@ -1,7 +1,7 @@
 # Cascaded PID baseline (control::CascadedPid) for the X-Cell 60 class model at 1000 Hz: the
 # structure PX4 and ArduPilot's TradHeli fly (angle P -> body-rate PID + feed-forward, D on the
 # gyro through a 20 Hz low-pass, integrator limit, anti-windup from actuator saturation).
-# How it was found (docs/control-study.md, "Tuning"):
+# How it was found (docs/control-study.md compares it with the ADRC):
 #  1. Feed-forward from the nominal rotor: a steady body rate needs the cyclic that keeps the
 #     tip-path plane with the fuselage, tau_e / B_lat = 0.1 / 4.2 = 0.0238 rad per rad/s
 #     (Gavrilets 2001 flapping equations); the same for pitch with A_lon.

@@ -162,6 +162,18 @@ def main():
                 check(row[3] == "%.3g" % ratio, f"targets ratio {row[0]}: {row[3]} != {ratio:.3g}")
                 check((row[4] == "met") == (ratio >= 2.0), f"targets verdict {row[0]}")
                 checked += 4
+        elif header == ["value", "tuned stable", "pid stable", "verdict"]:
+            # the robustness verdict over the 'noise' group
+            for row in rows:
+                a = pair_runs(runs, "tuned", f"noise_{row[0]}")
+                p = pair_runs(runs, "pid", f"noise_{row[0]}")
+                sa, sp = stable_count(a), stable_count(p)
+                check(row[1] == f"{sa}/{len(a)}" and row[2] == f"{sp}/{len(p)}",
+                      f"stability {row[0]}: {row[1]} {row[2]}")
+                want = ("PID not stable here: not judged" if sp != len(p)
+                        else "met" if sa == len(a) else "**not met**")
+                check(row[3] == want, f"stability verdict {row[0]}: {row[3]} != {want}")
+                checked += 3
         elif header[:1] == ["controller"] and header[1:] == ["roll [s]", "pitch [s]", "yaw [s]"]:
             for row in rows:
                 pr = pair_runs(runs, row[0], "noise_1")

@@ -15,7 +15,6 @@ namespace heli::control {
 namespace {
 
 constexpr double kH = 0.001;
-constexpr double kTwoPi = 6.283185307179586;
 
 RatePidParams rate_params(double kp, double ki, double kd, double kff) {
   RatePidParams p;
@@ -110,7 +109,7 @@ TEST(RatePid, GivenDerivative_WhenRateJumps_ThenFilteredDerivativeOnMeasurementO
   const double out1 = pid.update(0.0, 0.1, kH, 0);
   const double out2 = pid.update(0.0, 0.1, kH, 0);
   // THEN the first derivative is alpha * raw with alpha = h / (h + 1 / (2 pi 20)), opposing
-  const double tau = 1.0 / (kTwoPi * 20.0);
+  const double tau = 1.0 / (2.0 * heli::math::kPi * 20.0);
   const double alpha = kH / (kH + tau);
   EXPECT_NEAR(pid.filtered_derivative(), (1.0 - alpha) * alpha * 100.0, 1e-9);
   EXPECT_NEAR(out1, -0.001 * alpha * 100.0, 1e-12);
@@ -169,6 +168,24 @@ TEST(RatePid, GivenState_WhenReset_ThenIntegratorAndDerivativeCleared) {
   EXPECT_DOUBLE_EQ(pid.update(0.3, 0.3, kH, 0), 0.0);
 }
 
+TEST(RatePid, GivenZeroOrNonFiniteStep_WhenUpdated_ThenLastOutputHeldAndStateUntouched) {
+  // GIVEN a PID with some integrated error
+  RatePid pid;
+  pid.configure(rate_params(0.01, 1.0, 0.001, 0.0), kH);
+  pid.reset(0.0);
+  double last = 0.0;
+  for (int k = 0; k < 10; ++k) last = pid.update(1.0, 0.01 * k, kH, 0);
+  const double integrator = pid.integrator_rad();
+  // WHEN dt 0, a negative dt, a NaN rate and an infinite setpoint arrive
+  // THEN each returns the last output and leaves the state as it was
+  EXPECT_EQ(pid.update(1.0, 0.1, 0.0, 0), last);
+  EXPECT_EQ(pid.update(1.0, 0.1, -kH, 0), last);
+  EXPECT_EQ(pid.update(1.0, std::nan(""), kH, 0), last);
+  EXPECT_EQ(pid.update(INFINITY, 0.1, kH, 0), last);
+  EXPECT_EQ(pid.integrator_rad(), integrator);
+  EXPECT_TRUE(std::isfinite(pid.update(1.0, 0.1, kH, 0)));
+}
+
 TEST(RatePid, GivenBadParameters_WhenConfigured_ThenThrowsNamingField) {
   RatePid pid;
   RatePidParams p = rate_params(0.01, 0.0, 0.0, 0.0);
@@ -210,6 +227,45 @@ TEST(CascadedPid, GivenLevelAttitude_WhenRollErrorStep_ThenLateralCyclicIsHandCo
   EXPECT_DOUBLE_EQ(out.channel[0].v2, 0.4);
   EXPECT_DOUBLE_EQ(out.channel[0].z3, 0.0);
   EXPECT_DOUBLE_EQ(out.collective_rad, 0.09);
+}
+
+TEST(CascadedPid, GivenBankedAttitude_WhenYawErrorOnly_ThenBodyRateSetpointIsEOfEulerRate) {
+  // GIVEN 30 deg roll and 20 deg pitch, a yaw error only, rate limits out of the way
+  CascadedPidParams p = test_params();
+  for (AxisPidParams* a : {&p.roll, &p.pitch, &p.yaw}) a->rate = rate_params(0.0, 0.0, 0.0, 1.0);
+  CascadedPid pid;
+  pid.configure(p, test_model(), wide_limits());
+  const double deg = heli::math::kRadPerDeg;
+  const Euler att{30.0 * deg, 20.0 * deg, 0.0};
+  pid.reset(att);
+  // WHEN a 5 deg yaw error is seen (psi_dot_sp = 4 * 5 deg = 0.349 rad/s)
+  const ControllerOutput out =
+      pid.update(input(Euler{att.roll_rad, att.pitch_rad, 5.0 * deg}, att, Vec3::Zero()));
+  // THEN the body-rate setpoint is E (0, 0, psi_dot_sp), E = W^-1 of eqs 8-10: with kff = 1
+  // and no other term, each axis's deflection about trim is its body-rate setpoint
+  Mat3 w;
+  Mat3 e;
+  heli::math::euler_rate_matrices(att.roll_rad, att.pitch_rad, w, e);
+  const Vec3 body_sp = e * Vec3(0.0, 0.0, 4.0 * 5.0 * deg);
+  const Vec3 du = out.u_rad - test_model().trim_input_rad;
+  EXPECT_NEAR(du(2), body_sp(0), 1e-12);   // roll -> lat, B(roll, lat) > 0
+  EXPECT_NEAR(du(1), body_sp(1), 1e-12);   // pitch -> lon, B(pitch, lon) > 0
+  EXPECT_NEAR(du(0), -body_sp(2), 1e-12);  // yaw -> pedal, B(yaw, pedal) < 0
+  EXPECT_GT(std::fabs(body_sp(0)), 0.1);   // not the level-attitude identity
+}
+
+TEST(CascadedPid, GivenLargeAngleError_WhenUpdated_ThenBodyRateSetpointClampedToRateLimit) {
+  // GIVEN rate limit 3 rad/s, angle_p 4 and feed-forward only
+  CascadedPidParams p = test_params();
+  p.roll.rate = rate_params(0.0, 0.0, 0.0, 0.01);
+  CascadedPid pid;
+  pid.configure(p, test_model(), wide_limits());
+  pid.reset(Euler{});
+  // WHEN a 1.5 rad roll error asks for 6 rad/s
+  const ControllerOutput out = pid.update(input(Euler{1.5, 0.0, 0.0}, Euler{}, Vec3::Zero()));
+  // THEN the rate setpoint is held at 3 rad/s: the lateral cyclic moves by kff * 3
+  EXPECT_NEAR(out.u_rad(2) - test_model().trim_input_rad(2), 0.01 * 3.0, 1e-15);
+  EXPECT_DOUBLE_EQ(out.channel[0].v2, 6.0);  // the Euler-rate demand before the clamp
 }
 
 TEST(CascadedPid, GivenNegativeYawMomentPerPedal_WhenYawErrorPositive_ThenPedalDecreases) {
@@ -280,9 +336,38 @@ TEST(CascadedPid, GivenTightLimits_WhenSaturatedLong_ThenNoWindUpAndSaturationFl
     plant.step(out.u_rad);
   }
   // THEN every step after the first reported saturation and the integrator stayed where the
-  // first step left it (ki e h of a few mrad), not ki * integral of e (> 0.02 rad)
+  // first step left it (ki e h = 0.02 * 0.8 * 1e-3 = 1.6e-5 rad), not ki * integral of e
+  // (> 0.03 rad over the 2 s)
   EXPECT_TRUE(saturated);
   EXPECT_LT(std::fabs(pid.rate_pid(0).integrator_rad()), 1e-4);
+}
+
+TEST(CascadedPid, GivenNegativePedalMomentAndTightPedal_WhenSaturated_ThenYawIntegratorFrozen) {
+  // GIVEN B(yaw, pedal) < 0, pedal travel trim +-0.002 rad and a yaw disturbance it cannot hold
+  InputLimits tight = wide_limits();
+  tight.min_rad(0) = test_model().trim_input_rad(0) - 0.002;
+  tight.max_rad(0) = test_model().trim_input_rad(0) + 0.002;
+  CascadedPidParams p = test_params();
+  p.yaw.rate.i_limit_rad = 1.0;
+  CascadedPid pid;
+  pid.configure(p, test_model(), tight);
+  Plant plant;
+  plant.model = test_model();
+  plant.d.setZero();
+  plant.d(2) = -5.0;
+  pid.reset(plant.measured());
+  // WHEN a positive yaw reference is held for 2 s: the PID pushes the pedal down to its minimum
+  bool pedal_at_min = true;
+  for (int k = 0; k < 2000; ++k) {
+    const ControllerOutput out =
+        pid.update(input(Euler{0.0, 0.0, 0.3}, plant.measured(), plant.body_rate));
+    if (k > 0) pedal_at_min = pedal_at_min && out.u_rad(0) == tight.min_rad(0);
+    plant.step(out.u_rad);
+  }
+  // THEN the pedal sat at its minimum, and the yaw integrator (positive error, positive output
+  // direction) was frozen after the first step: ki e h = 0.3 * 1.2 * 1e-3, not ~0.7 rad
+  EXPECT_TRUE(pedal_at_min);
+  EXPECT_LT(std::fabs(pid.rate_pid(2).integrator_rad()), 1e-3);
 }
 
 TEST(CascadedPid, GivenBadInput_WhenUpdated_ThenHeldCountedAndStateUntouched) {

@@ -30,7 +30,7 @@ std::string valid_text() {
          kDeploy +
          "/scenarios/study/step_torque.yaml, change: inertia_scale, values: [0.7, 1.3],"
          " controllers: [pid]}\n"
-         "targets: {tracking_cell: base, disturbance_cell: base, robustness_group: inertia,"
+         "targets: {tracking_cell: base, disturbance_cell: base, robustness_group: base,"
          " adrc: tuned, pid: pid}\n";
 }
 
@@ -67,7 +67,7 @@ TEST(PlanYaml, GivenValidFile_WhenLoaded_ThenCellsExpandedAndControllersResolved
   EXPECT_DOUBLE_EQ(p.cells[2].value, 1.3);
   EXPECT_EQ(p.cells[0].flown_by, (std::vector<bool>{true, true}));
   EXPECT_EQ(p.cells[1].flown_by, (std::vector<bool>{false, true}));
-  EXPECT_EQ(p.targets.robustness_group, "inertia");
+  EXPECT_EQ(p.targets.robustness_group, "base");
 }
 
 TEST(PlanYaml, GivenShippedDefaultStudy_WhenLoaded_ThenEveryIssueScenarioIsThere) {
@@ -98,6 +98,16 @@ TEST(PlanYaml, GivenBadFiles_WhenLoaded_ThenErrorNamesFieldValueAndAccepted) {
   expect_error(std::string(t).replace(t.find("disturbance_cell: base"), 22, "disturbance_cell: x"),
                {"disturbance_cell", "'x'"});
   expect_error(t + "cels: []\n", {"cels"});
+  // a target judged on cells its controller does not fly: no verdict from 0 of 0 runs
+  expect_error(
+      std::string(t).replace(t.find("robustness_group: base"), 22, "robustness_group: inertia"),
+      {"adrc", "'tuned' does not fly cell 'inertia_0.7'"});
+  expect_error(std::string(t).replace(t.find("change: inertia_scale, "), 23, ""),
+               {"values", "without 'change'"});
+  expect_error(std::string(t).replace(t.find("controllers: [pid]"), 18, "controllers: []"),
+               {"controllers", "empty"});
+  expect_error(std::string(t).replace(t.find("name: base"), 10, "name: 'a,b'"),
+               {"name", "'a,b'", "letters"});
 }
 
 }  // namespace

@@ -137,6 +137,10 @@ TEST(IsRandom, GivenNoiseTurbulenceOrDraws_WhenAsked_ThenRandomOnlyWithOne) {
   dryden.kind = scenario::DisturbanceKind::kDryden;
   windy.scenario.disturbances.push_back(dryden);
   EXPECT_TRUE(is_random(windy, plan.cells[1]));
+  // and so do sensor dropouts, whatever the noise scale
+  sim::RunInputs lossy = quiet;
+  lossy.sensors.attitude.dropout_probability = 0.01;
+  EXPECT_TRUE(is_random(lossy, plan.cells[1]));
   // and so does a random mismatch draw
   Cell draw = plan.cells[1];
   draw.change = Change::kRandomMismatch;
@@ -237,6 +241,41 @@ TEST(RunOne, GivenQuarterCyclicTravel_WhenStepped_ThenSaturationTimeCounted) {
   // THEN the narrow travel sat at its limit for a while, the full travel less
   EXPECT_GT(rn.channels[0][kSaturationTimeS], 0.01);
   EXPECT_LT(rw.channels[0][kSaturationTimeS], rn.channels[0][kSaturationTimeS]);
+}
+
+TEST(PrepareAll, GivenCellWithoutHoverTrim_WhenPrepared_ThenRefusedNamingTheCell) {
+  // GIVEN a cell whose true helicopter is three times as heavy as the design (no trim within
+  // the collective's travel)
+  StudyPlan plan = two_controller_plan();
+  plan.cells[0].change = Change::kMassScale;
+  plan.cells[0].value = 3.0;
+  plan.cells[0].name = "mass_3";
+  // WHEN prepared THEN it is refused before any run, naming the cell and the controller
+  try {
+    prepare_all(plan);
+    ADD_FAILURE() << "accepted a cell that cannot trim";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cell 'mass_3'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'tuned'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunAll, GivenARunThatCannotStart_WhenRun_ThenThrowsNamingPairAndRun) {
+  // GIVEN prepared inputs of which one pair has a controller preset for another rate
+  StudyPlan plan = two_controller_plan();
+  std::vector<std::vector<sim::RunInputs>> prepared = prepare_all(plan);
+  for (auto& per_controller : prepared) {
+    for (auto& in : per_controller) in.scenario.duration_s = 0.5;
+  }
+  prepared[1][1].scenario.controller_rate_hz = 500.0;
+  std::vector<std::vector<std::vector<sim::Row>>> examples;
+  // WHEN run THEN run_all stops and names controller, cell and run
+  try {
+    run_all(plan, prepared, expand(plan), 2, examples, nullptr);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pid x quiet run 0"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RunAll, GivenTwoThreads_WhenRun_ThenEachRecordEqualsItsSerialRun) {

@@ -64,7 +64,8 @@ class RatePid {
   /// One step: setpoint and measured rate [rad/s], dt_s > 0 [s] (the caller checks it).
   /// saturation: +1 if the actuator was held at the limit that a positive output pushes
   /// towards on the previous step, -1 for the other limit, 0 if free. Returns the deflection
-  /// about trim [rad].
+  /// about trim [rad]. A non-finite input or dt_s <= 0 changes nothing and returns the last
+  /// output (CascadedPid rejects such input before it gets here).
   double update(double setpoint_radps, double measured_radps, double dt_s, int saturation) noexcept;
 
   double integrator_rad() const noexcept { return integrator_rad_; }
@@ -78,6 +79,7 @@ class RatePid {
   double integrator_rad_{0.0};
   double derivative_{0.0};
   double previous_radps_{0.0};
+  double last_output_rad_{0.0};
 };
 
 class CascadedPid final : public AttitudeController {

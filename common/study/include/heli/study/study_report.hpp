@@ -15,9 +15,10 @@
 
 namespace heli::study {
 
-/// A run is "stable" when it completed and, on every channel, the mean |error| over the last
-/// 0.5 s of each reference step's window and of the run (kFinalErrorDeg) is below this [deg] (a
-/// tenth of the 10 deg steps): the loop came to rest near its reference. Settling into +-2 % is
+/// A run is "stable" when it completed and the mean |error| over the last 0.5 s of the first
+/// reference step's window (kSteadyErrorDeg, on each channel with a step) and over the run's last
+/// kFinalWindowS (kFinalErrorDeg, every channel) is below this [deg] (a tenth of the 10 deg
+/// steps): the loop came to rest near its reference. Settling into +-2 % is
 /// performance, not stability, and is reported as such.
 constexpr double kStableResidualDeg = 1.0;
 
