@@ -47,7 +47,8 @@ LoopSamples make_loop_samples() {
   suite.configure(in.sensors, in.scenario.plant_rate_hz);
   suite.reset();
   heli::control::ThreeChannelAdrc adrc;
-  adrc.configure(in.controller.adrc, heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch),
+  adrc.configure(in.controller.adrc,
+                 heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch),
                  heli::sim::input_limits(in.nominal));
   adrc.reset(trim.attitude);
 

@@ -188,11 +188,11 @@ class DistributedFaults : public ::testing::Test {
                         dir_ / "launch.txt");
   }
 
-  /// Waits until the run is under way and the controller flies on sensor data (it logs its ADRC
-  /// reset at its first valid sample); false if that never came.
+  /// Waits until the run is under way and the controller flies on sensor data (it logs its
+  /// controller reset at its first valid sample); false if that never came.
   static bool flight_under_way(const fs::path& out, pid_t launch) {
     return wait_for_text(out / "supervisor.log", "mode -> run", launch, kUnderWayTimeout) &&
-           wait_for_text(out / "controller.log", "ADRC reset to the first measured attitude",
+           wait_for_text(out / "controller.log", "controller: reset to the first measured attitude",
                          launch, kUnderWayTimeout);
   }
 

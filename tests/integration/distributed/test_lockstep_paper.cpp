@@ -124,10 +124,10 @@ TEST(DistributedLockstep, GivenPidPreset_WhenRunAsFourProcesses_ThenTimeseriesEq
   std::filesystem::create_directories(dir);
   const auto sim_out = dir / "sim";
   const auto dist_out = dir / "distributed";
-  const int sim_code = run_program(kBin + "/heli-sim",
-                                   {"--scenario", kScenario, "--preset", "pid", "--out",
-                                    sim_out.string(), "--no-plots", "-q"},
-                                   dir / "sim.txt");
+  const int sim_code = run_program(
+      kBin + "/heli-sim",
+      {"--scenario", kScenario, "--preset", "pid", "--out", sim_out.string(), "--no-plots", "-q"},
+      dir / "sim.txt");
   // WHEN heli-launch runs it with the same preset in the controller service
   const int code = run_program(kBin + "/heli-launch",
                                {"--scenario", kScenario, "--preset", "pid", "--mode", "lockstep",
