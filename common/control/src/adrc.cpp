@@ -6,14 +6,6 @@
 #include "validate_util.hpp"
 
 namespace heli::control {
-namespace {
-
-bool finite(const Euler& e) {
-  return std::isfinite(e.roll_rad) && std::isfinite(e.pitch_rad) && std::isfinite(e.yaw_rad);
-}
-
-}  // namespace
-
 void validate(const AdrcParams& p) {
   detail::require_positive("h_s", p.h_s);
   validate(p.roll, p.h_s, "roll");
@@ -44,8 +36,7 @@ void ThreeChannelAdrc::reset(const Euler& measured) noexcept {
   channels_[0].reset(measured.roll_rad);
   channels_[1].reset(measured.pitch_rad);
   channels_[2].reset(measured.yaw_rad);
-  yaw_prev_measured_rad_ = measured.yaw_rad;
-  yaw_unwrapped_rad_ = measured.yaw_rad;
+  yaw_.reset(measured.yaw_rad);
   last_output_ = AdrcOutput{};
   last_output_.u_rad = model_.trim_input_rad;
   last_output_.collective_rad = model_.trim_collective_rad;
@@ -63,8 +54,7 @@ AdrcOutput ThreeChannelAdrc::reject() noexcept {
 
 AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
   const double h = params_.h_s;
-  if (!finite(in.reference) || !finite(in.measured) || !std::isfinite(in.dt_s) || in.dt_s <= 0.0 ||
-      std::fabs(in.dt_s - h) > kDtRelTolerance * h ||
+  if (!finite(in.reference) || !finite(in.measured) || !step_acceptable(in.dt_s, h) ||
       (params_.rotor_rate_compensation && !in.measured_rates_radps.allFinite())) {
     return reject();
   }
@@ -73,22 +63,19 @@ AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
   Mat3 w;
   Mat3 e;
   heli::math::euler_rate_matrices(in.measured.roll_rad, in.measured.pitch_rad, w, e);
-  // cos^2(pitch) = E(1,2)^2 + E(2,2)^2, without another cosine.
-  if (e(1, 2) * e(1, 2) + e(2, 2) * e(2, 2) < kMinCosPitch * kMinCosPitch) return reject();
+  if (euler_singular(e)) return reject();
   const Mat3 g = w * moment_map_;
   const Mat3 g_inv = moment_map_inv_ * e;
 
-  // Continuous yaw: accumulate the shortest-angle change of the measurement, and express the
-  // reference as the shortest angle from the measurement, so a crossing of +-pi by either
-  // signal is a small step for the TD and the ESO.
-  yaw_unwrapped_rad_ += heli::math::wrap_pi(in.measured.yaw_rad - yaw_prev_measured_rad_);
-  yaw_prev_measured_rad_ = in.measured.yaw_rad;
+  // Continuous yaw, and the reference as the shortest angle from the measurement, so a crossing
+  // of +-pi by either signal is a small step for the TD and the ESO.
+  const double yaw_rad = yaw_.update(in.measured.yaw_rad);
   const double yaw_ref_rad =
-      yaw_unwrapped_rad_ + heli::math::wrap_pi(in.reference.yaw_rad - in.measured.yaw_rad);
+      yaw_rad + heli::math::wrap_pi(in.reference.yaw_rad - in.measured.yaw_rad);
 
   const Vec3 u_channels(channels_[0].update(in.reference.roll_rad, in.measured.roll_rad, in.dt_s),
                         channels_[1].update(in.reference.pitch_rad, in.measured.pitch_rad, in.dt_s),
-                        channels_[2].update(yaw_ref_rad, yaw_unwrapped_rad_, in.dt_s));
+                        channels_[2].update(yaw_ref_rad, yaw_rad, in.dt_s));
 
   // Eq 24 about trim (plus the nominal rotor-rate term when enabled), then the actuator limits.
   Vec3 u_rate = Vec3::Zero();

@@ -8,10 +8,6 @@
 namespace heli::control {
 namespace {
 
-bool finite(const Euler& e) {
-  return std::isfinite(e.roll_rad) && std::isfinite(e.pitch_rad) && std::isfinite(e.yaw_rad);
-}
-
 void validate_axis(const AxisPidParams& a, double h_s, const std::string& path) {
   detail::require_positive(detail::join(path, "angle_p"), a.angle_p);
   detail::require_positive(detail::join(path, "rate_limit_radps"), a.rate_limit_radps);
@@ -101,6 +97,8 @@ void CascadedPid::configure(const CascadedPidParams& p, const NominalModel& m,
   params_ = p;
   model_ = m;
   limits_ = l;
+  // The attitude-independent factor of G = W diag(I)^-1 B, once; update() multiplies by W.
+  moment_map_ = m.inertia_kgm2.cwiseInverse().asDiagonal() * m.control_moment_nm_per_rad;
   axes_ = {p.roll, p.pitch, p.yaw};
   for (std::size_t a = 0; a < 3; ++a) {
     rate_[a].configure(axes_[a].rate, p.h_s, std::string(names[a]) + ".rate");
@@ -112,8 +110,7 @@ void CascadedPid::configure(const CascadedPidParams& p, const NominalModel& m,
 void CascadedPid::reset(const Euler& measured) noexcept {
   for (auto& r : rate_) r.reset(0.0);
   saturation_ = {0, 0, 0};
-  yaw_prev_measured_rad_ = measured.yaw_rad;
-  yaw_unwrapped_rad_ = measured.yaw_rad;
+  yaw_.reset(measured.yaw_rad);
   last_output_ = ControllerOutput{};
   last_output_.u_rad = model_.trim_input_rad;
   last_output_.collective_rad = model_.trim_collective_rad;
@@ -135,16 +132,15 @@ ControllerOutput CascadedPid::reject() noexcept {
 ControllerOutput CascadedPid::update(const ControllerInput& in) noexcept {
   const double h = params_.h_s;
   if (!finite(in.reference) || !finite(in.measured) || !in.measured_rates_radps.allFinite() ||
-      !std::isfinite(in.dt_s) || in.dt_s <= 0.0 || std::fabs(in.dt_s - h) > kDtRelTolerance * h) {
+      !step_acceptable(in.dt_s, h)) {
     return reject();
   }
   Mat3 w;
   Mat3 e;
   heli::math::euler_rate_matrices(in.measured.roll_rad, in.measured.pitch_rad, w, e);
-  if (e(1, 2) * e(1, 2) + e(2, 2) * e(2, 2) < kMinCosPitch * kMinCosPitch) return reject();
+  if (euler_singular(e)) return reject();
 
-  yaw_unwrapped_rad_ += heli::math::wrap_pi(in.measured.yaw_rad - yaw_prev_measured_rad_);
-  yaw_prev_measured_rad_ = in.measured.yaw_rad;
+  const double yaw_rad = yaw_.update(in.measured.yaw_rad);
   const Vec3 angle_error(in.reference.roll_rad - in.measured.roll_rad,
                          in.reference.pitch_rad - in.measured.pitch_rad,
                          heli::math::wrap_pi(in.reference.yaw_rad - in.measured.yaw_rad));
@@ -174,14 +170,13 @@ ControllerOutput CascadedPid::update(const ControllerInput& in) noexcept {
     const int at_limit = u_cmd(col) > u_sat(col) ? 1 : (u_cmd(col) < u_sat(col) ? -1 : 0);
     saturation_[a] = at_limit * static_cast<int>(sign_[a]);
   }
-  const Mat3 g =
-      w * model_.inertia_kgm2.cwiseInverse().asDiagonal() * model_.control_moment_nm_per_rad;
+  const Mat3 g = w * moment_map_;
   const Vec3 acc_cmd = g * du;
   const Vec3 acc_applied = g * (u_sat - model_.trim_input_rad);
   const Vec3 euler_rate = w * in.measured_rates_radps;
   const std::array<double, 3> ref{in.reference.roll_rad, in.reference.pitch_rad,
-                                  yaw_unwrapped_rad_ + angle_error(2)};
-  const std::array<double, 3> meas{in.measured.roll_rad, in.measured.pitch_rad, yaw_unwrapped_rad_};
+                                  yaw_rad + angle_error(2)};
+  const std::array<double, 3> meas{in.measured.roll_rad, in.measured.pitch_rad, yaw_rad};
   for (std::size_t a = 0; a < 3; ++a) {
     const int ai = static_cast<int>(a);
     ChannelTelemetry& t = result.channel[a];

@@ -57,7 +57,7 @@ class ThreeChannelAdrc final : public AttitudeController {
   const AdrcParams& params() const noexcept { return params_; }
   const NominalModel& nominal() const noexcept { return model_; }
   /// The measured yaw made continuous across +-pi [rad].
-  double unwrapped_yaw_rad() const noexcept { return yaw_unwrapped_rad_; }
+  double unwrapped_yaw_rad() const noexcept { return yaw_.value(); }
 
  private:
   AdrcOutput reject() noexcept;
@@ -69,8 +69,7 @@ class ThreeChannelAdrc final : public AttitudeController {
   InputLimits limits_{};
   std::array<AdrcChannel, 3> channels_{};
   AdrcOutput last_output_{};
-  double yaw_prev_measured_rad_{0.0};
-  double yaw_unwrapped_rad_{0.0};
+  ContinuousYaw yaw_{};
   std::uint64_t rejected_{0};
 };
 

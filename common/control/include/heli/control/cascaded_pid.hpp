@@ -105,13 +105,13 @@ class CascadedPid final : public AttitudeController {
   CascadedPidParams params_{};
   NominalModel model_{};
   InputLimits limits_{};
+  Mat3 moment_map_{Mat3::Identity()};  // diag(I)^-1 B: inputs -> body angular acceleration
   std::array<AxisPidParams, 3> axes_{};
   std::array<RatePid, 3> rate_{};
   std::array<double, 3> sign_{1.0, 1.0, 1.0};  // sign of B(axis, kAxisInput[axis])
   std::array<int, 3> saturation_{};            // per axis, in the axis's output direction
   ControllerOutput last_output_{};
-  double yaw_prev_measured_rad_{0.0};
-  double yaw_unwrapped_rad_{0.0};
+  ContinuousYaw yaw_{};
   std::uint64_t rejected_{0};
 };
 

@@ -4,6 +4,7 @@
 // measured input and the same output, so the closed loop and the controller service can fly
 // any of them unchanged.
 #include <array>
+#include <cmath>
 
 #include "heli/math/rotation.hpp"
 
@@ -83,5 +84,43 @@ constexpr double kDtRelTolerance = 0.5;
 /// |cos(pitch)| below this (pitch within ~1e-4 rad of +-90 deg) is rejected by every
 /// controller: there the Euler angles of eqs 8-10 are singular.
 constexpr double kMinCosPitch = 1e-4;
+
+/// True if all three angles are finite.
+inline bool finite(const Euler& e) noexcept {
+  return std::isfinite(e.roll_rad) && std::isfinite(e.pitch_rad) && std::isfinite(e.yaw_rad);
+}
+
+/// True if dt_s [s] is a usable step for gains designed at h_s [s] (see kDtRelTolerance).
+inline bool step_acceptable(double dt_s, double h_s) noexcept {
+  return std::isfinite(dt_s) && dt_s > 0.0 && std::fabs(dt_s - h_s) <= kDtRelTolerance * h_s;
+}
+
+/// True if the body-rate matrix E = W^-1 (eqs 8-10) belongs to a pitch within kMinCosPitch of
+/// +-90 deg, where the Euler-angle model is singular. cos^2(pitch) = E(1,2)^2 + E(2,2)^2,
+/// without another cosine.
+inline bool euler_singular(const Mat3& e) noexcept {
+  return e(1, 2) * e(1, 2) + e(2, 2) * e(2, 2) < kMinCosPitch * kMinCosPitch;
+}
+
+/// The measured yaw made continuous across +-pi: each measurement adds its shortest-angle
+/// change, so a crossing of +-pi is a small step for a controller's filters and integrators.
+class ContinuousYaw {
+ public:
+  void reset(double measured_rad) noexcept {
+    previous_rad_ = measured_rad;
+    unwrapped_rad_ = measured_rad;
+  }
+  /// Takes the new measurement [rad]; returns the continuous yaw [rad].
+  double update(double measured_rad) noexcept {
+    unwrapped_rad_ += heli::math::wrap_pi(measured_rad - previous_rad_);
+    previous_rad_ = measured_rad;
+    return unwrapped_rad_;
+  }
+  double value() const noexcept { return unwrapped_rad_; }
+
+ private:
+  double previous_rad_{0.0};
+  double unwrapped_rad_{0.0};
+};
 
 }  // namespace heli::control
