@@ -44,6 +44,14 @@ if(HELI_BUILD_SERVICES)
   find_package(Threads REQUIRED)
   include(HeliIdl)
   add_subdirectory(idl)  # heli_idl: the DDS message types, generated into the build tree
+  # DDS-Security material (certificates, keys, signed governance and permissions) that every
+  # participant of the runs and tests reads: made once, kept across builds (make_pki.sh is
+  # idempotent and says so only when it makes something).
+  set(HELI_SECURITY_DIR ${CMAKE_BINARY_DIR}/security)
+  add_custom_target(heli_security_material ALL
+    COMMAND ${HELI_DEPLOY_DIR}/security/make_pki.sh ${HELI_SECURITY_DIR}
+    COMMENT "DDS-Security material in ${HELI_SECURITY_DIR}"
+    VERBATIM)
 endif()
 
 add_subdirectory(common)

@@ -58,6 +58,7 @@ if(HELI_BUILD_SERVICES)
   add_subdirectory(unit/runtime)     # heli_runtime: loop statistics, pacer, logging, options
   add_subdirectory(integration/dds)  # two-process publish/subscribe on udp_loopback and shm
   add_subdirectory(integration/distributed)  # heli-launch runs vs heli-sim
+  add_subdirectory(integration/security)  # DDS-Security: intruders refused, insecure runs exposed
   add_subdirectory(service)          # service binaries: smoke tests (heartbeat, SIGTERM, /dev/shm)
   add_subdirectory(integration/bench)  # heli-bench --quick: structure and sanity of its report
   add_subdirectory(deploy)  # compose files: validated by docker-compose, profiles they name

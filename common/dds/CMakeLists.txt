@@ -4,6 +4,7 @@
 add_library(heli_dds STATIC
   src/conversions.cpp
   src/participant.cpp
+  src/security.cpp
   src/endpoint.cpp
   src/thread_fault.cpp
   src/wait_set.cpp)

@@ -11,5 +11,9 @@ version: "3.9"
 services:
   plant:
     command: ["sh", "-c", "exec heli-plant-linear $$HELI_ARGS"]
+    # The bridge's own identity (the plant's rights): make_pki.sh issue DIR NAME plant for a
+    # real one, and mount its hosts/NAME/ here.
+    volumes:
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/bridge:/security:ro
     # image: localhost/heli-bridge:latest
     # devices: ["/dev/ttyUSB0:/dev/ttyUSB0"]

@@ -26,26 +26,35 @@ x-args: &args >-
   --domain ${HELI_DOMAIN:-42}
   --run-id ${HELI_RUN_ID:-1}
   --profile ${HELI_PROFILE:-shm}
+  --security ${HELI_SECURITY:-auto}
+  --security-dir /security
 
 services:
   plant:
     <<: *heli
     command: ["sh", "-c", "exec heli-plant $$HELI_ARGS"]
     environment: {HELI_ARGS: *args}
+    volumes:
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/plant:/security:ro
   sensors:
     <<: *heli
     command: ["sh", "-c", "exec heli-sensors $$HELI_ARGS"]
     environment: {HELI_ARGS: *args}
+    volumes:
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/sensors:/security:ro
   controller:
     <<: *heli
     command: ["sh", "-c", "exec heli-controller $$HELI_ARGS"]
     environment: {HELI_ARGS: *args}
+    volumes:
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/controller:/security:ro
   supervisor:
     <<: *heli
     command: ["sh", "-c", "exec heli-supervisor $$HELI_ARGS --out /out"]
     environment: {HELI_ARGS: *args}
     volumes:
       - ${HELI_OUT_DIR:-heli-out}:/out
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/supervisor:/security:ro
 
 volumes:
   heli-out:

@@ -11,7 +11,9 @@
 # HELI_PROFILE (compose_bridge: DDS discovery by multicast inside this network;
 # compose_bridge_ds: through the Discovery Server container, start it with
 # `--profile discovery-server`), BASE_IMAGE (debian:bookworm), HELI_OUT_DIR (a host folder
-# instead of the volume). Lowest latency: docker-compose.host.yml (host network, shared memory).
+# instead of the volume), HELI_SECURITY (auto = encrypt on this network; off, auth, sign),
+# HELI_PKI_DIR (build/security: deploy/security/make_pki.sh's folder; each container mounts only
+# its own identity's hosts/NAME/ subfolder, read-only). Lowest latency: docker-compose.host.yml (host network, shared memory).
 version: "3.9"
 
 x-heli: &heli
@@ -30,26 +32,35 @@ x-args: &args >-
   --domain ${HELI_DOMAIN:-42}
   --run-id ${HELI_RUN_ID:-1}
   --profile ${HELI_PROFILE:-compose_bridge}
+  --security ${HELI_SECURITY:-auto}
+  --security-dir /security
 
 services:
   plant:
     <<: *heli
     command: ["sh", "-c", "exec heli-plant $$HELI_ARGS"]
     environment: {HELI_ARGS: *args}
+    volumes:
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/plant:/security:ro
   sensors:
     <<: *heli
     command: ["sh", "-c", "exec heli-sensors $$HELI_ARGS"]
     environment: {HELI_ARGS: *args}
+    volumes:
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/sensors:/security:ro
   controller:
     <<: *heli
     command: ["sh", "-c", "exec heli-controller $$HELI_ARGS"]
     environment: {HELI_ARGS: *args}
+    volumes:
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/controller:/security:ro
   supervisor:
     <<: *heli
     command: ["sh", "-c", "exec heli-supervisor $$HELI_ARGS --out /out"]
     environment: {HELI_ARGS: *args}
     volumes:
       - ${HELI_OUT_DIR:-heli-out}:/out
+      - ${HELI_PKI_DIR:-../../build/security}/hosts/supervisor:/security:ro
   # Discovery Server (fastdds-tools) at a fixed address, for HELI_PROFILE=compose_bridge_ds.
   discovery:
     <<: *heli

@@ -5,6 +5,7 @@
 int main(int argc, char** argv) {
   heli::runtime::ServiceSpec spec;
   spec.name = "heli-controller";
+  spec.identity = "controller";
   spec.description =
       "heli-controller: the three-channel ADRC attitude controller (TD, ESO, NLSEF per channel,\n"
       "decoupled by G(x)^-1, paper eqs 20-24) as a DDS service. Reads heli/sensor_sample\n"

@@ -7,5 +7,6 @@ target_link_libraries(heli-bench PRIVATE heli_dds heli_runtime heli_probe
                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(heli-bench PRIVATE
   HELI_DEPLOY_DIR_DEFAULT="${HELI_DEPLOY_DIR}"
+  HELI_SECURITY_DIR_DEFAULT="${HELI_SECURITY_DIR}"
   HELI_BENCH_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_bench.py")
 heli_target_warnings(heli-bench)

@@ -30,6 +30,7 @@
 #include "heli/probe/latency_json.hpp"
 #include "heli/runtime/pacer.hpp"
 #include "heli/runtime/process.hpp"
+#include "heli/runtime/security_material.hpp"
 #include "ping_pong.hpp"
 #include "system_runs.hpp"
 
@@ -53,16 +54,25 @@ struct Transport {
   const char* label;        ///< for people
   const char* participant;  ///< profiles.xml participant profile ("" = plain UDP sockets)
   const char* qos;          ///< profiles.xml loop QoS profile
+  const char* security;     ///< DDS-Security level (heli/dds/security.hpp): off, auth, sign, ...
 };
 
+// The secure rows are the levels `--security auto` picks (auth on SHM, sign on UDP loopback)
+// plus encrypt on SHM, the price of keeping local users from reading the samples.
 constexpr Transport kTransports[] = {
-    {"udp_socket", "plain UDP socket, 127.0.0.1", "", ""},
+    {"udp_socket", "plain UDP socket, 127.0.0.1", "", "", "off"},
     {"dds_shm_datasharing", "Fast DDS, SHM transport, data-sharing", heli::dds::kProfileShm,
-     heli::dds::kQosLoopStream},
+     heli::dds::kQosLoopStream, "off"},
     {"dds_shm_copy", "Fast DDS, SHM transport, no data-sharing", heli::dds::kProfileShm,
-     heli::dds::kQosLoopStreamCopy},
+     heli::dds::kQosLoopStreamCopy, "off"},
     {"dds_udp_loopback", "Fast DDS, UDPv4 on 127.0.0.1", heli::dds::kProfileUdpLoopback,
-     heli::dds::kQosLoopStreamCopy},
+     heli::dds::kQosLoopStreamCopy, "off"},
+    {"dds_shm_datasharing_auth", "Fast DDS, SHM + data-sharing, security auth",
+     heli::dds::kProfileShm, heli::dds::kQosLoopStream, "auth"},
+    {"dds_shm_encrypt", "Fast DDS, SHM, security encrypt", heli::dds::kProfileShm,
+     heli::dds::kQosLoopStream, "encrypt"},
+    {"dds_udp_loopback_sign", "Fast DDS, UDPv4 on 127.0.0.1, security sign",
+     heli::dds::kProfileUdpLoopback, heli::dds::kQosLoopStreamCopy, "sign"},
 };
 
 /// The system runs' transports: a participant profile and loop QoS per DDS baseline.
@@ -70,12 +80,26 @@ struct SystemTransport {
   const char* name;  ///< the DDS baseline it is compared with
   const char* participant;
   const char* qos;
+  const char* security;
 };
 constexpr SystemTransport kSystemTransports[] = {
-    {"dds_shm_datasharing", heli::dds::kProfileShm, heli::dds::kQosLoopStream},
-    {"dds_shm_copy", heli::dds::kProfileShm, heli::dds::kQosLoopStreamCopy},
-    {"dds_udp_loopback", heli::dds::kProfileUdpLoopback, heli::dds::kQosLoopStreamCopy},
+    {"dds_shm_datasharing", heli::dds::kProfileShm, heli::dds::kQosLoopStream, "off"},
+    {"dds_shm_copy", heli::dds::kProfileShm, heli::dds::kQosLoopStreamCopy, "off"},
+    {"dds_udp_loopback", heli::dds::kProfileUdpLoopback, heli::dds::kQosLoopStreamCopy, "off"},
+    {"dds_shm_datasharing_auth", heli::dds::kProfileShm, heli::dds::kQosLoopStream, "auth"},
+    {"dds_shm_encrypt", heli::dds::kProfileShm, heli::dds::kQosLoopStream, "encrypt"},
+    {"dds_udp_loopback_sign", heli::dds::kProfileUdpLoopback, heli::dds::kQosLoopStreamCopy,
+     "sign"},
 };
+
+/// DDS-Security certificate name of both ping-pong processes (deploy/security/make_pki.sh).
+constexpr const char* kBenchIdentity = "bench";
+
+std::string transport_names() {
+  std::string names;
+  for (const Transport& t : kTransports) names += (names.empty() ? "" : ", ") + std::string(t.name);
+  return names;
+}
 
 /// Busy threads that load the machine during the benchmark (--load), stopped on destruction.
 class Load {
@@ -216,13 +240,23 @@ int main(int argc, char** argv) {
   std::string profiles = default_profiles_file();
   std::string role;
   int pinger_port = 0;
-  std::string echo_profile, echo_qos;
+  std::string echo_profile, echo_qos, echo_security;
+  std::string security_dir;
+  if (const char* env = std::getenv(heli::dds::kSecurityDirEnv); env != nullptr && env[0] != '\0') {
+    security_dir = env;
+  } else {
+    security_dir = HELI_SECURITY_DIR_DEFAULT;
+  }
   app.add_option("--out", out_dir, "output folder (default build/bench)");
   app.add_flag("--quick", quick, "1 s per run at 1000 Hz only (~20 s in all)");
   app.add_option("--duration", duration_s, "[s] per run (default 10, --quick 1)");
   app.add_option("--rates", rates, "[Hz] ping rates (default 100 500 1000; --quick 1000)");
   app.add_option("--transports", only,
-                 "subset of: udp_socket dds_shm_datasharing dds_shm_copy dds_udp_loopback");
+                 "subset of: " + transport_names() +
+                     " (the _auth, _sign, _encrypt rows run with that DDS-Security level)");
+  app.add_option("--security-dir", security_dir,
+                 "DDS-Security material of the secure rows (deploy/security/make_pki.sh; "
+                 "default: env HELI_SECURITY_DIR, else build/security)");
   app.add_option("--domain", domain, "DDS domain id (default 42)")->check(CLI::Range(0, 232));
   app.add_option("--profiles", profiles, "Fast DDS XML profiles file (default deploy's)");
   std::vector<std::string> parts{"baselines", "system"};
@@ -245,21 +279,29 @@ int main(int argc, char** argv) {
   app.add_option("--pinger-port", pinger_port, "internal")->group("");
   app.add_option("--echo-profile", echo_profile, "internal")->group("");
   app.add_option("--echo-qos", echo_qos, "internal")->group("");
+  app.add_option("--echo-security", echo_security, "internal")->group("");
   app.footer(
       "Exit codes: 0 done; 1 bad option; 2 a baseline or system run failed; 4 output not written.");
   CLI11_PARSE(app, argc, argv);
 
-  auto setup_for = [&](const std::string& participant, const std::string& qos) {
+  auto setup_for = [&](const std::string& participant, const std::string& qos,
+                       const std::string& security) {
     heli::bench::DdsSetup s;
     s.participant.profiles_file = profiles;
     s.participant.profile = participant;
     s.participant.domain_id = domain;
+    s.participant.security.level =
+        heli::dds::parse_security_level(security, participant, "--echo-security");
+    s.participant.security.dir = security_dir;
+    s.participant.security.identity = kBenchIdentity;
     s.qos_profile = qos;
     return s;
   };
   try {
     if (role == "udp-echo") return heli::bench::run_udp_echo(pinger_port);
-    if (role == "dds-echo") return heli::bench::run_dds_echo(setup_for(echo_profile, echo_qos));
+    if (role == "dds-echo") {
+      return heli::bench::run_dds_echo(setup_for(echo_profile, echo_qos, echo_security));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heli-bench echo: %s\n", e.what());
     return kExitRuntime;
@@ -291,10 +333,8 @@ int main(int argc, char** argv) {
   for (const std::string& o : only) {
     if (std::none_of(std::begin(kTransports), std::end(kTransports),
                      [&](const Transport& t) { return o == t.name; })) {
-      std::fprintf(stderr,
-                   "heli-bench: --transports: got '%s', accepted: udp_socket, "
-                   "dds_shm_datasharing, dds_shm_copy, dds_udp_loopback\n",
-                   o.c_str());
+      std::fprintf(stderr, "heli-bench: --transports: got '%s', accepted: %s\n", o.c_str(),
+                   transport_names().c_str());
       return kExitConfig;
     }
   }
@@ -359,6 +399,7 @@ int main(int argc, char** argv) {
         }
         r.profile = st.participant;
         r.loop_qos = st.qos;
+        r.security = st.security;
         r.mode = mode;
         r.rate_hz = rate;
         r.scenario = sc.string();
@@ -371,6 +412,7 @@ int main(int argc, char** argv) {
   heli::bench::SystemSetup sys_setup;
   sys_setup.launch_exe = (fs::path(bins) / "heli-launch").string();
   sys_setup.profiles_file = profiles;
+  sys_setup.security_dir = security_dir;
   sys_setup.domain = domain;
   sys_setup.out_dir = out_dir;
   sys_setup.rt_priority = rt_priority;
@@ -379,6 +421,15 @@ int main(int argc, char** argv) {
     return kExitConfig;
   }
 
+  try {
+    for (const Transport* t : transports) {
+      heli::runtime::ensure_security_material(
+          heli::dds::parse_security_level(t->security, t->participant, "transport"), security_dir);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "heli-bench: %s\n", e.what());
+    return kExitRuntime;
+  }
   const Load load(load_threads);
   const std::size_t total =
       (want_baselines ? transports.size() * rates.size() : 0) + system_runs.size();
@@ -404,8 +455,9 @@ int main(int argc, char** argv) {
         } else {
           recs = heli::bench::run_dds_pinger(
               {exe, "--role", "dds-echo", "--echo-profile", t->participant, "--echo-qos", t->qos,
-               "--domain", std::to_string(domain), "--profiles", profiles},
-              setup_for(t->participant, t->qos), plan, &cost);
+               "--echo-security", t->security, "--security-dir", security_dir, "--domain",
+               std::to_string(domain), "--profiles", profiles},
+              setup_for(t->participant, t->qos, t->security), plan, &cost);
         }
         write_csv(fs::path(out_dir) / (run + ".csv"), recs);
       } catch (const std::exception& e) {
@@ -418,6 +470,7 @@ int main(int argc, char** argv) {
       fig["run"] = run;
       fig["transport"] = t->name;
       fig["transport_label"] = t->label;
+      fig["security"] = t->security;
       fig["participant_profile"] = t->participant;
       fig["qos_profile"] = t->qos;
       fig["rate_hz"] = rate;

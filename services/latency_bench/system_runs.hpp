@@ -16,6 +16,7 @@ struct SystemRun {
   std::string label;        ///< for people
   std::string profile;      ///< participant profile (shm, udp_loopback)
   std::string loop_qos;     ///< loop_stream or loop_stream_copy
+  std::string security;     ///< heli-launch --security: off, auth, sign, encrypt
   std::string mode;         ///< realtime or lockstep
   double rate_hz{1000.0};   ///< plant (= loop) rate [Hz]
   std::string scenario;     ///< scenario file
@@ -25,6 +26,7 @@ struct SystemRun {
 struct SystemSetup {
   std::string launch_exe;     ///< heli-launch
   std::string profiles_file;  ///< Fast DDS XML profiles
+  std::string security_dir;   ///< heli-launch --security-dir
   int domain{42};
   std::string out_dir;  ///< heli-bench's OUT; the run goes to OUT/system/<name>
   int rt_priority{0};   ///< heli-launch --rt-priority (0: normal scheduler)

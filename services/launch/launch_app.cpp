@@ -16,6 +16,7 @@
 
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/process.hpp"
+#include "heli/runtime/security_material.hpp"
 
 namespace heli::launch {
 namespace {
@@ -96,6 +97,20 @@ int run_launch(const LaunchOptions& o) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 
+  if (o.common.security_level == dds::SecurityLevel::kOff) {
+    log->warn("{}", runtime::security_off_warning());
+  }
+  try {
+    if (runtime::ensure_security_material(o.common.security_level, o.common.security_dir)) {
+      log->info("DDS-Security material made in {}", o.common.security_dir);
+    }
+  } catch (const std::runtime_error& e) {
+    log->error("{}", e.what());
+    return runtime::kExitRuntime;
+  }
+  log->info("run id {} (DDS partition {}), domain {}, profile {}, DDS-Security {} ({})",
+            o.common.run_id, runtime::run_partition(o.common.run_id), o.common.domain_id,
+            o.common.profile, dds::to_string(o.common.security_level), o.common.security_dir);
   const std::string bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
   std::string plant_exe;
   try {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "heli/runtime/security_material.hpp"
 #include "launch_app.hpp"
 
 int main(int argc, char** argv) {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     heli::runtime::resolve(o.common);
+    if (!o.common.run_id_given) o.common.run_id = heli::runtime::random_run_id();
     if (!(o.startup_timeout_s > 0.0)) {
       throw std::invalid_argument("--startup-timeout: got " + std::to_string(o.startup_timeout_s) +
                                   ", accepted: > 0 [s]");

@@ -5,6 +5,7 @@
 int main(int argc, char** argv) {
   heli::runtime::ServiceSpec spec;
   spec.name = "heli-plant";
+  spec.identity = "plant";
   spec.description =
       "heli-plant: the 'true' helicopter (6-DOF rigid body, flapping, servos; RK4 at the\n"
       "scenario's plant_rate_hz [Hz]) under the scenario's disturbances, as a DDS service.\n"

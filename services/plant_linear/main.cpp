@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   std::string model_file = default_model_file();
   heli::runtime::ServiceSpec spec;
   spec.name = "heli-plant-linear";
+  spec.identity = "bridge";
   spec.description =
       "heli-plant-linear: a second, independent plant serving the plant contract\n"
       "(docs/hil-contract.md) the way a hardware bridge would: the helicopter's attitude\n"

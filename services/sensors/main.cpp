@@ -5,6 +5,7 @@
 int main(int argc, char** argv) {
   heli::runtime::ServiceSpec spec;
   spec.name = "heli-sensors";
+  spec.identity = "sensors";
   spec.description =
       "heli-sensors: the IMU (gyro [rad/s], accelerometer [m/s^2]) and AHRS (ZYX Euler [rad])\n"
       "emulation of the scenario's sensor file (noise, bias, decimation, delay, dropouts) as a\n"

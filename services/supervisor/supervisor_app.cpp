@@ -48,6 +48,9 @@
 namespace heli::supervisor {
 namespace {
 
+/// DDS-Security certificate name of the supervisor (deploy/security/make_pki.sh).
+constexpr const char* kIdentity = "supervisor";
+
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 
@@ -160,6 +163,9 @@ class Supervisor {
   void publish_status(dds::RunState s, dds::Failsafe f);
   bool wait_for_services();
   bool serve_until(const std::function<bool()>& done, double timeout_s);
+  /// "topic: N writers (GUIDs)" for every loop topic with more than its one writer (a stale
+  /// process of this run id, or an intruder), "" when there is none.
+  std::string second_writers() const;
   bool wait_for_matches();
   bool wait_for_armed();
   /// The run loop; returns the exit code the run deserves so far.
@@ -255,9 +261,21 @@ void Supervisor::setup() {
   runtime::set_rt_priority(o_.common.rt_priority);  // throws naming --rt-priority
   ws_ = std::make_unique<dds::WaitSet>();
   signals_ = std::make_unique<dds::StopSignals>(*ws_);  // before the participant (wait_set.hpp)
-  participant_ = std::make_unique<dds::Participant>(runtime::participant_options(o_.common));
-  log_->info("DDS participant: domain {}, profile '{}' ({})", participant_->domain_id(),
-             participant_->profile(), o_.common.profiles_file);
+  dds::ParticipantOptions popts = runtime::participant_options(o_.common);
+  if (popts.security.identity.empty()) popts.security.identity = kIdentity;
+  popts.on_refused = [log = log_](const std::string& guid) {
+    log->warn("DDS-Security refused participant {} (failed authentication or access control)",
+              guid);
+  };
+  if (o_.common.security_level == dds::SecurityLevel::kOff) {
+    log_->warn("{}", runtime::security_off_warning());
+  }
+  participant_ = std::make_unique<dds::Participant>(popts);
+  log_->info(
+      "DDS participant: domain {}, profile '{}' ({}), partition {}, DDS-Security {} "
+      "(identity '{}', {})",
+      participant_->domain_id(), participant_->profile(), o_.common.profiles_file, popts.partition,
+      dds::to_string(participant_->security_level()), popts.security.identity, popts.security.dir);
   if (!dds::reader_profile_exists(kQosRecord)) {
     if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_string(
             kRecordProfileXml.c_str(), kRecordProfileXml.size()) != ReturnCode_t::RETCODE_OK) {
@@ -468,6 +486,11 @@ bool Supervisor::wait_for_matches() {
   };
   if (serve_until(all, o_.match_timeout_s)) {
     log_->info("all loop topics matched after {:.3f} s", seconds_since(start));
+    if (const std::string extra = second_writers(); !extra.empty()) {
+      log_->error("refusing to run: a second writer on a loop topic of run {}: {}",
+                  o_.common.run_id, extra);
+      return false;
+    }
     return true;
   }
   if (interrupted_) return false;
@@ -554,8 +577,25 @@ void Supervisor::drain_loop_topics() {
 // sensors' writes to its readers (a data-sharing lock the dead reader held times out after 1 s
 // per write, WriterCore::write), so both heartbeats can lapse in the same poll and the first in
 // kWatched order need not be the cause.
+std::string Supervisor::second_writers() const {
+  const std::pair<const char*, const dds::ReaderCounters*> loop[] = {
+      {dds::kTopicPlantState, &plant_reader_->counters()},
+      {dds::kTopicSensorSample, &sensor_reader_->counters()},
+      {dds::kTopicActuatorCommand, &command_reader_->counters()},
+      {dds::kTopicControllerTelemetry, &telemetry_reader_->counters()}};
+  std::string all;
+  for (const auto& [topic, c] : loop) {
+    const std::int32_t n = c->matched.load();
+    if (n <= 1) continue;
+    all += (all.empty() ? "" : "; ") + std::string(topic) + ": " + std::to_string(n) +
+           " writers (" + c->matched_writers() + ")";
+  }
+  return all;
+}
+
 std::optional<std::string> Supervisor::watch_failure() {
-  std::string reasons;
+  std::string reasons = second_writers();
+  if (!reasons.empty()) reasons = "second writer on a loop topic: " + reasons;
   for (const Watch& w : watches_) {
     std::string why;
     if (w.not_alive_seen > w.not_alive_baseline) {
@@ -736,6 +776,10 @@ int Supervisor::write_outputs() {
       j["abort_reason"] = oc.divergence_reason;
     }
     j["timing"] = timing_json();
+    j["security"] = {{"level", dds::to_string(participant_->security_level())},
+                     {"run_id", o_.common.run_id},
+                     {"partition", runtime::run_partition(o_.common.run_id)},
+                     {"refused_participants", participant_->refused_participants()}};
     report::write_json((out / "summary.json").string(), j);
   } catch (const std::exception& e) {
     log_->error("{}", e.what());

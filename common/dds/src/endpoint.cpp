@@ -1,8 +1,10 @@
 #include "heli/dds/endpoint.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "heli/dds/thread_fault.hpp"
@@ -72,6 +74,9 @@ void WriterListener::on_liveliness_lost(fdds::DataWriter*, const fdds::Livelines
 void ReaderListener::on_subscription_matched(fdds::DataReader*,
                                              const fdds::SubscriptionMatchedStatus& s) {
   counters_.matched.store(s.current_count);
+  std::ostringstream guid;
+  guid << eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle);
+  counters_.writer_matched(guid.str(), s.current_count_change > 0);
 }
 
 void ReaderListener::on_requested_deadline_missed(fdds::DataReader*,
@@ -203,3 +208,21 @@ bool ReaderCore::take_next(void* sample) noexcept {
 }
 
 }  // namespace heli::dds::detail
+
+namespace heli::dds {
+
+std::string ReaderCounters::matched_writers() const {
+  const std::lock_guard<std::mutex> lock(writers_mutex_);
+  std::string all;
+  for (const std::string& w : writers_) all += (all.empty() ? "" : ", ") + w;
+  return all;
+}
+
+void ReaderCounters::writer_matched(const std::string& guid, bool is_matched) {
+  const std::lock_guard<std::mutex> lock(writers_mutex_);
+  const auto it = std::find(writers_.begin(), writers_.end(), guid);
+  if (is_matched && it == writers_.end()) writers_.push_back(guid);
+  if (!is_matched && it != writers_.end()) writers_.erase(it);
+}
+
+}  // namespace heli::dds

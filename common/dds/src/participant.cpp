@@ -12,6 +12,7 @@
 #include <fstream>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "heli/dds/thread_fault.hpp"
@@ -120,31 +121,62 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   if (!domain) {
     domain = domain_id_from_env();
   }
-  if (domain && (*domain < 0 || *domain > kMaxDomainId)) {
+  if (!domain) {
+    eprosima::fastrtps::ParticipantAttributes attr;
+    eprosima::fastrtps::xmlparser::XMLProfileManager::fillParticipantAttributes(options_.profile,
+                                                                                attr, false);
+    domain = static_cast<int>(attr.domainId);
+  }
+  if (*domain < 0 || *domain > kMaxDomainId) {
     throw std::invalid_argument("DDS domain id: got " + std::to_string(*domain) +
                                 ", accepted: [0, " + std::to_string(kMaxDomainId) + "]");
   }
+  // The qos is the profile's (transports, discovery) plus the security properties; it is passed
+  // whole, so the XML default profile plays no part (pitfall 4).
+  apply_security(options_.security, qos);
+  listener_.on_refused = options_.on_refused;
   install_thread_fault_guard();  // before Fast DDS starts its threads
-  // No participant listener: every writer and reader has its own (pitfall 1).
-  participant_ = domain ? factory->create_participant_with_profile(
-                              static_cast<fdds::DomainId_t>(*domain), options_.profile, nullptr,
-                              fdds::StatusMask::none())
-                        : factory->create_participant_with_profile(options_.profile, nullptr,
-                                                                   fdds::StatusMask::none());
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(*domain), qos,
+                                             &listener_, fdds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("DDS participant with profile '" + options_.profile +
-                             "': Fast DDS refused to create it (see the Fast DDS log above)");
+    throw std::runtime_error(
+        "DDS participant with profile '" + options_.profile + "' on domain " +
+        std::to_string(*domain) + ", security " + to_string(options_.security.level) +
+        (options_.security.level == SecurityLevel::kOff
+             ? std::string()
+             : " (identity '" + options_.security.identity + "' of " + options_.security.dir +
+                   ": a certificate, key or signed document that does not verify)") +
+        ": Fast DDS refused to create it (see the Fast DDS log above)");
   }
   domain_id_ = static_cast<int>(participant_->get_domain_id());
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT, nullptr,
-                                              fdds::StatusMask::none());
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT, nullptr,
-                                                fdds::StatusMask::none());
+  fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos sub_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (!options_.partition.empty()) {
+    pub_qos.partition().push_back(options_.partition.c_str());
+    sub_qos.partition().push_back(options_.partition.c_str());
+  }
+  publisher_ = participant_->create_publisher(pub_qos, nullptr, fdds::StatusMask::none());
+  subscriber_ = participant_->create_subscriber(sub_qos, nullptr, fdds::StatusMask::none());
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
     throw std::runtime_error("DDS participant '" + options_.profile +
                              "': cannot create its publisher/subscriber");
+  }
+}
+
+void Participant::Listener::onParticipantAuthentication(
+    fdds::DomainParticipant* /*participant*/,
+    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status !=
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
+    return;
+  }
+  refused.fetch_add(1);
+  if (on_refused) {
+    std::ostringstream guid;
+    guid << info.guid;
+    on_refused(guid.str());
   }
 }
 

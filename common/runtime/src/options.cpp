@@ -19,13 +19,15 @@ constexpr const char* kProfileComposeBridge = "compose_bridge";
 constexpr const char* kProfileComposeBridgeDs = "compose_bridge_ds";
 
 std::string default_profiles_file() {
-  if (const char* dir = std::getenv(kDeployDirEnv); dir != nullptr && dir[0] != '\0') {
-    return (std::filesystem::path(dir) / "dds" / "profiles.xml").string();
-  }
-  return (std::filesystem::path(HELI_DEPLOY_DIR_DEFAULT) / "dds" / "profiles.xml").string();
+  return (std::filesystem::path(deploy_dir()) / "dds" / "profiles.xml").string();
 }
 
 }  // namespace
+
+std::string deploy_dir() {
+  if (const char* dir = std::getenv(kDeployDirEnv); dir != nullptr && dir[0] != '\0') return dir;
+  return HELI_DEPLOY_DIR_DEFAULT;
+}
 
 const char* to_string(dds::ClockMode c) noexcept {
   switch (c) {
@@ -67,8 +69,26 @@ void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {
   app.add_option("--profiles", o.profiles_file,
                  "Fast DDS XML profiles file (default: $HELI_DEPLOY_DIR/dds/profiles.xml, else "
                  "the source tree's deploy/dds/profiles.xml)");
-  app.add_option("--run-id", o.run_id, "run id; mode commands carrying another run id are ignored")
+  app.add_option("--run-id", o.run_id,
+                 "run id: the services of one run share it, and endpoints match only within "
+                 "their run's DDS partition heli.run.<id> (heli-launch draws a random id when "
+                 "none is given; a service on its own uses 1)")
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.run_id_given = true; });
+  app.add_option("--security", o.security,
+                 "DDS-Security level (README, Security): auto (by profile: auth on shm, sign on "
+                 "udp_loopback, encrypt on lan and compose_*), off (plain DDS: anyone on the "
+                 "host or network can read and command the run), auth (authentication and "
+                 "access control), sign (auth + every message signed), encrypt (auth + every "
+                 "message encrypted); default: env HELI_SECURITY, else auto")
       ->capture_default_str();
+  app.add_option(
+      "--security-dir", o.security_dir,
+      "folder of certificates and signed documents made by "
+      "deploy/security/make_pki.sh (default: env HELI_SECURITY_DIR, else build/security)");
+  app.add_option("--identity", o.identity,
+                 "certificate name in the security folder (default: the program's own, e.g. "
+                 "plant; a HIL bridge uses one issued for it: make_pki.sh issue DIR NAME plant)");
   app.add_option("--log-level", o.log_level, std::string("log level: ") + kLogLevels)
       ->capture_default_str();
   app.add_option("--rt-priority", o.rt_priority,
@@ -156,6 +176,16 @@ void resolve(ServiceOptions& o) {
                                 ", accepted: 0 (normal scheduler) or 1.." +
                                 std::to_string(kMaxRtPriority) + " (SCHED_FIFO)");
   }
+  if (o.security == "auto") {
+    if (const char* env = std::getenv(dds::kSecurityEnv); env != nullptr && env[0] != '\0') {
+      o.security = env;
+    }
+  }
+  o.security_level = dds::parse_security_level(o.security, o.profile, "--security");
+  if (o.security_dir.empty()) {
+    const char* env = std::getenv(dds::kSecurityDirEnv);
+    o.security_dir = env != nullptr && env[0] != '\0' ? env : HELI_SECURITY_DIR_DEFAULT;
+  }
   if (o.profiles_file.empty()) o.profiles_file = default_profiles_file();
   if (!std::filesystem::is_regular_file(o.profiles_file)) {
     throw std::invalid_argument("--profiles: got \"" + o.profiles_file +
@@ -169,7 +199,20 @@ dds::ParticipantOptions participant_options(const ServiceOptions& o) {
   p.profiles_file = o.profiles_file;
   p.profile = o.profile;
   p.domain_id = o.domain_id;
+  p.partition = run_partition(o.run_id);
+  p.security.level = o.security_level;
+  p.security.dir = o.security_dir;
+  p.security.identity = o.identity;
   return p;
+}
+
+std::string run_partition(std::uint32_t run_id) {
+  return kRunPartitionPrefix + std::to_string(run_id);
+}
+
+std::string security_off_warning() {
+  return "DDS-Security is off (--security off / HELI_SECURITY=off): any process that reaches "
+         "this run's transport can read every topic and command the helicopter";
 }
 
 std::vector<std::string> common_args(const ServiceOptions& o) {
@@ -182,9 +225,11 @@ std::vector<std::string> common_args(const ServiceOptions& o) {
     d << std::setprecision(17) << o.duration_s;  // every service plans the same step count
     args.insert(args.end(), {"--duration", d.str()});
   }
-  args.insert(args.end(), {"--mode", o.mode, "--domain", std::to_string(o.domain_id), "--profile",
-                           o.profile, "--loop-qos", o.loop_qos, "--profiles", o.profiles_file,
-                           "--run-id", std::to_string(o.run_id), "--log-level", o.log_level});
+  args.insert(args.end(),
+              {"--mode", o.mode, "--domain", std::to_string(o.domain_id), "--profile", o.profile,
+               "--loop-qos", o.loop_qos, "--profiles", o.profiles_file, "--run-id",
+               std::to_string(o.run_id), "--log-level", o.log_level, "--security",
+               dds::to_string(o.security_level), "--security-dir", o.security_dir});
   if (o.rt_priority > 0) args.insert(args.end(), {"--rt-priority", std::to_string(o.rt_priority)});
   return args;
 }

@@ -41,7 +41,11 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
     std::fprintf(stderr, "%s: %s\n", spec.name.c_str(), e.what());
     return kExitConfig;
   }
+  if (opts.identity.empty()) opts.identity = spec.identity;
   auto log = make_logger(spec.name, opts.log_level);
+  if (opts.security_level == dds::SecurityLevel::kOff) {
+    log->warn("{}: {}", spec.name, security_off_warning());
+  }
   sim::RunInputs inputs;
   try {
     inputs = load_inputs(opts);
@@ -51,9 +55,10 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   }
   log->info(
       "{}: scenario '{}' ({}, {:.3f} s), {} mode, run id {}, domain {}, profile {}, loop QoS "
-      "{} ({})",
+      "{} ({}), DDS-Security {} (identity '{}', {})",
       spec.name, inputs.scenario.name, opts.scenario_file, inputs.scenario.duration_s, opts.mode,
-      opts.run_id, opts.domain_id, opts.profile, opts.loop_qos, opts.profiles_file);
+      opts.run_id, opts.domain_id, opts.profile, opts.loop_qos, opts.profiles_file,
+      dds::to_string(opts.security_level), opts.identity, opts.security_dir);
   if (!set_timer_slack()) log->warn("{}: timer slack not lowered (prctl refused)", spec.name);
   try {
     set_rt_priority(opts.rt_priority);  // before the participant: its threads inherit it
@@ -66,7 +71,12 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   try {
     dds::WaitSet ws;
     dds::StopSignals signals(ws);  // first: DDS threads inherit the blocked SIGINT/SIGTERM
-    dds::Participant participant(participant_options(opts));
+    dds::ParticipantOptions popts = participant_options(opts);
+    popts.on_refused = [log](const std::string& guid) {
+      log->warn("DDS-Security refused participant {} (failed authentication or access control)",
+                guid);
+    };
+    dds::Participant participant(popts);
     ServiceContext ctx{participant, ws, signals, opts, inputs, log};
     try {
       rc = body(ctx);

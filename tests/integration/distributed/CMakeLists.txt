@@ -32,4 +32,11 @@ add_dependencies(test_integration_distributed_no_alloc_services heli-launch heli
 set_tests_properties(integration.distributed.no_alloc_services PROPERTIES
                      RESOURCE_LOCK heli_dev_shm)
 
+# Two default runs at once (the default domain 42, which no other test uses; 147 for the solo
+# reference): each records its solo run.
+heli_add_test(integration.distributed.isolation SOURCES test_isolation.cpp)
+add_dependencies(test_integration_distributed_isolation heli-launch heli-supervisor heli-plant
+                 heli-sensors heli-controller)
+set_tests_properties(integration.distributed.isolation PROPERTIES RESOURCE_LOCK heli_dev_shm)
+
 heli_dds_sanitizer_env()

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 #include <thread>
 #include <utility>
@@ -81,6 +82,43 @@ inline std::string run_logs(const std::filesystem::path& launch_txt,
     all += std::string("--- ") + f + "\n" + slurp(out / f);
   }
   return all;
+}
+
+/// Two recordings (timeseries.csv) row by row, keyed by their first column (t_s). A supervisor
+/// starved of CPU leaves rows out (logged as incomplete), which is not a difference in what was
+/// flown; a difference in any row both hold is.
+struct RowComparison {
+  std::size_t rows_a{0};     ///< data rows of a
+  std::size_t rows_b{0};     ///< data rows of b
+  std::size_t common{0};     ///< rows with the same t_s in both
+  std::size_t differing{0};  ///< of those, rows whose text differs
+  std::string first_difference;
+};
+
+inline RowComparison compare_rows(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const auto rows = [](const std::filesystem::path& p) {
+    std::map<std::string, std::string> by_key;
+    std::ifstream in(p);
+    std::string line;
+    std::getline(in, line);  // header
+    by_key.emplace("header", line);
+    while (std::getline(in, line)) by_key.emplace(line.substr(0, line.find(',')), line);
+    return by_key;
+  };
+  const auto ra = rows(a);
+  const auto rb = rows(b);
+  RowComparison c;
+  c.rows_a = ra.size() - 1;
+  c.rows_b = rb.size() - 1;
+  for (const auto& [key, line] : ra) {
+    const auto it = rb.find(key);
+    if (it == rb.end()) continue;
+    ++c.common;
+    if (it->second != line) {
+      if (c.differing++ == 0) c.first_difference = "a: " + line + "\nb: " + it->second;
+    }
+  }
+  return c;
 }
 
 }  // namespace heli::test

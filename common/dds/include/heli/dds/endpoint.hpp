@@ -13,8 +13,10 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "heli/dds/participant.hpp"
 
@@ -37,6 +39,15 @@ struct ReaderCounters {
   std::atomic<std::uint64_t> sample_lost{0};           ///< [-] total, DDS status
   std::atomic<std::uint64_t> incompatible_qos{0};      ///< [-] writers refused for QoS
   std::atomic<std::int32_t> matched{0};                ///< [-] writers matched now
+
+  /// GUIDs of the writers matched now, comma-separated (names a second writer on a topic that
+  /// has one: a stale process or another run). Match events only, never the loop.
+  std::string matched_writers() const;
+  void writer_matched(const std::string& guid, bool matched);
+
+ private:
+  mutable std::mutex writers_mutex_;
+  std::vector<std::string> writers_;
 };
 
 namespace detail {

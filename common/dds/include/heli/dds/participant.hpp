@@ -6,15 +6,20 @@
 // Trap avoided (pitfall 4): the XML is loaded explicitly with load_XML_profiles_file (once per
 // file and process: loading a file twice is an error in 2.9) and the participant is created with
 // create_participant_with_profile; FASTRTPS_DEFAULT_PROFILES_FILE is never relied upon.
+#include <atomic>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "heli/dds/security.hpp"
 
 namespace heli::dds {
 
@@ -50,10 +55,19 @@ bool container_only_profile(const std::string& name) noexcept;
 /// integer in [0, kMaxDomainId].
 std::optional<int> domain_id_from_env();
 
+/// Called on a Fast DDS thread for every remote participant that failed authentication or
+/// access control: its GUID as text. Keep it short (it runs on the participant's listener thread).
+using RefusedParticipantHandler = std::function<void(const std::string& guid)>;
+
 struct ParticipantOptions {
   std::string profiles_file;     ///< path of deploy/dds/profiles.xml (or another profiles file)
   std::string profile{"shm"};    ///< participant profile name in that file
   std::optional<int> domain_id;  ///< overrides HELI_DOMAIN_ID, which overrides the profile's
+  SecurityOptions security;      ///< DDS-Security level, material folder and identity
+  /// DDS partition of the participant's publisher and subscriber: endpoints match only within
+  /// one partition, so two runs on one domain never exchange a sample. "" = the default one.
+  std::string partition;
+  RefusedParticipantHandler on_refused;  ///< optional
 };
 
 namespace detail {
@@ -93,6 +107,9 @@ class Participant {
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
   int domain_id() const { return domain_id_; }
+  SecurityLevel security_level() const { return options_.security.level; }
+  /// Remote participants refused so far (failed authentication or join access control).
+  std::uint64_t refused_participants() const { return listener_.refused.load(); }
   const std::string& profile() const { return options_.profile; }
 
   // Used by Writer / Reader (setup time only, not thread-safe).
@@ -100,7 +117,18 @@ class Participant {
   void detach(detail::Endpoint* e) noexcept;
 
  private:
+  /// Reports DDS-Security's verdict on each remote participant (Fast DDS calls it whatever the
+  /// status mask; every writer and reader keeps its own listener for the rest, pitfall 1).
+  struct Listener : eprosima::fastdds::dds::DomainParticipantListener {
+    void onParticipantAuthentication(
+        eprosima::fastdds::dds::DomainParticipant* participant,
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+    RefusedParticipantHandler on_refused;
+    std::atomic<std::uint64_t> refused{0};
+  };
+
   ParticipantOptions options_;
+  Listener listener_;
   int domain_id_{0};
   eprosima::fastdds::dds::DomainParticipant* participant_{nullptr};
   eprosima::fastdds::dds::Publisher* publisher_{nullptr};

@@ -24,8 +24,11 @@ constexpr int kExitOutput = 4;    ///< results could not be written
 
 /// Domain id used when neither --domain nor HELI_DOMAIN_ID is given (issue 3).
 constexpr int kDefaultDomainId = 42;
-/// Run id used when --run-id is not given.
+/// Run id of a service started on its own without --run-id (heli-launch draws a random one).
 constexpr std::uint32_t kDefaultRunId = 1;
+/// Prefix of the DDS partition of a run: every endpoint of run id N is in "heli.run.N", so two
+/// runs on one domain never match each other's endpoints.
+constexpr const char* kRunPartitionPrefix = "heli.run.";
 /// Environment variable naming the deploy/ folder (profiles.xml under dds/).
 constexpr const char* kDeployDirEnv = "HELI_DEPLOY_DIR";
 
@@ -40,11 +43,16 @@ struct ServiceOptions {
   double duration_s{0.0};                     ///< --duration [s]; 0 = the scenario's
   std::string stats_file;                     ///< --stats: loop stats JSON; "" = none
   int rt_priority{0};  ///< --rt-priority: SCHED_FIFO priority 1..99 of the process; 0 = normal
-  std::string profiles_file;                        ///< --profiles; "" = default
-  std::uint32_t run_id{kDefaultRunId};              ///< --run-id
-  std::string log_level{"info"};                    ///< --log-level
-  std::string out_dir;                              ///< --out (supervisor, launch only)
-  dds::ClockMode clock{dds::ClockMode::kLockstep};  ///< resolved from mode by resolve()
+  std::string profiles_file;            ///< --profiles; "" = default
+  std::uint32_t run_id{kDefaultRunId};  ///< --run-id
+  bool run_id_given{false};             ///< --run-id was on the line
+  std::string security{"auto"};  ///< --security (else HELI_SECURITY): auto|off|auth|sign|encrypt
+  std::string security_dir;      ///< --security-dir (else HELI_SECURITY_DIR, else build/security)
+  std::string identity;          ///< --identity: certificate name; "" = the program's own
+  dds::SecurityLevel security_level{dds::SecurityLevel::kOff};  ///< resolved by resolve()
+  std::string log_level{"info"};                                ///< --log-level
+  std::string out_dir;                                          ///< --out (supervisor, launch only)
+  dds::ClockMode clock{dds::ClockMode::kLockstep};              ///< resolved from mode by resolve()
 };
 
 /// Adds --scenario, --preset, --duration, --mode, --domain, --profile, --loop-qos, --profiles,
@@ -65,13 +73,24 @@ sim::RunInputs load_inputs(const ServiceOptions& o);
 /// "--domain: got 300, accepted: 0..232".
 void resolve(ServiceOptions& o);
 
-/// The participant options of a resolved ServiceOptions.
+/// The participant options of a resolved ServiceOptions: profile, domain, the run's partition
+/// (kRunPartitionPrefix + run id) and DDS-Security with identity `o.identity`.
 dds::ParticipantOptions participant_options(const ServiceOptions& o);
+
+/// The deploy/ folder: $HELI_DEPLOY_DIR, else the source tree's.
+std::string deploy_dir();
+
+/// The DDS partition of run `run_id`.
+std::string run_partition(std::uint32_t run_id);
+
+/// One terminal line when DDS-Security is off: what that exposes.
+std::string security_off_warning();
 
 /// The arguments that reproduce `o` on another service's command line (launcher use):
 /// --scenario, --preset (the resolved file, when one was given), --duration (when given),
 /// --mode, --domain, --profile, --loop-qos, --profiles, --run-id, --log-level, --rt-priority
-/// (when > 0) (no --out, no --stats: each service gets its own file).
+/// (when > 0), --security (the resolved level), --security-dir (no --out, no --stats, no
+/// --identity: each service has its own).
 std::vector<std::string> common_args(const ServiceOptions& o);
 
 const char* to_string(dds::ClockMode c) noexcept;

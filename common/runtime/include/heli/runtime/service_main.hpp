@@ -30,6 +30,7 @@ using ServiceBody = std::function<int(ServiceContext&)>;
 
 struct ServiceSpec {
   std::string name;         ///< program and logger name, e.g. "heli-plant"
+  std::string identity;     ///< DDS-Security certificate name, e.g. "plant" (--identity overrides)
   std::string description;  ///< --help text (units where they apply)
   bool with_out{false};     ///< adds the required --out DIR option
   /// Adds the service's own options to the app (optional).

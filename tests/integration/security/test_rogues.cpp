@@ -1,0 +1,196 @@
+// integration.security.rogues: intruders joining a run while it flies (domains 170-173).
+//
+// Three rogues (heli-rogue: reads plant state and mode commands of any run, writes a hard lateral
+// cyclic for every step it sees and mode = stop once it knows the run id) join a lockstep run of
+// the paper scenario with the default security (auto: auth on shared memory):
+//   - without a certificate,
+//   - with a certificate of another CA (a second make_pki.sh folder),
+//   - with a valid certificate (the sensors') that has no right to write heli/actuator_command or
+//     heli/mode_command.
+// None of their samples may reach a service: the recording is byte-identical to the same run
+// without them, the run completes, and the supervisor logs the refused participants. The same
+// rogue without a certificate against a run with --security off must succeed (it reads the run
+// and changes what is flown, or stops it), which proves the attack is real.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "../distributed/launch_process.hpp"
+
+namespace heli::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenario = kDeploy + "/scenarios/paper.yaml";
+const std::string kProfiles = kDeploy + "/dds/profiles.xml";
+const std::string kMakePki = kDeploy + "/security/make_pki.sh";
+const std::string kRogue = std::string(HELI_TEST_BIN_DIR) + "/heli-rogue";
+/// [s] the rogues' own safety limit; they stop when the test creates their stop file.
+constexpr const char* kRogueMaxS = "120";
+
+struct Rogue {
+  std::string name;
+  std::vector<std::string> args;
+  pid_t pid{-1};
+};
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("heli_security_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<std::string> launch_args(const fs::path& out, const std::string& domain,
+                                     const std::string& security) {
+  return {"--scenario", kScenario, "--mode",     "lockstep", "--out",     out.string(),
+          "--domain",   domain,    "--security", security,   "--no-plots"};
+}
+
+void start(Rogue& r, const std::string& domain, const fs::path& dir) {
+  std::vector<std::string> args{"--domain",   domain,     "--profiles",  kProfiles,
+                                "--duration", kRogueMaxS, "--stop-file", (dir / "stop").string()};
+  args.insert(args.end(), r.args.begin(), r.args.end());
+  r.pid = spawn_process(kRogue, args, dir / (r.name + ".json"));
+  ASSERT_GT(r.pid, 0) << r.name;
+}
+
+nlohmann::json finish(Rogue& r, const fs::path& dir) {
+  EXPECT_EQ(wait_process(r.pid, std::chrono::seconds(60), std::chrono::seconds(5)), 0) << r.name;
+  const std::string text = slurp(dir / (r.name + ".json"));
+  const auto line = text.rfind('{');
+  if (line == std::string::npos) {
+    ADD_FAILURE() << r.name << " printed no report: " << text;
+    return nlohmann::json::object();
+  }
+  return nlohmann::json::parse(text.substr(line));
+}
+
+/// Every row both recordings hold is identical, and they hold most rows: what was flown is the
+/// same (heli::test::compare_rows: a starved supervisor may leave rows out).
+void expect_same_flight(const fs::path& a, const fs::path& b) {
+  const RowComparison c = compare_rows(a, b);
+  EXPECT_EQ(c.differing, 0U) << c.first_difference;
+  EXPECT_GT(c.common, c.rows_a / 2) << "rows: " << c.rows_a << " and " << c.rows_b;
+  EXPECT_GT(c.common, c.rows_b / 2) << "rows: " << c.rows_a << " and " << c.rows_b;
+}
+
+std::uint64_t count(const nlohmann::json& j, const char* key) {
+  return j.contains(key) ? j[key].get<std::uint64_t>() : 0U;
+}
+
+class Rogues : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // The run's material is the build's (heli_security_material); the other CA is made here.
+    other_ca_ = fresh_dir("other_ca") / "pki";
+    ASSERT_EQ(std::system((kMakePki + " " + other_ca_.string() + " 2>/dev/null").c_str()), 0);
+    solo_ = fresh_dir("solo");
+    ASSERT_EQ(run_launch(launch_args(solo_, "170", "auto"), solo_ / "launch.txt"), 0)
+        << run_logs(solo_ / "launch.txt", solo_);
+  }
+  static inline fs::path other_ca_;
+  static inline fs::path solo_;
+};
+
+TEST_F(Rogues, NoneOfThreeIntrudersReachesASecureRun) {
+  // GIVEN a secure run (default security) and three intruders started before it
+  const fs::path dir = fresh_dir("attacked");
+  std::vector<Rogue> rogues{
+      {"no_certificate", {"--security", "off"}},
+      {"other_ca",
+       {"--security", "auth", "--security-dir", other_ca_.string(), "--identity", "controller"}},
+      {"no_permission",
+       {"--security", "auth", "--security-dir", std::string(HELI_SECURITY_DIR), "--identity",
+        "sensors"}}};
+  for (Rogue& r : rogues) start(r, "171", dir);
+
+  // WHEN the run flies with them on its domain
+  const int rc = run_launch(launch_args(dir / "run", "171", "auto"), dir / "launch.txt");
+  std::ofstream(dir / "stop").put('\n');
+  std::vector<nlohmann::json> reports;
+  for (Rogue& r : rogues) reports.push_back(finish(r, dir));
+
+  // THEN it completes exactly as without them
+  ASSERT_EQ(rc, 0) << run_logs(dir / "launch.txt", dir / "run");
+  EXPECT_TRUE(contains(slurp(dir / "run" / "summary.json"), "\"status\": \"completed\""));
+  expect_same_flight(solo_ / "timeseries.csv", dir / "run" / "timeseries.csv");
+  // AND the intruders without a valid identity read nothing and matched no reader
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& j = reports[i];
+    SCOPED_TRACE(rogues[i].name + ": " + j.dump());
+    EXPECT_EQ(count(j, "plant_states_read"), 0U);
+    EXPECT_EQ(count(j, "mode_commands_read"), 0U);
+    EXPECT_EQ(count(j, "run_status_read"), 0U);
+    EXPECT_EQ(count(j, "command_readers_matched_max"), 0U);
+    EXPECT_EQ(count(j, "mode_readers_matched_max"), 0U);
+  }
+  // AND the valid identity could not create a writer on the two topics it has no right to
+  const auto& np = reports[2];
+  SCOPED_TRACE("no_permission: " + np.dump());
+  ASSERT_TRUE(np.contains("writers_refused"));
+  EXPECT_NE(np["writers_refused"].get<std::string>().find("heli/actuator_command"),
+            std::string::npos);
+  EXPECT_NE(np["writers_refused"].get<std::string>().find("heli/mode_command"), std::string::npos);
+  EXPECT_EQ(count(np, "commands_written"), 0U);
+  EXPECT_EQ(count(np, "stop_written"), 0U);
+  // AND the supervisor logged the participants Fast DDS refused
+  EXPECT_TRUE(contains(slurp(dir / "run" / "supervisor.log"), "DDS-Security refused participant"))
+      << run_logs(dir / "launch.txt", dir / "run");
+}
+
+TEST_F(Rogues, TheSameIntruderReadsAndCommandsARunWithoutSecurity) {
+  // GIVEN a run with --security off and the intruder without a certificate, which starts
+  // commanding once the helicopter flies (after 2000 plant states)
+  const fs::path dir = fresh_dir("insecure_commands");
+  Rogue r{"no_certificate",
+          {"--security", "off", "--stop-attack", "false", "--write-after", "2000"}};
+  start(r, "172", dir);
+
+  // WHEN the run flies
+  const int rc = run_launch(launch_args(dir / "run", "172", "off"), dir / "launch.txt");
+  std::ofstream(dir / "stop").put('\n');
+  const nlohmann::json j = finish(r, dir);
+
+  // THEN the intruder read the plant and its commands reached the plant's reader
+  SCOPED_TRACE(j.dump());
+  EXPECT_GT(count(j, "plant_states_read"), 2000U);
+  EXPECT_GT(count(j, "commands_written"), 0U);
+  EXPECT_GT(count(j, "command_readers_matched_max"), 0U);
+  // AND the run did not complete as the run without it: the supervisor saw the second writer on
+  // heli/actuator_command (its last line of defence without security) and stopped the run
+  EXPECT_NE(rc, 0) << run_logs(dir / "launch.txt", dir / "run");
+  EXPECT_TRUE(contains(slurp(dir / "run" / "supervisor.log"), "heli/actuator_command: 2 writers"))
+      << run_logs(dir / "launch.txt", dir / "run");
+  // AND heli-launch warned that security was off
+  EXPECT_TRUE(contains(slurp(dir / "launch.txt"), "DDS-Security is off"));
+}
+
+TEST_F(Rogues, TheSameIntruderStopsARunWithoutSecurity) {
+  // GIVEN a run with --security off and the intruder without a certificate
+  const fs::path dir = fresh_dir("insecure_stop");
+  Rogue r{"no_certificate", {"--security", "off"}};
+  start(r, "173", dir);
+
+  // WHEN the run starts
+  const int rc = run_launch(launch_args(dir / "run", "173", "off"), dir / "launch.txt");
+  std::ofstream(dir / "stop").put('\n');
+  const nlohmann::json j = finish(r, dir);
+
+  // THEN the intruder learnt the run id, its mode = stop reached the services and the run did
+  // not complete
+  SCOPED_TRACE(j.dump());
+  EXPECT_GT(count(j, "mode_commands_read"), 0U);
+  EXPECT_EQ(count(j, "stop_written"), 1U);
+  EXPECT_GT(count(j, "mode_readers_matched_max"), 0U);
+  EXPECT_NE(rc, 0) << run_logs(dir / "launch.txt", dir / "run");
+}
+
+}  // namespace
+}  // namespace heli::test
