@@ -2,6 +2,8 @@
 # 102; unit.dds.conversions creates no participant. Every DDS test has its own ids so that tests
 # running in parallel never discover each other.
 heli_add_test(unit.dds.conversions SOURCES test_conversions.cpp LIBS heli_dds)
+# unit.dds.checked_type: the Readers' type support on payloads that do not decode (no participant).
+heli_add_test(unit.dds.checked_type SOURCES test_checked_type.cpp LIBS heli_dds)
 heli_add_test(unit.dds.profiles SOURCES test_profiles.cpp LIBS heli_dds)
 set_tests_properties(unit.dds.profiles PROPERTIES RESOURCE_LOCK heli_dev_shm)
 heli_add_test(unit.dds.thread_fault SOURCES test_thread_fault.cpp LIBS heli_dds)

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "heli/dds/checked_type.hpp"
 #include "heli/dds/participant.hpp"
 
 namespace heli::dds {
@@ -151,7 +152,8 @@ class Writer {
  public:
   Writer(Participant& p, const std::string& topic_name, const std::string& qos_profile,
          std::optional<double> deadline_s = std::nullopt)
-      : core_(p, topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()), qos_profile,
+      : core_(p, topic_name,
+              eprosima::fastdds::dds::TypeSupport(new CheckedPubSubType<PubSubType>()), qos_profile,
               deadline_s) {}
 
   /// Publishes one sample. False if Fast DDS refused it (counted). May block up to the
@@ -186,7 +188,8 @@ class Reader {
  public:
   Reader(Participant& p, const std::string& topic_name, const std::string& qos_profile,
          std::optional<double> deadline_s = std::nullopt)
-      : core_(p, topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()), qos_profile,
+      : core_(p, topic_name,
+              eprosima::fastdds::dds::TypeSupport(new CheckedPubSubType<PubSubType>()), qos_profile,
               deadline_s) {}
 
   /// The next unread sample, oldest first. False when there is none.
