@@ -167,6 +167,10 @@ std::string YamlNode::choice_or(const std::string& key, std::initializer_list<co
 void YamlNode::expect_only(std::initializer_list<const char*> known) const {
   if (!node_.IsMap()) fail("", "expected a mapping, got " + scalar_text(node_));
   for (const auto& kv : node_) {
+    // A list, mapping or empty key has no name: as<std::string>() would throw yaml-cpp's bare
+    // "bad conversion" past every loader.
+    if (!kv.first.IsScalar())
+      fail("", "got " + scalar_text(kv.first) + " as a key, accepted: field names");
     const std::string k = kv.first.as<std::string>();
     bool ok = false;
     std::string list;

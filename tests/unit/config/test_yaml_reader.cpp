@@ -68,5 +68,25 @@ TEST(YamlReader, GivenInfiniteOrChoice_WhenRead_ThenRejectedWithAcceptedValues) 
   EXPECT_DOUBLE_EQ(root.number_or("absent", 7.0), 7.0);
 }
 
+// Found by fuzz_helicopter / fuzz_study_plan: a list or mapping as a key made expect_only()
+// throw yaml-cpp's bare "bad conversion", without the file or the field.
+TEST(YamlReader, GivenKeyThatIsNotText_WhenCheckedForUnknownFields_ThenConfigErrorNamesFile) {
+  // GIVEN a mapping whose second key is a list and a file whose nested key is a mapping
+  const std::string path = temp_yaml("list_key.yaml", "rotor:\n  radius_m: 1\n  ? [1, 2]\n  : 3\n");
+  const YamlNode rotor = YamlNode::load_file(path).child("rotor");
+  const std::string map_path = temp_yaml("map_key.yaml", "? {a: 1}\n: 2\n");
+  const YamlNode map_root = YamlNode::load_file(map_path);
+  // WHEN the fields are checked THEN the error is a ConfigError naming the file, the path and
+  // what a key must be
+  std::string msg;
+  EXPECT_NO_THROW(msg = error_of([&] { rotor.expect_only({"radius_m"}); }));
+  EXPECT_NE(msg.find(path + ": rotor: got a list as a key, accepted: field names"),
+            std::string::npos)
+      << msg;
+  EXPECT_NO_THROW(msg = error_of([&] { map_root.expect_only({"a"}); }));
+  EXPECT_NE(msg.find(map_path + ": "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("got a mapping as a key"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace heli::config
