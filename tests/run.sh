@@ -3,6 +3,7 @@
 #   ./tests/run.sh                 release build in build/, all tests
 #   ./tests/run.sh --sanitize address   (or thread) instrumented build in build/sanitize-*/
 #   ./tests/run.sh -R unit.control      extra arguments go to ctest
+#   ./tests/run.sh --fuzz SECONDS       clang libFuzzer build in build/fuzz/, each fuzzer SECONDS
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../deploy/lib/common.sh"
 
@@ -17,6 +18,27 @@ if [ "${1:-}" = "--sanitize" ]; then
   dir="$HELI_ROOT/build/sanitize-$2"
   cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DHELI_SANITIZER=$san" -DHELI_BUILD_BENCHMARKS=OFF)
   shift 2
+fi
+
+if [ "${1:-}" = "--fuzz" ]; then
+  if ! [[ "${2:-}" =~ ^[1-9][0-9]*$ ]]; then
+    echo "tests/run.sh: --fuzz takes the seconds each fuzzer runs (a whole number >= 1), got '${2:-}'" >&2
+    exit 2
+  fi
+  HELI_PACKAGES+=(clang libclang-rt-14-dev)
+  heli_ensure_packages
+  dir="$HELI_ROOT/build/fuzz"
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    heli_log "configuring $dir"
+    cmake -S "$HELI_ROOT" -B "$dir" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DHELI_FUZZ=ON \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELI_BUILD_TESTS=OFF -DHELI_BUILD_BENCHMARKS=OFF >/dev/null
+  fi
+  heli_log "building the fuzzers in $dir"
+  cmake --build "$dir" --target heli_fuzzers -j "$(nproc)"
+  heli_log "fuzzing $2 s per target in $dir (crashes: $dir/tests/fuzz/crashes/)"
+  cd "$dir"
+  HELI_FUZZ_SECONDS="$2" ctest -L fuzz --output-on-failure -j "$(nproc)" "${@:3}"
+  exit
 fi
 
 HELI_PACKAGES+=("${HELI_TEST_PACKAGES[@]}")
