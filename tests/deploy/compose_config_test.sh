@@ -52,6 +52,20 @@ assert "heli-plant-linear" in cmd("plant"), cmd("plant")
 for s in ("sensors", "controller", "supervisor"):
     assert "heli-plant-linear" not in cmd(s) and ("heli-" + s) in cmd(s), (s, cmd(s))
 ' "$hil"
+# DDS-Security: each container mounts its own identity's host bundle only, read-only, and its
+# services read it; the HIL plant mounts the bridge's
+check "each service mounts only hosts/<its identity> read-only at /security" /usr/bin/python3 -c '
+import sys, yaml
+for text, plant_id in ((sys.argv[1], "plant"), (sys.argv[2], "bridge")):
+    doc = yaml.safe_load(text)
+    for s in ("plant", "sensors", "controller", "supervisor"):
+        ident = plant_id if s == "plant" else s
+        vols = [v for v in doc["services"][s].get("volumes", []) if "/security" in str(v)]
+        assert len(vols) == 1, (s, vols)
+        v = vols[0] if isinstance(vols[0], str) else "%s:%s:%s" % (vols[0]["source"], vols[0]["target"], "ro" if vols[0].get("read_only") else "rw")
+        assert v.endswith("/hosts/" + ident + ":/security:ro"), (s, v)
+        assert "--security-dir /security" in doc["services"][s]["environment"]["HELI_ARGS"], s
+' "$rendered" "$hil"
 # the scenario a compose run defaults to exists
 check "default scenario deploy/scenarios/paper.yaml exists" test -f "$root/deploy/scenarios/paper.yaml"
 exit $fail

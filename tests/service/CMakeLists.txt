@@ -25,5 +25,12 @@ set_tests_properties(service.controller.failsafe PROPERTIES RESOURCE_LOCK heli_d
 # Helper B: heli-supervisor tests (service.supervisor.smoke).
 include(${CMAKE_CURRENT_SOURCE_DIR}/supervisor.cmake)
 
+# The tests' own participants use the build's DDS-Security material, as the services do.
+foreach(t test_service_plant_smoke test_service_sensors_smoke test_service_controller_smoke
+          test_service_loop test_service_controller_failsafe)
+  target_compile_definitions(${t} PRIVATE HELI_SECURITY_DIR="${HELI_SECURITY_DIR}")
+  add_dependencies(${t} heli_security_material)
+endforeach()
+
 # ASan: the Fast DDS 2.9.1 sized-delete mismatch is turned off for this folder's tests only.
 heli_dds_sanitizer_env()

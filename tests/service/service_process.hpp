@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -23,15 +24,23 @@ namespace heli::test {
 inline const std::string kProfilesFile = std::string(HELI_DEPLOY_DIR) + "/dds/profiles.xml";
 inline const std::string kPaperScenario = std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml";
 
+/// The run id of a service started without --run-id (heli::runtime::kDefaultRunId).
+constexpr std::uint32_t kServiceRunId = 1;
+
 inline std::string service_binary(const std::string& name) {
   return std::string(HELI_BIN_DIR) + "/" + name;
 }
 
+/// The test's own participant, in the supervisor's role: the services' default security (auth
+/// on shm, the build's material) with the supervisor's identity, in the partition of run id 1
+/// (the id of a service started without --run-id).
 inline dds::ParticipantOptions test_participant(int domain) {
   dds::ParticipantOptions o;
   o.profiles_file = kProfilesFile;
   o.profile = "shm";
   o.domain_id = domain;
+  o.partition = std::string("heli.run.") + std::to_string(kServiceRunId);
+  o.security = {dds::SecurityLevel::kAuth, HELI_SECURITY_DIR, "supervisor"};
   return o;
 }
 

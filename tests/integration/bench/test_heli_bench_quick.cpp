@@ -86,8 +86,10 @@ TEST(HeliBenchQuick, GivenQuickMode_WhenRun_ThenEveryBaselineAndSystemRunReporte
     EXPECT_GT(cpu.at("wall_s").get<double>(), 0.5) << name;
   }
   EXPECT_EQ(seen, (std::set<std::string>{"udp_socket", "dds_shm_datasharing", "dds_shm_copy",
-                                         "dds_udp_loopback"}));
-  // ... and the system runs: three DDS transports in realtime and in lockstep
+                                         "dds_udp_loopback", "dds_shm_datasharing_auth",
+                                         "dds_shm_encrypt", "dds_udp_loopback_sign"}));
+  // ... and the system runs: six DDS transports (three with DDS-Security) in realtime and in
+  // lockstep
   std::set<std::string> runs;
   for (const auto& e : j.at("system")) {
     const std::string name = e.at("run");
@@ -121,10 +123,13 @@ TEST(HeliBenchQuick, GivenQuickMode_WhenRun_ThenEveryBaselineAndSystemRunReporte
           << name << " " << svc;
     }
   }
-  EXPECT_EQ(runs,
-            (std::set<std::string>{"dds_shm_datasharing/realtime", "dds_shm_copy/realtime",
-                                   "dds_udp_loopback/realtime", "dds_shm_datasharing/lockstep",
-                                   "dds_shm_copy/lockstep", "dds_udp_loopback/lockstep"}));
+  EXPECT_EQ(runs, (std::set<std::string>{
+                      "dds_shm_datasharing/realtime", "dds_shm_copy/realtime",
+                      "dds_udp_loopback/realtime", "dds_shm_datasharing/lockstep",
+                      "dds_shm_copy/lockstep", "dds_udp_loopback/lockstep",
+                      "dds_shm_datasharing_auth/realtime", "dds_shm_encrypt/realtime",
+                      "dds_udp_loopback_sign/realtime", "dds_shm_datasharing_auth/lockstep",
+                      "dds_shm_encrypt/lockstep", "dds_udp_loopback_sign/lockstep"}));
   // ... and every target judged on a measured figure
   ASSERT_EQ(j.at("targets").size(), 7U);
   for (const auto& t : j.at("targets")) {

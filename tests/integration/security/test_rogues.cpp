@@ -85,6 +85,35 @@ std::uint64_t count(const nlohmann::json& j, const char* key) {
   return j.contains(key) ? j[key].get<std::uint64_t>() : 0U;
 }
 
+struct Attack {
+  int rc{-1};           ///< heli-launch's exit code
+  nlohmann::json seen;  ///< the rogue's report
+};
+
+/// Starts the rogues, flies one lockstep run with `security` on `domain` into dir/run, stops them.
+std::vector<nlohmann::json> fly_with(std::vector<Rogue>& rogues, const std::string& domain,
+                                     const std::string& security, const fs::path& dir, int* rc) {
+  for (Rogue& r : rogues) start(r, domain, dir);
+  *rc = run_launch(launch_args(dir / "run", domain, security), dir / "launch.txt");
+  std::ofstream(dir / "stop").put('\n');
+  std::vector<nlohmann::json> reports;
+  for (Rogue& r : rogues) reports.push_back(finish(r, dir));
+  return reports;
+}
+
+/// One rogue without a certificate against a run with --security off.
+Attack insecure_attack(const std::string& name, std::vector<std::string> rogue_args,
+                       const std::string& domain) {
+  const fs::path dir = fresh_dir(name);
+  rogue_args.insert(rogue_args.begin(), {"--security", "off"});
+  std::vector<Rogue> rogues{{"no_certificate", rogue_args}};
+  Attack a;
+  a.seen = fly_with(rogues, domain, "off", dir, &a.rc).front();
+  EXPECT_TRUE(contains(slurp(dir / "launch.txt"), "DDS-Security is off"))
+      << "heli-launch did not warn that security was off";
+  return a;
+}
+
 class Rogues : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -109,13 +138,10 @@ TEST_F(Rogues, NoneOfThreeIntrudersReachesASecureRun) {
       {"no_permission",
        {"--security", "auth", "--security-dir", std::string(HELI_SECURITY_DIR), "--identity",
         "sensors"}}};
-  for (Rogue& r : rogues) start(r, "171", dir);
 
   // WHEN the run flies with them on its domain
-  const int rc = run_launch(launch_args(dir / "run", "171", "auto"), dir / "launch.txt");
-  std::ofstream(dir / "stop").put('\n');
-  std::vector<nlohmann::json> reports;
-  for (Rogue& r : rogues) reports.push_back(finish(r, dir));
+  int rc = -1;
+  const std::vector<nlohmann::json> reports = fly_with(rogues, "171", "auto", dir, &rc);
 
   // THEN it completes exactly as without them
   ASSERT_EQ(rc, 0) << run_logs(dir / "launch.txt", dir / "run");
@@ -148,48 +174,35 @@ TEST_F(Rogues, NoneOfThreeIntrudersReachesASecureRun) {
 TEST_F(Rogues, TheSameIntruderReadsAndCommandsARunWithoutSecurity) {
   // GIVEN a run with --security off and the intruder without a certificate, which starts
   // commanding once the helicopter flies (after 2000 plant states)
-  const fs::path dir = fresh_dir("insecure_commands");
-  Rogue r{"no_certificate",
-          {"--security", "off", "--stop-attack", "false", "--write-after", "2000"}};
-  start(r, "172", dir);
-
   // WHEN the run flies
-  const int rc = run_launch(launch_args(dir / "run", "172", "off"), dir / "launch.txt");
-  std::ofstream(dir / "stop").put('\n');
-  const nlohmann::json j = finish(r, dir);
+  const Attack a = insecure_attack("insecure_commands",
+                                   {"--stop-attack", "false", "--write-after", "2000"}, "172");
 
   // THEN the intruder read the plant and its commands reached the plant's reader
-  SCOPED_TRACE(j.dump());
-  EXPECT_GT(count(j, "plant_states_read"), 2000U);
-  EXPECT_GT(count(j, "commands_written"), 0U);
-  EXPECT_GT(count(j, "command_readers_matched_max"), 0U);
+  SCOPED_TRACE(a.seen.dump());
+  EXPECT_GT(count(a.seen, "plant_states_read"), 2000U);
+  EXPECT_GT(count(a.seen, "commands_written"), 0U);
+  EXPECT_GT(count(a.seen, "command_readers_matched_max"), 0U);
   // AND the run did not complete as the run without it: the supervisor saw the second writer on
   // heli/actuator_command (its last line of defence without security) and stopped the run
-  EXPECT_NE(rc, 0) << run_logs(dir / "launch.txt", dir / "run");
-  EXPECT_TRUE(contains(slurp(dir / "run" / "supervisor.log"), "heli/actuator_command: 2 writers"))
-      << run_logs(dir / "launch.txt", dir / "run");
-  // AND heli-launch warned that security was off
-  EXPECT_TRUE(contains(slurp(dir / "launch.txt"), "DDS-Security is off"));
+  EXPECT_NE(a.rc, 0);
+  const fs::path log =
+      fs::temp_directory_path() / "heli_security_insecure_commands" / "run" / "supervisor.log";
+  EXPECT_TRUE(contains(slurp(log), "heli/actuator_command: 2 writers")) << slurp(log);
 }
 
 TEST_F(Rogues, TheSameIntruderStopsARunWithoutSecurity) {
   // GIVEN a run with --security off and the intruder without a certificate
-  const fs::path dir = fresh_dir("insecure_stop");
-  Rogue r{"no_certificate", {"--security", "off"}};
-  start(r, "173", dir);
-
   // WHEN the run starts
-  const int rc = run_launch(launch_args(dir / "run", "173", "off"), dir / "launch.txt");
-  std::ofstream(dir / "stop").put('\n');
-  const nlohmann::json j = finish(r, dir);
+  const Attack a = insecure_attack("insecure_stop", {}, "173");
 
   // THEN the intruder learnt the run id, its mode = stop reached the services and the run did
   // not complete
-  SCOPED_TRACE(j.dump());
-  EXPECT_GT(count(j, "mode_commands_read"), 0U);
-  EXPECT_EQ(count(j, "stop_written"), 1U);
-  EXPECT_GT(count(j, "mode_readers_matched_max"), 0U);
-  EXPECT_NE(rc, 0) << run_logs(dir / "launch.txt", dir / "run");
+  SCOPED_TRACE(a.seen.dump());
+  EXPECT_GT(count(a.seen, "mode_commands_read"), 0U);
+  EXPECT_EQ(count(a.seen, "stop_written"), 1U);
+  EXPECT_GT(count(a.seen, "mode_readers_matched_max"), 0U);
+  EXPECT_NE(a.rc, 0);
 }
 
 }  // namespace
