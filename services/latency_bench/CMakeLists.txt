@@ -3,7 +3,7 @@
 # system itself (heli-launch per transport, rate and clock mode, each service's loop probe),
 # compared in one run; plots with plot_bench.py.
 add_executable(heli-bench heli_bench.cpp ping_pong.cpp system_runs.cpp)
-target_link_libraries(heli-bench PRIVATE heli_dds heli_runtime heli_probe
+target_link_libraries(heli-bench PRIVATE heli_dds heli_runtime heli_probe heli_report heli_cli
                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(heli-bench PRIVATE
   HELI_DEPLOY_DIR_DEFAULT="${HELI_DEPLOY_DIR}"

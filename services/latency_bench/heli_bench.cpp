@@ -25,9 +25,11 @@
 #include <thread>
 #include <vector>
 
+#include "cli_parse.hpp"
 #include "heli/dds/topics.hpp"
 #include "heli/metrics/latency.hpp"
 #include "heli/probe/latency_json.hpp"
+#include "heli/report/out_dir.hpp"
 #include "heli/runtime/pacer.hpp"
 #include "heli/runtime/process.hpp"
 #include "ping_pong.hpp"
@@ -247,7 +249,7 @@ int main(int argc, char** argv) {
   app.add_option("--echo-qos", echo_qos, "internal")->group("");
   app.footer(
       "Exit codes: 0 done; 1 bad option; 2 a baseline or system run failed; 4 output not written.");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = heli::tools::parse_command_line(app, argc, argv)) return *rc;
 
   auto setup_for = [&](const std::string& participant, const std::string& qos) {
     heli::bench::DdsSetup s;
@@ -298,11 +300,13 @@ int main(int argc, char** argv) {
       return kExitConfig;
     }
   }
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "heli-bench: --out %s: cannot create folder: %s\n", out_dir.c_str(),
-                 ec.message().c_str());
+  try {
+    // The run folders under system/ are heli-launch's, which clears its own files in each.
+    heli::report::prepare_out_dir(
+        out_dir, {"bench.json", "bench.md", "plot_bench.log", "latency_cdf.png", "latency_hist.png",
+                  "jitter.png", "udp_socket_*hz.csv", "dds_*hz.csv"});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "heli-bench: --out: %s\n", e.what());
     return kExitOutput;
   }
 

@@ -3,17 +3,23 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "heli/probe/loop_probe.hpp"
+#include "heli/report/out_dir.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/process.hpp"
 
@@ -25,17 +31,27 @@ using Clock = std::chrono::steady_clock;
 /// Poll period of the child watch: exit codes need no faster reaction.
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr int kSignalExitBase = 128;  // shell convention: killed by signal N -> 128 + N
+// The supervisor last: its code is the run's verdict, checked first at the end.
+constexpr const char* kServices[] = {"plant", "sensors", "controller", "supervisor"};
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
   g_stop_signal = sig;
 }
 
+/// Exit codes after which a service's log holds the reason (bad input, a service that did not
+/// start, results not written); 3 (failsafe, criteria) is the supervisor's own verdict.
+constexpr int kExplainedCodes[] = {runtime::kExitConfig, runtime::kExitRuntime,
+                                   runtime::kExitOutput};
+/// [bytes] read from the end of a service's log to find its last error line.
+constexpr std::streamoff kLogTailBytes = 64 * 1024;
+
 struct Child {
   std::string name;
   pid_t pid{-1};
   bool running{false};
   int exit_code{0};
+  std::string log_file;  ///< its stdout and stderr
 };
 
 std::string default_bin_dir() {
@@ -52,8 +68,17 @@ bool reap(Child& c, spdlog::logger& log) {
   if (r != c.pid) return false;
   c.running = false;
   c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : kSignalExitBase + WTERMSIG(status);
-  (c.exit_code == 0 ? log.info("{} exited with code 0", c.name)
-                    : log.warn("{} exited with code {}", c.name, c.exit_code));
+  if (c.exit_code == 0) {
+    log.info("{} exited with code 0", c.name);
+  } else if (std::find(std::begin(kExplainedCodes), std::end(kExplainedCodes), c.exit_code) !=
+             std::end(kExplainedCodes)) {
+    // The reason (file, field, value) is in the service's log only: bring it to the terminal.
+    const std::string why = last_error_line(c.log_file);
+    log.error("{} exited with code {}: {}", c.name, c.exit_code,
+              why.empty() ? "(nothing in " + c.log_file + ")" : why);
+  } else {
+    log.warn("{} exited with code {}", c.name, c.exit_code);
+  }
   return true;
 }
 
@@ -64,6 +89,23 @@ void signal_all(std::vector<Child>& children, int sig) {
 }
 
 }  // namespace
+
+std::string last_error_line(const std::string& log_file) {
+  std::ifstream in(log_file, std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(size > kLogTailBytes ? size - kLogTailBytes : 0);
+  std::string line, last_error, last;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    last = line;
+    if (line.find("[error]") != std::string::npos || line.find("[critical]") != std::string::npos) {
+      last_error = line;
+    }
+  }
+  return last_error.empty() ? last : last_error;
+}
 
 std::string plant_executable(const std::string& plant, const std::string& bin_dir) {
   const std::filesystem::path exe = plant.find('/') != std::string::npos
@@ -82,14 +124,21 @@ std::string plant_executable(const std::string& plant, const std::string& bin_di
 
 int run_launch(const LaunchOptions& o) {
   const std::filesystem::path out(o.common.out_dir);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "heli-launch: --out %s: cannot create folder: %s\n",
-                 o.common.out_dir.c_str(), ec.message().c_str());
+  std::shared_ptr<spdlog::logger> log;
+  try {
+    // Everything a run of ours writes here; an earlier run's copies go before this one starts.
+    std::vector<std::string> owned = report::run_result_files();
+    owned.insert(owned.end(), {"launch.log", "supervisor.log", "supervisor.console.log"});
+    for (const char* s : kServices) {
+      const std::string stats = std::string(s) + ".stats.json";
+      owned.insert(owned.end(), {std::string(s) + ".log", stats, probe::samples_csv_path(stats)});
+    }
+    report::prepare_out_dir(out.string(), owned);
+    log = runtime::make_logger("heli-launch", o.common.log_level, (out / "launch.log").string());
+  } catch (const std::exception& e) {  // OutputError, or spdlog's when launch.log cannot open
+    std::fprintf(stderr, "heli-launch: --out: %s\n", e.what());
     return runtime::kExitOutput;
   }
-  auto log = runtime::make_logger("heli-launch", o.common.log_level, (out / "launch.log").string());
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
@@ -100,13 +149,16 @@ int run_launch(const LaunchOptions& o) {
   std::string plant_exe;
   try {
     plant_exe = plant_executable(o.plant, bin);
-  } catch (const std::invalid_argument& e) {
+    // Every service would refuse a bad scenario with the same message, each in its own log:
+    // said once here, on the terminal, before any process starts.
+    runtime::load_inputs(o.common);
+  } catch (const std::exception& e) {
     log->error("{}", e.what());
     return runtime::kExitConfig;
   }
   const std::vector<std::string> common = runtime::common_args(o.common);
-  // The supervisor last in the list: its code is the run's verdict, checked first below.
-  std::vector<Child> children{{"plant"}, {"sensors"}, {"controller"}, {"supervisor"}};
+  std::vector<Child> children;
+  for (const char* s : kServices) children.push_back(Child{s, -1, false, 0, ""});
   for (Child& c : children) {
     const std::string exe =
         c.name == "plant" ? plant_exe : (std::filesystem::path(bin) / ("heli-" + c.name)).string();
@@ -120,10 +172,10 @@ int run_launch(const LaunchOptions& o) {
     }
     // The supervisor writes OUT/supervisor.log itself; two writers on one file garble it, so
     // its console (the same lines, plus anything printed before its log exists) goes aside.
-    const std::string log_file =
+    c.log_file =
         (out / (c.name == "supervisor" ? "supervisor.console.log" : c.name + ".log")).string();
     args.insert(args.begin(), exe);
-    c.pid = runtime::spawn_logged(args, log_file);
+    c.pid = runtime::spawn_logged(args, c.log_file);
     if (c.pid < 0) {
       log->error("could not start {}", exe);
       signal_all(children, SIGTERM);
@@ -133,7 +185,7 @@ int run_launch(const LaunchOptions& o) {
       return runtime::kExitRuntime;
     }
     c.running = true;
-    log->info("started {} (pid {}, {}), log {}", c.name, c.pid, exe, log_file);
+    log->info("started {} (pid {}, {}), log {}", c.name, c.pid, exe, c.log_file);
   }
   Child& supervisor = children.back();
   bool forwarded = false;
@@ -166,8 +218,16 @@ int run_launch(const LaunchOptions& o) {
   for (const Child& c : children) {
     if (code == 0 && c.exit_code != 0) code = c.exit_code;
   }
-  log->info("results in {}/ (summary.json, timeseries.csv, <service>.log); exit code {}",
-            out.string(), code);
+  // Only what is there: a run that failed before recording has no summary.json to point to.
+  const std::string results = report::existing_files(out.string(), report::run_result_files());
+  if (results.empty()) {
+    log->warn(
+        "no results in {}/ (no summary.json, no timeseries.csv); the services' logs are "
+        "there (<service>.log); exit code {}",
+        out.string(), code);
+  } else {
+    log->info("results in {}/ ({}, <service>.log); exit code {}", out.string(), results, code);
+  }
   return code;
 }
 

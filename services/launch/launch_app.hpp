@@ -24,6 +24,11 @@ struct LaunchOptions {
 /// bin_dir/plant. Throws std::invalid_argument naming --plant if it is not an executable file.
 std::string plant_executable(const std::string& plant, const std::string& bin_dir);
 
+/// The last line of `log_file` tagged [error] or [critical] (searched in its last 64 KiB), else
+/// its last non-blank line, else "" (no such file): why a service exited 1, 2 or 4, which
+/// heli-launch repeats on its own terminal.
+std::string last_error_line(const std::string& log_file);
+
 /// [s] the other services may take to exit after the supervisor (issue 3).
 constexpr double kLingerS = 10.0;
 /// [s] between SIGTERM and SIGKILL.

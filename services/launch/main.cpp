@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli_parse.hpp"
 #include "launch_app.hpp"
 
 int main(int argc, char** argv) {
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
       "Exit code: the supervisor's if non-zero (3: failsafe, divergence or missed criterion),\n"
       "else the first non-zero of plant, sensors, controller (128 + N: killed by signal N);\n"
       "1 bad input; 2 a process could not be started.");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = heli::tools::parse_command_line(app, argc, argv)) return *rc;
   try {
     heli::runtime::resolve(o.common);
     if (!(o.startup_timeout_s > 0.0)) {

@@ -4,10 +4,15 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
+#include <limits>
+#include <memory>
+#include <vector>
 
 #include "cli_log.hpp"
+#include "cli_parse.hpp"
 #include "heli/config/run_yaml.hpp"
 #include "heli/config/yaml_reader.hpp"
+#include "heli/report/out_dir.hpp"
 #include "heli/report/report.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "heli/sim/summary.hpp"
@@ -19,6 +24,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitConfig = 1;    // bad input: a file, a field, a value
 constexpr int kExitCriteria = 3;  // the run diverged or missed the scenario's pass criteria
 constexpr int kExitOutput = 4;    // results could not be written
+constexpr const char* kLogFile = "heli-sim.log";
 
 }  // namespace
 
@@ -32,7 +38,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   std::string preset;
   bool no_plots = false;
-  std::uint64_t sensor_seed = 0;
+  long long sensor_seed = 0;  // signed: CLI11 would wrap "-1" into 2^64 - 1 for an unsigned
   bool quiet = false;
   app.add_option("--scenario", scenario_file, "scenario YAML, e.g. deploy/scenarios/paper.yaml")
       ->required()
@@ -48,22 +54,30 @@ int main(int argc, char** argv) {
       "Exit codes: 0 run completed and met the scenario's criteria; 1 bad input (the message\n"
       "names file, field, value and what is accepted); 3 diverged or missed a criterion;\n"
       "4 results could not be written.");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = heli::tools::parse_command_line(app, argc, argv)) return *rc;
+  if (sensor_seed < 0) {
+    std::fprintf(stderr, "heli-sim: --sensor-seed: got %lld, accepted: 0 to %lld\n", sensor_seed,
+                 std::numeric_limits<long long>::max());
+    return kExitConfig;
+  }
 
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "heli-sim: --out %s: cannot create folder: %s\n", out_dir.c_str(),
-                 ec.message().c_str());
+  std::shared_ptr<spdlog::logger> log;
+  try {
+    std::vector<std::string> owned = heli::report::run_result_files();
+    owned.emplace_back(kLogFile);
+    heli::report::prepare_out_dir(out_dir, owned);
+    log = heli::tools::make_cli_logger("heli-sim",
+                                       (std::filesystem::path(out_dir) / kLogFile).string(), quiet);
+  } catch (const std::exception& e) {  // OutputError, or spdlog's when the log cannot be opened
+    std::fprintf(stderr, "heli-sim: --out: %s\n", e.what());
     return kExitOutput;
   }
-  auto log = heli::tools::make_cli_logger(
-      "heli-sim", (std::filesystem::path(out_dir) / "heli-sim.log").string(), quiet);
 
   heli::sim::ClosedLoop loop;
   try {
     heli::sim::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
-    if (app.count("--sensor-seed") > 0) inputs.sensors.seed = sensor_seed;
+    if (app.count("--sensor-seed") > 0)
+      inputs.sensors.seed = static_cast<std::uint64_t>(sensor_seed);
     log->info("scenario '{}' ({}): {:.1f} s, plant {:.0f} Hz, controller {:.0f} Hz",
               inputs.scenario.name, scenario_file, inputs.scenario.duration_s,
               inputs.scenario.plant_rate_hz, inputs.scenario.controller_rate_hz);
@@ -138,7 +152,7 @@ int main(int argc, char** argv) {
       log->warn("plots not written: {}", err);
     }
   }
-  log->info("results in {}/ (timeseries.csv, summary.json{})", out.string(),
-            no_plots ? "" : ", tracking.png, actuators.png, eso_*.png");
+  log->info("results in {}/ ({}, {})", out.string(),
+            heli::report::existing_files(out.string(), heli::report::run_result_files()), kLogFile);
   return summary.pass ? kExitOk : kExitCriteria;
 }

@@ -6,9 +6,12 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include "cli_log.hpp"
+#include "cli_parse.hpp"
+#include "heli/report/out_dir.hpp"
 #include "heli/study/plan_yaml.hpp"
 #include "heli/study/study.hpp"
 #include "heli/study/study_report.hpp"
@@ -20,6 +23,7 @@ constexpr int kExitConfig = 1;      // bad input: a file, a field, a value
 constexpr int kExitRun = 2;         // a run could not be configured (named in the log)
 constexpr int kExitOutput = 4;      // results could not be written
 constexpr int kProgressSteps = 10;  // log lines over a study: every 10 %
+constexpr const char* kLogFile = "heli-study.log";
 
 }  // namespace
 
@@ -57,17 +61,21 @@ int main(int argc, char** argv) {
       "Exit codes: 0 study done (the report says whether the targets were met); 1 bad input\n"
       "(the message names file, field, value and what is accepted); 2 a run could not be set\n"
       "up; 4 results could not be written.");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = heli::tools::parse_command_line(app, argc, argv)) return *rc;
 
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "heli-study: --out %s: cannot create folder: %s\n", out_dir.c_str(),
-                 ec.message().c_str());
+  const std::filesystem::path out(out_dir);
+  std::shared_ptr<spdlog::logger> log;
+  try {
+    // An earlier study's report, tables, figures and recordings go before this one flies: a
+    // study that fails part-way leaves only its own files.
+    heli::report::prepare_out_dir(out_dir, {"runs.csv", "stats.json", "report.md", kLogFile});
+    std::filesystem::remove_all(out / "figures");
+    std::filesystem::remove_all(out / "series");
+    log = heli::tools::make_cli_logger("heli-study", (out / kLogFile).string(), quiet);
+  } catch (const std::exception& e) {  // OutputError, filesystem_error, or spdlog's
+    std::fprintf(stderr, "heli-study: --out: %s\n", e.what());
     return kExitOutput;
   }
-  const std::filesystem::path out(out_dir);
-  auto log = heli::tools::make_cli_logger("heli-study", (out / "heli-study.log").string(), quiet);
 
   heli::study::StudyPlan plan;
   std::vector<std::vector<heli::sim::RunInputs>> prepared;
@@ -116,10 +124,7 @@ int main(int argc, char** argv) {
   info.total_runs = records.size();
   const heli::study::StudyStats stats = heli::study::aggregate(plan, records);
   try {
-    // The raw runs first: whatever fails later, they are on disk. Figures and recordings of an
-    // earlier study in the same folder go first, so nothing stale is drawn or shown.
-    std::filesystem::remove_all(out / "figures");
-    std::filesystem::remove_all(out / "series");
+    // The raw runs first: whatever fails later, they are on disk.
     heli::study::write_runs_csv((out / "runs.csv").string(), plan, records);
     heli::study::write_stats_json((out / "stats.json").string(), plan, stats, info);
     heli::study::write_series((out / "series").string(), plan, examples);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli_parse.hpp"
 #include "supervisor_app.hpp"
 
 int main(int argc, char** argv) {
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
       "SIGINT/SIGTERM during the run: the supervisor stops the services and writes what it\n"
       "recorded so far (timeseries.csv, summary.json with status \"aborted\" and an\n"
       "abort_reason naming the stop signal), then exits 3.");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = heli::tools::parse_command_line(app, argc, argv)) return *rc;
   try {
     heli::runtime::resolve(o.common);
     heli::supervisor::validate(o);

@@ -31,6 +31,7 @@
 #include "heli/dds/topics.hpp"
 #include "heli/dds/wait_set.hpp"
 #include "heli/model/trim.hpp"
+#include "heli/report/out_dir.hpp"
 #include "heli/report/report.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/logging.hpp"
@@ -751,8 +752,8 @@ int Supervisor::write_outputs() {
     std::string err;
     if (report::write_plots(out.string(), err) != 0) log_->warn("plots not written: {}", err);
   }
-  log_->info("results in {}/ (timeseries.csv, heartbeats.csv, summary.json, supervisor.log)",
-             out.string());
+  log_->info("results in {}/ ({}, supervisor.log)", out.string(),
+             report::existing_files(out.string(), report::run_result_files()));
   probe_.set_counter("plant_steps_recorded", end_step_);
   probe_.set_counter("incomplete_rows", incomplete);
   if (runtime::write_stats(probe_, o_.common, *log_) != runtime::kExitOk) {
@@ -763,19 +764,24 @@ int Supervisor::write_outputs() {
 }
 
 int Supervisor::run() {
-  // Before any DDS entity exists: a run whose results could not be written is not started.
-  std::error_code ec;
-  std::filesystem::create_directories(o_.common.out_dir, ec);
-  if (!ec && !std::filesystem::is_directory(o_.common.out_dir)) {
-    ec = std::make_error_code(std::errc::not_a_directory);
-  }
-  if (ec) {
-    std::fprintf(stderr, "heli-supervisor: --out %s: cannot create folder: %s\n",
-                 o_.common.out_dir.c_str(), ec.message().c_str());
+  // Before any DDS entity exists: a run whose results could not be written is not started,
+  // and an earlier run's results in the folder go (a run that fails leaves none of them).
+  const char* option = "--out";
+  try {
+    std::vector<std::string> owned = report::run_result_files();
+    owned.emplace_back("supervisor.log");
+    report::prepare_out_dir(o_.common.out_dir, owned);
+    option = "--stats";
+    runtime::prepare_stats_file(o_.common);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "heli-supervisor: %s: %s\n", option, e.what());
     return runtime::kExitOutput;
   }
   try {
     setup();
+  } catch (const spdlog::spdlog_ex& e) {  // supervisor.log could not be opened
+    std::fprintf(stderr, "heli-supervisor: --out: %s\n", e.what());
+    return runtime::kExitOutput;
   } catch (const std::exception& e) {
     if (log_) {
       log_->error("{}", e.what());

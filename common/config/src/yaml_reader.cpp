@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+
+#include "heli/config/yaml_source.hpp"
 
 namespace heli::config {
 namespace {
@@ -26,11 +29,15 @@ YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 YamlNode YamlNode::load_file(const std::string& file) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(file + ": cannot open file");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw ConfigError(file + ": cannot read file");
+  check_utf8(file, text);
   try {
-    YAML::Node root = YAML::LoadFile(file);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw ConfigError(file + ": expected a YAML mapping at the top level");
+    check_unique_keys(file, root);
     return YamlNode(root, file, "");
   } catch (const YAML::Exception& e) {
     std::ostringstream msg;

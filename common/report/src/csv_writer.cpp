@@ -1,4 +1,6 @@
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -38,7 +40,7 @@ std::vector<std::string> csv_columns() {
 
 void write_csv(const std::string& path, const std::vector<sim::Row>& rows) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  if (!f) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
   const auto cols = csv_columns();
   for (std::size_t i = 0; i < cols.size(); ++i) {
     std::fprintf(f.get(), "%s%s", i ? "," : "", cols[i].c_str());
@@ -60,7 +62,9 @@ void write_csv(const std::string& path, const std::vector<sim::Row>& rows) {
   }
   // Close by hand: the final flush happens in fclose, and a full disk shows up only there.
   const bool failed = std::ferror(f.get()) != 0;
-  if (std::fclose(f.release()) != 0 || failed) throw std::runtime_error(path + ": write error");
+  if (std::fclose(f.release()) != 0 || failed) {
+    throw std::runtime_error(path + ": write error: " + std::strerror(errno));
+  }
 }
 
 }  // namespace heli::report

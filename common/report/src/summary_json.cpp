@@ -1,4 +1,7 @@
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -77,10 +80,15 @@ nlohmann::json summary_to_json(const sim::RunSummary& s) {
 
 void write_json(const std::string& path, const nlohmann::json& j) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  if (!out) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
   out << j.dump(2) << '\n';
   out.close();  // the flush, where a full disk fails
-  if (!out) throw std::runtime_error(path + ": write error");
+  if (!out) {
+    const std::string why = std::strerror(errno);
+    // Half a summary is a claim nobody can check: none is better.
+    std::remove(path.c_str());
+    throw std::runtime_error(path + ": write error: " + why);
+  }
 }
 
 }  // namespace heli::report

@@ -8,8 +8,10 @@
 #include <stdexcept>
 
 #include "heli/config/run_yaml.hpp"
+#include "heli/config/yaml_reader.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/pacer.hpp"
+#include "heli/scenario/scenario.hpp"
 
 namespace heli::runtime {
 namespace {
@@ -90,7 +92,15 @@ void add_stats_option(CLI::App& app, ServiceOptions& o) {
 
 sim::RunInputs load_inputs(const ServiceOptions& o) {
   sim::RunInputs in = config::load_run_inputs(o.scenario_file, o.preset_file);
-  if (o.duration_s > 0.0) in.scenario.duration_s = o.duration_s;
+  if (o.duration_s > 0.0) {
+    in.scenario.duration_s = o.duration_s;
+    try {
+      scenario::validate(in.scenario);  // e.g. shorter than one plant step
+    } catch (const std::invalid_argument& e) {
+      throw config::ConfigError("--duration (replacing " + o.scenario_file +
+                                "'s duration_s): " + e.what());
+    }
+  }
   return in;
 }
 

@@ -7,6 +7,7 @@
 #include "heli/dds/thread_fault.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/pacer.hpp"
+#include "heli/runtime/stats.hpp"
 
 namespace heli::runtime {
 
@@ -28,7 +29,8 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   if (spec.extra_options) spec.extra_options(app);
   app.footer(
       "Exit codes: 0 clean stop (mode=stop or SIGINT/SIGTERM); 1 bad input (the message names "
-      "the option or file field); 2 DDS or run-time failure; 3 failsafe or criteria missed.");
+      "the option or file field); 2 DDS or run-time failure; 3 failsafe or criteria missed; "
+      "4 the --stats file cannot be written (checked before the run).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,6 +42,12 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", spec.name.c_str(), e.what());
     return kExitConfig;
+  }
+  try {
+    prepare_stats_file(opts);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: --stats: %s\n", spec.name.c_str(), e.what());
+    return kExitOutput;
   }
   auto log = make_logger(spec.name, opts.log_level);
   sim::RunInputs inputs;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <exception>
+#include <filesystem>
+
+#include "heli/report/out_dir.hpp"
 
 namespace heli::runtime {
 namespace {
@@ -25,6 +28,14 @@ int write_stats(const probe::LoopProbe& p, const ServiceOptions& o, spdlog::logg
     log.error("--stats: {}", e.what());
     return kExitOutput;
   }
+}
+
+void prepare_stats_file(const ServiceOptions& o) {
+  if (o.stats_file.empty()) return;
+  const std::filesystem::path json(o.stats_file);
+  const std::filesystem::path csv(probe::samples_csv_path(o.stats_file));
+  const std::string dir = json.has_parent_path() ? json.parent_path().string() : ".";
+  report::prepare_out_dir(dir, {json.filename().string(), csv.filename().string()});
 }
 
 }  // namespace heli::runtime

@@ -46,6 +46,16 @@ void validate(const Scenario& s) {
   if (!(s.plant_rate_hz >= 10.0 && s.plant_rate_hz <= kMaxRateHz)) {
     reject("rates.plant_hz", s.plant_rate_hz, "10 to 100000");
   }
+  // A run of no plant step has nothing to record or judge (the step count is
+  // round(duration_s * plant_hz)); the relative slack keeps duration_s = 1 / plant_hz itself.
+  constexpr double kStepSlack = 1e-9;
+  if (s.duration_s * s.plant_rate_hz < 1.0 - kStepSlack) {
+    std::ostringstream accepted;
+    accepted.precision(10);
+    accepted << "at least one plant step (1 / rates.plant_hz = " << 1.0 / s.plant_rate_hz
+             << " s) up to 86400";
+    reject("duration_s", s.duration_s, accepted.str());
+  }
   if (!(s.controller_rate_hz > 0.0 && s.controller_rate_hz <= s.plant_rate_hz) ||
       !divides(s.plant_rate_hz, s.controller_rate_hz)) {
     reject("rates.controller_hz", s.controller_rate_hz,

@@ -19,4 +19,9 @@ std::size_t channel_capacity(std::uint64_t steps) noexcept;
 /// given. Returns kExitOk, or kExitOutput after logging the file that could not be written.
 int write_stats(const probe::LoopProbe& p, const ServiceOptions& o, spdlog::logger& log) noexcept;
 
+/// Before the run, when --stats was given: its folder must be writable, and an earlier run's
+/// stats file and samples CSV at those paths are removed (a run that fails leaves none).
+/// Throws report::OutputError naming the path and the OS error.
+void prepare_stats_file(const ServiceOptions& o);
+
 }  // namespace heli::runtime
