@@ -8,3 +8,10 @@ heli_add_test(integration.sim.no_alloc SOURCES test_no_alloc.cpp
 heli_add_test(integration.sim.cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_integration_sim_cli heli-sim)
 heli_add_test(integration.sim.ablation SOURCES test_ablation.cpp LIBS heli_config heli_sim)
+if(HELI_BUILD_SERVICES)
+  # integration.tools.outputs: every tool's bad option (exit 1), unwritable --out (exit 4),
+  # stale results removed, heli-launch showing a service's error line.
+  heli_add_test(integration.tools.outputs SOURCES test_tool_outputs.cpp)
+  add_dependencies(test_integration_tools_outputs heli-sim heli-launch heli-supervisor heli-study
+                   heli-bench heli-plant heli-sensors heli-controller heli-plant-linear)
+endif()

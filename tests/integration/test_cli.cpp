@@ -8,25 +8,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "process.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr together
-};
+using Result = heli::test::ShellResult;
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(HELI_BIN_DIR) + "/heli-sim " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return heli::test::run_shell(std::string(HELI_BIN_DIR) + "/heli-sim " + args);
 }
 
 // paper.yaml with one text replacement, written into the scenarios folder's sibling so that

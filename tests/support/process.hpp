@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -90,6 +91,25 @@ inline std::vector<std::string> new_files(const std::set<std::string>& before,
     if (before.count(f) == 0U) out.push_back(f);
   }
   return out;
+}
+
+/// What a shell command printed (stdout and stderr together) and its exit code (-1 if it did
+/// not exit normally).
+struct ShellResult {
+  int code;
+  std::string output;
+};
+
+/// Runs `command` through /bin/sh with stderr joined to stdout and waits for it.
+inline ShellResult run_shell(const std::string& command) {
+  ShellResult r{-1, ""};
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) r.output += buf;
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 }  // namespace heli::test

@@ -407,11 +407,9 @@ TEST_F(DistributedFaults, GivenScenarioWithTypoKey_WhenLaunched_ThenExit1NamingK
   const int code = run_launch(
       {"--scenario", scenario.string(), "--domain", "153", "--out", out.string(), "--no-plots"},
       dir_ / "launch.txt");
-  // THEN it exits 1 and the supervisor's log names the file and the unknown key
-  EXPECT_EQ(code, 1) << logs();
-  const std::string sup = slurp(out / "supervisor.log");
-  EXPECT_TRUE(contains(sup, "duraton_s: unknown field")) << logs();
-  EXPECT_TRUE(contains(sup, scenario.string())) << logs();
+  // THEN heli-launch itself refuses it before starting a service: exit 1, its terminal names
+  // the file and the unknown key
+  expect_refused_before_start(code, {scenario.string() + ": duraton_s: unknown field"});
   EXPECT_FALSE(fs::exists(out / "summary.json")) << logs();
 }
 

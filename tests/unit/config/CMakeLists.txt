@@ -1,5 +1,7 @@
 
 heli_add_test(unit.config.yaml_reader SOURCES test_yaml_reader.cpp LIBS heli_config)
+# unit.config.yaml_source: UTF-8 and duplicate-key checks every loader runs (load_file).
+heli_add_test(unit.config.yaml_source SOURCES test_yaml_source.cpp LIBS heli_config)
 heli_add_test(unit.config.scenario_yaml SOURCES test_scenario_yaml.cpp LIBS heli_config)
 # unit.config.sensors_yaml: sensor file loader (owner: sensors).
 heli_add_test(unit.config.sensors_yaml SOURCES test_sensors_yaml.cpp LIBS heli_config)

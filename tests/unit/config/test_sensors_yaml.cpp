@@ -140,5 +140,13 @@ TEST(SensorsYaml, GivenMissingFile_WhenLoaded_ThenConfigErrorNamesFile) {
   EXPECT_NE(m.find("/nonexistent/sensors.yaml"), std::string::npos) << m;
 }
 
+TEST(SensorsYaml, GivenNegativeSeed_WhenLoaded_ThenRefusedNamingTheRange) {
+  // GIVEN seed: -1 (a uint64 cast would run on seed 2^64 - 1)
+  std::string text = file_text("");
+  const std::string file = write_temp("seed: -1\n" + text.substr(text.find('\n') + 1U));
+  // WHEN loaded THEN "file: seed: got -1, accepted: 0 to 9223372036854775807"
+  EXPECT_EQ(error_of(file), file + ": seed: got -1, accepted: 0 to 9223372036854775807");
+}
+
 }  // namespace
 }  // namespace heli::config

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "config_error.hpp"
 #include "heli/config/yaml_reader.hpp"
 
 namespace heli::config {
@@ -18,12 +19,7 @@ std::string temp_yaml(const std::string& name, const std::string& text) {
 }
 
 std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return config_error_of(f);
 }
 
 TEST(YamlReader, GivenMissingFile_WhenLoaded_ThenErrorNamesFile) {

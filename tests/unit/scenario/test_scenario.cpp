@@ -75,5 +75,20 @@ TEST(Scenario, GivenTinyBadValue_WhenValidated_ThenMessageShowsTheValueNotZero) 
   EXPECT_NE(error_of(s).find("got -1e-07"), std::string::npos) << error_of(s);
 }
 
+TEST(Scenario, GivenDurationBelowOnePlantStep_WhenValidated_ThenRejectedNamingTheStep) {
+  // GIVEN 0.4 ms at 1000 Hz (round(0.4) = 0 steps), and exactly one step
+  Scenario s;
+  s.plant_rate_hz = 1000.0;
+  s.controller_rate_hz = 1000.0;
+  s.record_rate_hz = 1000.0;
+  s.duration_s = 0.0004;
+  // WHEN validated THEN the short one is refused naming field, value and the step
+  EXPECT_EQ(error_of(s),
+            "duration_s: got 0.0004, accepted: at least one plant step (1 / rates.plant_hz = "
+            "0.001 s) up to 86400");
+  s.duration_s = 0.001;
+  EXPECT_EQ(error_of(s), "");
+}
+
 }  // namespace
 }  // namespace heli::scenario
