@@ -77,8 +77,10 @@ TEST(Isolation, TwoDefaultRunsAtOnceEachRecordTheirSoloRun) {
     EXPECT_EQ(c.differing, 0U) << d << ": " << c.first_difference;
     EXPECT_GT(c.common, c.rows_a / 2) << d << ": rows " << c.rows_a << " and " << c.rows_b;
   }
-  // AND no service of either run complained of another run's samples
+  // AND no service of either run complained of another run's samples, and each stopped by
+  // itself (no SIGTERM or SIGKILL from heli-launch: no hang after stop with a foreign peer)
   for (const fs::path& d : {a, b}) {
+    EXPECT_FALSE(contains(slurp(d / "launch.log"), "still running")) << slurp(d / "launch.log");
     for (const char* f : {"plant.log", "sensors.log", "controller.log", "supervisor.log"}) {
       EXPECT_FALSE(contains(slurp(d / f), "second writer")) << (d / f);
     }

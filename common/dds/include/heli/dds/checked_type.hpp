@@ -8,12 +8,22 @@
 // terminates the service. And Fast DDS 2.9 ignores deserialize's result: a truncated payload
 // comes back as a valid sample, its tail still holding the previous sample's fields. Here any
 // payload that does not decode leaves a sample whose sim_time_s is NaN, which validate() refuses
-// first (every message starts with that header), so it is counted as rejected and never flown.
+// first (every loop and lifecycle message starts with that header), so it is counted as rejected
+// and never flown. A type without that field (the benchmark's ping) is left default-constructed.
 #include <fastcdr/exceptions/Exception.h>
 
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 namespace heli::dds {
+
+namespace detail {
+template <typename M, typename = void>
+struct HasSimTime : std::false_type {};
+template <typename M>
+struct HasSimTime<M, std::void_t<decltype(std::declval<M&>().sim_time_s(0.0))>> : std::true_type {};
+}  // namespace detail
 
 template <typename PubSubType>
 class CheckedPubSubType final : public PubSubType {
@@ -30,7 +40,9 @@ class CheckedPubSubType final : public PubSubType {
     if (!decoded) {
       Msg& m = *static_cast<Msg*>(data);
       m = Msg{};
-      m.sim_time_s(std::numeric_limits<double>::quiet_NaN());
+      if constexpr (detail::HasSimTime<Msg>::value) {
+        m.sim_time_s(std::numeric_limits<double>::quiet_NaN());
+      }
     }
     return decoded;
   }
