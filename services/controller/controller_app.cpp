@@ -302,6 +302,13 @@ int ControllerApp::run() {
     heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
   }
   probe_.end_run(dds::steady_now_ns());
+  if (running_ && mode_.supervisor_lost()) {
+    // Nobody supervises the run any more: the last word to the plant is the failsafe hold
+    // (nominal trim), which it keeps flying until it stops on its own.
+    heartbeat_.set_state(dds::ServiceState::kHolding);
+    heartbeat_.publish_now(&periods_);
+    publish_hold();
+  }
   heartbeat_.set_state(dds::ServiceState::kStopping);
   heartbeat_.publish_now(&periods_);
   const runtime::PeriodSummary s = periods_.summary();
@@ -323,7 +330,7 @@ int ControllerApp::run() {
   probe_.set_counter("failsafe_entries", counters_.failsafe_entries);
   probe_.set_counter("sample_seq_gaps", heartbeat_.counters().seq_gaps);
   probe_.set_counter("command_offered_deadline_missed", command_writer_.offered_deadline_missed());
-  return runtime::write_stats(probe_, opts_, *log_);
+  return mode_.exit_code(runtime::write_stats(probe_, opts_, *log_));
 }
 
 }  // namespace heli::services

@@ -7,8 +7,11 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -25,6 +28,10 @@ using Clock = std::chrono::steady_clock;
 /// Poll period of the child watch: exit codes need no faster reaction.
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr int kSignalExitBase = 128;  // shell convention: killed by signal N -> 128 + N
+/// How often the /dev/shm files each service holds are noted [s]: its Fast DDS segments, port
+/// files and data-sharing pools all exist within the first second of a run.
+constexpr double kShmNotePeriodS = 1.0;
+constexpr const char* kShmDir = "/dev/shm/";
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
@@ -36,7 +43,56 @@ struct Child {
   pid_t pid{-1};
   bool running{false};
   int exit_code{0};
+  bool killed{false};                 ///< ended by a signal: could not delete its DDS files
+  std::set<std::string> shm_files{};  ///< /dev/shm names it had mapped or open
 };
+
+/// Adds the /dev/shm names process `pid` has mapped or open to `into`.
+void note_shm_files(pid_t pid, std::set<std::string>& into) {
+  const std::filesystem::path proc = "/proc/" + std::to_string(pid);
+  std::ifstream maps(proc / "maps");
+  for (std::string line; std::getline(maps, line);) {
+    const auto at = line.find(kShmDir);
+    if (at != std::string::npos) into.insert(line.substr(at + std::string(kShmDir).size()));
+  }
+  std::error_code ec;
+  for (const auto& fd : std::filesystem::directory_iterator(proc / "fd", ec)) {
+    std::error_code link_ec;
+    const std::string target = std::filesystem::read_symlink(fd.path(), link_ec).string();
+    if (!link_ec && target.rfind(kShmDir, 0) == 0) into.insert(target.substr(std::strlen(kShmDir)));
+  }
+}
+
+/// The /dev/shm names some live process has mapped or open.
+std::set<std::string> held_shm_files() {
+  std::set<std::string> held;
+  std::error_code ec;
+  for (const auto& proc : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = proc.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    note_shm_files(static_cast<pid_t>(std::stol(name)), held);
+  }
+  return held;
+}
+
+/// A service killed by a signal cannot delete its Fast DDS files (segments, port files, their
+/// semaphores, data-sharing pools: notes/fastdds-2.9.md pitfall 6). Once every service has
+/// ended, the files a killed one held and no live process holds are removed: by name, so that
+/// nothing of another run on this machine is touched.
+void remove_killed_files(const std::vector<Child>& children, spdlog::logger& log) {
+  std::set<std::string> candidates;
+  for (const Child& c : children) {
+    if (c.killed) candidates.insert(c.shm_files.begin(), c.shm_files.end());
+  }
+  if (candidates.empty()) return;
+  const std::set<std::string> held = held_shm_files();
+  std::size_t removed = 0;
+  for (const std::string& f : candidates) {
+    std::error_code ec;
+    if (held.count(f) == 0U && std::filesystem::remove(kShmDir + f, ec)) ++removed;
+  }
+  log.info("removed {} /dev/shm file(s) left by killed service(s)", removed);
+}
 
 std::string default_bin_dir() {
   std::error_code ec;
@@ -51,6 +107,7 @@ bool reap(Child& c, spdlog::logger& log) {
   const pid_t r = waitpid(c.pid, &status, WNOHANG);
   if (r != c.pid) return false;
   c.running = false;
+  c.killed = WIFSIGNALED(status);
   c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : kSignalExitBase + WTERMSIG(status);
   (c.exit_code == 0 ? log.info("{} exited with code 0", c.name)
                     : log.warn("{} exited with code {}", c.name, c.exit_code));
@@ -138,7 +195,14 @@ int run_launch(const LaunchOptions& o) {
   Child& supervisor = children.back();
   bool forwarded = false;
   std::optional<Clock::time_point> linger_start, term_sent;
+  Clock::time_point shm_noted{};
   while (true) {
+    if (Clock::now() - shm_noted > std::chrono::duration<double>(kShmNotePeriodS)) {
+      for (Child& c : children) {
+        if (c.running) note_shm_files(c.pid, c.shm_files);
+      }
+      shm_noted = Clock::now();
+    }
     bool all_done = true;
     for (Child& c : children) all_done = reap(c, *log) && all_done;
     if (all_done) break;
@@ -162,6 +226,7 @@ int run_launch(const LaunchOptions& o) {
     }
     std::this_thread::sleep_for(kPollPeriod);
   }
+  remove_killed_files(children, *log);
   int code = supervisor.exit_code;
   for (const Child& c : children) {
     if (code == 0 && c.exit_code != 0) code = c.exit_code;

@@ -145,6 +145,7 @@ bool PlantApp::take_commands(bool lockstep, model::ActuatorCommand& out) noexcep
     }
     out = dds::from_msg(command_msg_);
     ++counters_.commands_applied;
+    last_command_ns_ = arrival_ns;
     got = true;
   }
   heartbeat_.counters().rejected_inputs = counters_.rejected_commands;
@@ -253,6 +254,7 @@ int PlantApp::run_realtime() {
     }
     tick_period(now_ns);
     if (take_commands(false, u)) command_ = u;  // commands that came during the last stretch
+    check_command_timeout(now_ns);
     if (!done_) {
       advance(command_);
       publish_state();
@@ -263,6 +265,28 @@ int PlantApp::run_realtime() {
              pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
   pacer_missed_ = pacer.missed();
   return runtime::kExitOk;
+}
+
+void PlantApp::check_command_timeout(std::int64_t now_ns) noexcept {
+  if (last_command_ns_ < 0 || done_) return;
+  const double timeout_s =
+      kCommandTimeoutDeadlines * dds::deadline_for_rate(inputs_.scenario.controller_rate_hz);
+  const bool late = seconds_since(last_command_ns_, now_ns) > timeout_s;
+  if (late && !command_failsafe_) {
+    command_failsafe_ = true;
+    ++counters_.command_timeouts;
+    heartbeat_.set_state(dds::ServiceState::kHolding);
+    heartbeat_.publish_now(&periods_);
+    log_->warn(
+        "plant: FAILSAFE no valid command for {:.1f} ms ({} deadlines) at step {}: "
+        "holding the last command",
+        timeout_s * 1e3, kCommandTimeoutDeadlines, k_);
+  } else if (!late && command_failsafe_) {
+    command_failsafe_ = false;
+    heartbeat_.set_state(dds::ServiceState::kRunning);
+    heartbeat_.publish_now(&periods_);
+    log_->info("plant: commands back at step {}, failsafe released", k_);
+  }
 }
 
 int PlantApp::stop() noexcept {
@@ -287,10 +311,11 @@ int PlantApp::stop() noexcept {
     probe_.set_counter("plant_state_offered_deadline_missed",
                        state_writer_.offered_deadline_missed());
     probe_.set_counter("pacer_missed_ticks", pacer_missed_);
+    probe_.set_counter("command_timeouts", counters_.command_timeouts);
   } catch (const std::exception&) {
     return runtime::kExitOutput;  // out of memory at the very end: nothing else to save
   }
-  return runtime::write_stats(probe_, opts_, *log_);
+  return mode_.exit_code(runtime::write_stats(probe_, opts_, *log_));
 }
 
 }  // namespace heli::services

@@ -40,12 +40,20 @@ namespace heli::services {
 /// (the loop topics are best effort: a lost sample must not stall the run; issue 3 protocol).
 constexpr double kRetransmitTimeoutS = 0.050;
 
+/// Realtime: command deadlines (max(2 periods, 5 ms) of the controller rate, as the command
+/// topic's deadline QoS) without a valid command after which the plant flags failsafe on its
+/// own: it keeps flying the last valid command (held, as between any two commands), reports
+/// heartbeat `holding` and logs it, until commands come back. 5 deadlines = 25 ms at 1 kHz, the
+/// controller's own sensor failsafe. Armed by the first command; not in lockstep (not paced).
+constexpr int kCommandTimeoutDeadlines = 5;
+
 struct PlantCounters {
   std::uint64_t steps{0};              ///< RK4 steps done [-]
   std::uint64_t retransmits{0};        ///< PlantState(k) sent again (lockstep) [-]
   std::uint64_t rejected_commands{0};  ///< commands refused by validation [-]
   std::uint64_t other_step{0};         ///< lockstep commands for another step, ignored [-]
   std::uint64_t commands_applied{0};   ///< valid commands taken [-]
+  std::uint64_t command_timeouts{0};   ///< realtime failsafe entries: no command in time [-]
 };
 
 class PlantApp {
@@ -72,6 +80,8 @@ class PlantApp {
   /// Waits on the wait-set until the pacer's next tick is near, taking commands as they come;
   /// false when the run is to stop.
   bool wait_for_tick(const runtime::Pacer& pacer) noexcept;
+  /// Realtime: enters or leaves the command-timeout failsafe (kCommandTimeoutDeadlines).
+  void check_command_timeout(std::int64_t now_ns) noexcept;
   int stop() noexcept;
   bool service_lifecycle() noexcept;  // false: leave the loop (stop)
   void heartbeat() noexcept;
@@ -110,6 +120,8 @@ class PlantApp {
   std::uint64_t total_steps_{0};
   std::uint64_t seq_{0};
   std::uint64_t last_command_seq_{0};
+  std::int64_t last_command_ns_{-1};  // steady time the last valid command was taken [ns]
+  bool command_failsafe_{false};
   bool done_{false};
   bool stop_{false};
   PlantCounters counters_{};

@@ -126,7 +126,7 @@ int SensorsApp::run() {
   probe_.set_counter("stale_states", counters_.stale);
   probe_.set_counter("state_seq_gaps", heartbeat_.counters().seq_gaps);
   probe_.set_counter("sample_offered_deadline_missed", sample_writer_.offered_deadline_missed());
-  return runtime::write_stats(probe_, opts_, *log_);
+  return mode_.exit_code(runtime::write_stats(probe_, opts_, *log_));
 }
 
 }  // namespace heli::services

@@ -4,11 +4,14 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
+#include <memory>
+#include <thread>
 
 #include "cli_log.hpp"
 #include "heli/config/run_yaml.hpp"
 #include "heli/config/yaml_reader.hpp"
 #include "heli/report/report.hpp"
+#include "heli/report/stream.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "heli/sim/summary.hpp"
 #include "progress.hpp"
@@ -19,6 +22,30 @@ constexpr int kExitOk = 0;
 constexpr int kExitConfig = 1;    // bad input: a file, a field, a value
 constexpr int kExitCriteria = 3;  // the run diverged or missed the scenario's pass criteria
 constexpr int kExitOutput = 4;    // results could not be written
+
+/// Rows waiting for the writer thread [-] (~1.6 MB): the simulation runs faster than rows are
+/// formatted, so it waits on a full ring instead of holding the whole run in memory.
+constexpr std::size_t kRingRows = 4096;
+/// How long the simulation sleeps while the ring is full [us].
+constexpr auto kRingFullWait = std::chrono::microseconds(200);
+
+/// Streams the loop's rows to OUT/timeseries.csv through the writer thread.
+class StreamedRows : public heli::sim::RowSink {
+ public:
+  StreamedRows(heli::report::TimeseriesSink& sink, heli::report::StreamWriter& writer)
+      : sink_(sink), writer_(writer) {}
+  void take(const heli::sim::Row& r) noexcept override {
+    while (!sink_.push(r)) {
+      if (writer_.failed()) return;  // the run stops at the next step (main loop)
+      writer_.wake();
+      std::this_thread::sleep_for(kRingFullWait);
+    }
+  }
+
+ private:
+  heli::report::TimeseriesSink& sink_;
+  heli::report::StreamWriter& writer_;
+};
 
 }  // namespace
 
@@ -60,7 +87,19 @@ int main(int argc, char** argv) {
   auto log = heli::tools::make_cli_logger(
       "heli-sim", (std::filesystem::path(out_dir) / "heli-sim.log").string(), quiet);
 
+  const std::filesystem::path out(out_dir);
   heli::sim::ClosedLoop loop;
+  heli::report::StreamWriter writer;
+  std::unique_ptr<heli::report::TimeseriesSink> rows;
+  try {
+    rows = std::make_unique<heli::report::TimeseriesSink>(out.string(), kRingRows);
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitOutput;
+  }
+  StreamedRows streamed(*rows, writer);
+  writer.add(*rows);
+  loop.set_row_sink(&streamed);
   try {
     heli::sim::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
     if (app.count("--sensor-seed") > 0) inputs.sensors.seed = sensor_seed;
@@ -91,7 +130,9 @@ int main(int argc, char** argv) {
   const double dt = 1.0 / loop.inputs().scenario.plant_rate_hz;
   const std::uint64_t stride = std::max<std::uint64_t>(1, loop.total_steps() / 200);
   const auto t0 = std::chrono::steady_clock::now();
+  writer.start();
   while (loop.step()) {
+    if (writer.failed()) break;  // results cannot be written: stop flying, keep what is there
     if (loop.steps_done() % stride == 0) {
       bar.update(loop.steps_done(), static_cast<double>(loop.steps_done()) * dt);
     }
@@ -100,7 +141,18 @@ int main(int argc, char** argv) {
   bar.update(loop.total_steps(), static_cast<double>(loop.steps_done()) * dt);
   bar.finish();
 
-  const heli::sim::RunSummary summary = heli::sim::summarise(loop, wall);
+  if (const std::string err = writer.finish(); !err.empty()) {
+    log->error("{} (stopped at t = {:.3f} s; the rows before are in timeseries.csv)", err,
+               static_cast<double>(loop.steps_done()) * dt);
+    return kExitOutput;
+  }
+  heli::sim::RunSummary summary;
+  try {
+    summary = heli::sim::summarise(loop, rows->series(), wall);
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return kExitOutput;
+  }
   if (loop.status() == heli::sim::RunStatus::kDiverged) {
     log->error("run diverged at t = {:.3f} s: {}", loop.divergence_time_s(),
                loop.divergence_reason());
@@ -108,9 +160,7 @@ int main(int argc, char** argv) {
   log->info("simulated {:.2f} s in {:.3f} s wall ({:.0f}x real time)", summary.sim_time_s, wall,
             wall > 0 ? summary.sim_time_s / wall : 0.0);
 
-  const std::filesystem::path out(out_dir);
   try {
-    heli::report::write_csv((out / "timeseries.csv").string(), loop.rows());
     heli::report::write_json((out / "summary.json").string(),
                              heli::report::summary_to_json(summary));
   } catch (const std::exception& e) {

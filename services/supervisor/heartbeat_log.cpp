@@ -1,37 +1,48 @@
 #include "heartbeat_log.hpp"
 
 #include <cstdio>
-#include <memory>
 #include <stdexcept>
 
 namespace heli::supervisor {
+namespace {
+constexpr std::size_t kLineMax = 512;  // one heartbeat line [bytes]
+}  // namespace
 
-void HeartbeatLog::add(const char* service, const msg::Heartbeat& hb, std::int64_t taken_ns) {
-  rows_.push_back(Row{service, hb, taken_ns});
+HeartbeatLog::HeartbeatLog(const std::string& path, std::size_t capacity)
+    : ring_(capacity), file_(path) {
+  file_.append(std::string(
+      "t_s,service,seq,state,sim_time_s,loop_count,deadline_missed,rejected_inputs,seq_gaps,"
+      "period_p50_us,period_p99_us,period_max_us,latency_us\n"));
+  file_.flush();
 }
 
-void HeartbeatLog::write_csv(const std::string& path) const {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  std::fputs(
-      "t_s,service,seq,state,sim_time_s,loop_count,deadline_missed,rejected_inputs,seq_gaps,"
-      "period_p50_us,period_p99_us,period_max_us,latency_us\n",
-      f.get());
-  const std::int64_t t0 = rows_.empty() ? 0 : rows_.front().taken_ns;
-  for (const Row& r : rows_) {
+bool HeartbeatLog::add(const char* service, const msg::Heartbeat& hb,
+                       std::int64_t taken_ns) noexcept {
+  if (ring_.push(Row{service, hb, taken_ns})) return true;
+  ++dropped_;
+  return false;
+}
+
+void HeartbeatLog::drain() {
+  Row r;
+  char line[kLineMax];
+  while (ring_.pop(r)) {
+    if (t0_ns_ < 0) t0_ns_ = r.taken_ns;
     const msg::Heartbeat& h = r.hb;
-    std::fprintf(f.get(), "%.6f,%s,%llu,%u,%.6f,%llu,%llu,%llu,%llu,%.3f,%.3f,%.3f,%.3f\n",
-                 static_cast<double>(r.taken_ns - t0) * 1e-9, r.service,
-                 static_cast<unsigned long long>(h.seq()), static_cast<unsigned>(h.state()),
-                 h.sim_time_s(), static_cast<unsigned long long>(h.loop_count()),
-                 static_cast<unsigned long long>(h.deadline_missed()),
-                 static_cast<unsigned long long>(h.rejected_inputs()),
-                 static_cast<unsigned long long>(h.seq_gaps()), h.period_p50_us(),
-                 h.period_p99_us(), h.period_max_us(),
-                 static_cast<double>(r.taken_ns - h.stamp_ns()) * 1e-3);
+    const int n = std::snprintf(
+        line, sizeof line, "%.6f,%s,%llu,%u,%.6f,%llu,%llu,%llu,%llu,%.3f,%.3f,%.3f,%.3f\n",
+        static_cast<double>(r.taken_ns - t0_ns_) * 1e-9, r.service,
+        static_cast<unsigned long long>(h.seq()), static_cast<unsigned>(h.state()), h.sim_time_s(),
+        static_cast<unsigned long long>(h.loop_count()),
+        static_cast<unsigned long long>(h.deadline_missed()),
+        static_cast<unsigned long long>(h.rejected_inputs()),
+        static_cast<unsigned long long>(h.seq_gaps()), h.period_p50_us(), h.period_p99_us(),
+        h.period_max_us(), static_cast<double>(r.taken_ns - h.stamp_ns()) * 1e-3);
+    if (n <= 0 || static_cast<std::size_t>(n) >= sizeof line) {
+      throw std::runtime_error(file_.path() + ": a heartbeat line does not fit");
+    }
+    file_.append(line, static_cast<std::size_t>(n));
   }
-  const bool failed = std::ferror(f.get()) != 0;
-  if (std::fclose(f.release()) != 0 || failed) throw std::runtime_error(path + ": write error");
 }
 
 }  // namespace heli::supervisor

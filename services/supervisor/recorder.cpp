@@ -11,16 +11,35 @@ namespace heli::supervisor {
 namespace {
 
 constexpr double kNsPerUs = 1e3;
+/// Steps a part may run ahead of the newest plant state taken (the readers keep 64 samples; a
+/// sensor sample of step k can be taken before PlantState(k) in one drain) [-].
+constexpr std::uint64_t kAheadSteps = 256;
 
 sim::Vec3a to_array(const math::Euler& e) {
   return {e.roll_rad, e.pitch_rad, e.yaw_rad};
 }
 
-// Nearest-rank percentile of a sorted, non-empty list (p in [0, 100]).
-double nearest_rank(const std::vector<double>& sorted, double p) {
-  const double rank = std::ceil(p / 100.0 * static_cast<double>(sorted.size()));
-  const auto i = static_cast<std::size_t>(std::max(rank, 1.0)) - 1U;
-  return sorted[std::min(i, sorted.size() - 1U)];
+// Nearest-rank percentile (p in [0, 100]) of a histogram of n > 0 values: the middle of its bin.
+double nearest_rank(const std::vector<std::uint32_t>& bins, std::uint64_t n, double p) {
+  const double rank = std::max(std::ceil(p / 100.0 * static_cast<double>(n)), 1.0);
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    seen += bins[i];
+    if (static_cast<double>(seen) >= rank) return (static_cast<double>(i) + 0.5) * kPeriodBinUs;
+  }
+  return (static_cast<double>(bins.size()) - 0.5) * kPeriodBinUs;
+}
+
+// Multiples of `every` in [a, b).
+std::uint64_t multiples_in(std::uint64_t a, std::uint64_t b, std::uint64_t every) {
+  if (b <= a) return 0;
+  return (b + every - 1U) / every - (a + every - 1U) / every;
+}
+
+std::size_t ring_size(std::uint64_t window) {
+  std::size_t n = 1;
+  while (n < window + kAheadSteps) n <<= 1U;
+  return n;
 }
 
 }  // namespace
@@ -39,34 +58,70 @@ const char* to_string(LoopTopic t) noexcept {
   return "?";
 }
 
-PeriodFigures period_figures(const std::vector<double>& periods_us) {
+PeriodFigures period_figures(const TopicTiming& t) {
   PeriodFigures f;
-  if (periods_us.empty()) return f;
-  std::vector<double> sorted = periods_us;
-  std::sort(sorted.begin(), sorted.end());
-  f.p50_us = nearest_rank(sorted, 50.0);
-  f.p99_us = nearest_rank(sorted, 99.0);
-  f.max_us = sorted.back();
+  if (t.periods == 0) return f;
+  f.max_us = t.period_max_us;
+  f.p50_us = std::min(nearest_rank(t.period_bins, t.periods, 50.0), f.max_us);
+  f.p99_us = std::min(nearest_rank(t.period_bins, t.periods, 99.0), f.max_us);
   return f;
 }
 
-Recorder::Recorder(std::uint64_t total_steps, std::uint64_t record_every, double dt_s)
+Recorder::Recorder(std::uint64_t total_steps, std::uint64_t record_every,
+                   std::uint64_t controller_every, double dt_s, sim::RowSink& out)
     : total_steps_(total_steps),
       record_every_(std::max<std::uint64_t>(record_every, 1)),
+      controller_every_(std::max<std::uint64_t>(controller_every, 1)),
       dt_s_(dt_s),
-      rows_(static_cast<std::size_t>(total_steps)),
-      parts_(static_cast<std::size_t>(total_steps) + 1U, 0U),
-      rejected_(static_cast<std::size_t>(total_steps) + 1U, 0U) {
-  for (TopicTiming& t : timing_) {
-    // Retransmits aside, each topic carries at most one new sample per step.
-    t.periods_us.reserve(static_cast<std::size_t>(total_steps) + 1U);
-  }
+      out_(out),
+      window_(std::max<std::uint64_t>(kMinWindowSteps,
+                                      static_cast<std::uint64_t>(std::llround(kWindowS / dt_s)))),
+      slots_(ring_size(window_)) {
+  for (std::size_t i = 0; i < slots_.size(); ++i) slots_[i].step = i;
+  for (TopicTiming& t : timing_) t.period_bins.assign(kPeriodBins, 0U);
 }
 
-bool Recorder::claim(std::uint64_t k, std::uint8_t part) noexcept {
-  std::uint8_t& p = parts_[static_cast<std::size_t>(k)];
-  if ((p & part) != 0U) return false;
-  p = static_cast<std::uint8_t>(p | part);
+void Recorder::release_until(std::uint64_t end) noexcept {
+  const std::uint64_t held_end = std::min(end, base_ + slots_.size());
+  for (std::uint64_t k = base_; k < held_end; ++k) {
+    Slot& s = at(k);
+    if (k < total_steps_ && recorded(k)) {
+      if (s.parts == kPartsAll) {
+        out_.take(s.row);
+        ++rows_out_;
+      } else {
+        ++incomplete_out_;
+      }
+    }
+    s.step = k + slots_.size();
+    s.parts = 0;
+  }
+  if (end > held_end) {
+    // A jump past every held step: the steps in between never had a part.
+    incomplete_out_ += multiples_in(held_end, std::min(end, total_steps_), record_every_);
+    for (std::uint64_t k = end; k < end + slots_.size(); ++k) at(k) = Slot{k, 0, {}};
+  }
+  base_ = std::max(base_, end);
+}
+
+void Recorder::finish(std::uint64_t end_step) noexcept {
+  release_until(std::min(end_step, total_steps_));
+}
+
+Recorder::Slot* Recorder::slot(std::uint64_t k, LoopTopic t) noexcept {
+  if (k < base_) {
+    ++timing_[index(t)].late;
+    return nullptr;
+  }
+  if (k >= base_ + slots_.size()) release_until(k + 1U - slots_.size());
+  return &at(k);
+}
+
+bool Recorder::claim(std::uint64_t k, std::uint8_t part, LoopTopic t) noexcept {
+  Slot* s = slot(k, t);
+  if (s == nullptr) return false;
+  if ((s->parts & part) != 0U) return false;
+  s->parts = static_cast<std::uint8_t>(s->parts | part);
   return true;
 }
 
@@ -81,9 +136,13 @@ void Recorder::note_arrival(LoopTopic t, std::uint64_t seq, std::int64_t stamp_n
     return;
   }
   ++tt.samples;
-  if (tt.last_stamp_ns >= 0 && stamp_ns > tt.last_stamp_ns &&
-      tt.periods_us.size() < tt.periods_us.capacity()) {
-    tt.periods_us.push_back(static_cast<double>(stamp_ns - tt.last_stamp_ns) / kNsPerUs);
+  if (tt.last_stamp_ns >= 0 && stamp_ns > tt.last_stamp_ns) {
+    const double us = static_cast<double>(stamp_ns - tt.last_stamp_ns) / kNsPerUs;
+    const auto bin = static_cast<std::size_t>(
+        std::min(us / kPeriodBinUs, static_cast<double>(kPeriodBins - 1U)));
+    ++tt.period_bins[bin];
+    ++tt.periods;
+    tt.period_max_us = std::max(tt.period_max_us, us);
   }
   tt.last_stamp_ns = stamp_ns;
 }
@@ -94,13 +153,14 @@ bool Recorder::on_plant_state(const msg::PlantState& m) noexcept {
     ++timing_[index(LoopTopic::kPlantState)].out_of_range;
     return false;
   }
-  const bool fresh = claim(k, kPartPlant);
+  const bool fresh = claim(k, kPartPlant, LoopTopic::kPlantState);
   note_arrival(LoopTopic::kPlantState, m.seq(), m.stamp_ns(), fresh);
   if (!fresh) return false;
   if (!plant_seen_ || k > plant_step_) plant_step_ = k;
   plant_seen_ = true;
+  sim::Row& r = at(k).row;
+  if (k >= window_) release_until(k - window_);
   if (k == total_steps_ || !recorded(k)) return true;
-  sim::Row& r = rows_[static_cast<std::size_t>(k)];
   // The same time expression as ClosedLoop::record (step * dt), not the message's sim_time_s.
   r.t_s = static_cast<double>(k) * dt_s_;
   const math::Euler e{m.euler_rad()[0], m.euler_rad()[1], m.euler_rad()[2]};
@@ -119,8 +179,9 @@ bool Recorder::on_plant_state(const msg::PlantState& m) noexcept {
 
 bool Recorder::on_reference(std::uint64_t k, const math::Euler& reference) noexcept {
   if (k >= total_steps_) return false;
-  if (!claim(k, kPartReference)) return false;
-  if (recorded(k)) rows_[static_cast<std::size_t>(k)].reference = to_array(reference);
+  // Our own output: taken when PlantState(k) is, never late unless that was.
+  if (!claim(k, kPartReference, LoopTopic::kPlantState)) return false;
+  if (recorded(k)) at(k).row.reference = to_array(reference);
   return true;
 }
 
@@ -130,10 +191,10 @@ bool Recorder::on_telemetry(const msg::ControllerTelemetry& m) noexcept {
     ++timing_[index(LoopTopic::kControllerTelemetry)].out_of_range;
     return false;
   }
-  const bool fresh = claim(k, kPartTelemetry);
+  const bool fresh = claim(k, kPartTelemetry, LoopTopic::kControllerTelemetry);
   note_arrival(LoopTopic::kControllerTelemetry, m.seq(), m.stamp_ns(), fresh);
   if (!fresh || k == total_steps_ || !recorded(k)) return fresh;
-  sim::Row& r = rows_[static_cast<std::size_t>(k)];
+  sim::Row& r = at(k).row;
   const auto ch = dds::telemetry_from_msg(m);
   for (std::size_t c = 0; c < 3; ++c) {
     r.td_v1[c] = ch[c].v1;
@@ -153,13 +214,15 @@ bool Recorder::on_command(const msg::ActuatorCommand& m) noexcept {
     ++timing_[index(LoopTopic::kActuatorCommand)].out_of_range;
     return false;
   }
-  const bool fresh = claim(k, kPartCommand);
+  const bool fresh = claim(k, kPartCommand, LoopTopic::kActuatorCommand);
   note_arrival(LoopTopic::kActuatorCommand, m.seq(), m.stamp_ns(), fresh);
   if (!fresh) return false;
-  rejected_[static_cast<std::size_t>(k)] =
-      (m.flags() & dds::kCommandFlagInputRejected) != 0U ? 1U : 0U;
+  if (k < total_steps_ && k % controller_every_ == 0 &&
+      (m.flags() & dds::kCommandFlagInputRejected) != 0U) {
+    ++rejected_inputs_;
+  }
   if (k == total_steps_ || !recorded(k)) return true;
-  sim::Row& r = rows_[static_cast<std::size_t>(k)];
+  sim::Row& r = at(k).row;
   // blade_pitch_rad is collective, lon, lat, pedal: the CSV's command order.
   for (std::size_t i = 0; i < 4; ++i) r.command[i] = m.blade_pitch_rad()[i];
   return true;
@@ -171,7 +234,7 @@ bool Recorder::on_sensor(const msg::SensorSample& m) noexcept {
     ++timing_[index(LoopTopic::kSensorSample)].out_of_range;
     return false;
   }
-  const bool fresh = claim(k, kPartSensor);
+  const bool fresh = claim(k, kPartSensor, LoopTopic::kSensorSample);
   note_arrival(LoopTopic::kSensorSample, m.seq(), m.stamp_ns(), fresh);
   if (!fresh) return false;
   if (k < total_steps_) {
@@ -179,39 +242,18 @@ bool Recorder::on_sensor(const msg::SensorSample& m) noexcept {
     sensor_dropouts_ += std::bitset<8>(m.dropped_mask()).count();
   }
   if (k == total_steps_ || !recorded(k)) return true;
-  rows_[static_cast<std::size_t>(k)].measured = {m.attitude_rad()[0], m.attitude_rad()[1],
-                                                 m.attitude_rad()[2]};
+  at(k).row.measured = {m.attitude_rad()[0], m.attitude_rad()[1], m.attitude_rad()[2]};
   return true;
 }
 
-std::vector<sim::Row> Recorder::complete_rows(std::uint64_t end_step) const {
-  std::vector<sim::Row> out;
-  const std::uint64_t end = std::min(end_step, total_steps_);
-  out.reserve(static_cast<std::size_t>(end / record_every_ + 1U));
-  for (std::uint64_t k = 0; k < end; k += record_every_) {
-    if (parts_[static_cast<std::size_t>(k)] == kPartsAll) {
-      out.push_back(rows_[static_cast<std::size_t>(k)]);
-    }
-  }
-  return out;
-}
-
 std::uint64_t Recorder::incomplete_rows(std::uint64_t end_step) const noexcept {
-  std::uint64_t n = 0;
+  std::uint64_t n = incomplete_out_;
   const std::uint64_t end = std::min(end_step, total_steps_);
-  for (std::uint64_t k = 0; k < end; k += record_every_) {
-    if (parts_[static_cast<std::size_t>(k)] != kPartsAll) ++n;
+  const std::uint64_t held_end = std::min(end, base_ + slots_.size());
+  for (std::uint64_t k = base_; k < held_end; ++k) {
+    if (recorded(k) && slots_[static_cast<std::size_t>(k % slots_.size())].parts != kPartsAll) ++n;
   }
-  return n;
-}
-
-std::uint64_t Recorder::rejected_controller_inputs(std::uint64_t controller_every) const noexcept {
-  const std::uint64_t every = std::max<std::uint64_t>(controller_every, 1);
-  std::uint64_t n = 0;
-  for (std::uint64_t k = 0; k < total_steps_; k += every) {
-    n += rejected_[static_cast<std::size_t>(k)];
-  }
-  return n;
+  return n + multiples_in(std::max(held_end, base_), end, record_every_);
 }
 
 }  // namespace heli::supervisor

@@ -32,6 +32,7 @@
 #include "heli/dds/wait_set.hpp"
 #include "heli/model/trim.hpp"
 #include "heli/report/report.hpp"
+#include "heli/report/stream.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/mode_follower.hpp"
@@ -89,6 +90,11 @@ constexpr double kEndLingerS = 0.1;
 constexpr double kPlantStopGraceS = 0.5;
 /// How long the stop command may take to be acknowledged by the services [s].
 constexpr double kStopAckS = 2.0;
+/// Rows that can wait for the writer thread [-]: 8 s at 1 kHz, 1.6 s of a 5 000 steps/s lockstep
+/// run, against the writer's kFlushPeriodS (3.4 MB, preallocated).
+constexpr std::size_t kRowRing = 8192;
+/// Heartbeats that can wait for the writer thread [-] (4 services at 10 Hz: minutes).
+constexpr std::size_t kHeartbeatRing = 4096;
 /// Shortest gap between two deadline-missed log lines of one topic [s]: a stalled 1 kHz stream
 /// misses its 5 ms deadline 200 times a second, one line each would drown the log.
 constexpr double kDeadlineLogIntervalS = 1.0;
@@ -113,6 +119,21 @@ std::string stop_cause() {
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
+
+/// The output folder cannot take the recording (exit 4, not 1).
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The recorder's rows to the writer thread's ring; a full ring (the disk does not keep up) is
+/// an output failure like a write error.
+struct RingRows : sim::RowSink {
+  report::TimeseriesSink* sink{nullptr};
+  bool overflow{false};
+  void take(const sim::Row& r) noexcept override {
+    if (!sink->push(r)) overflow = true;
+  }
+};
 
 struct Watch {
   dds::ServiceId id{};
@@ -167,6 +188,8 @@ class Supervisor {
   void drain_loop_topics();
   void on_plant_state(const msg::PlantState& m);
   std::optional<std::string> watch_failure();
+  /// True once the recording cannot be written (write error, or the ring overflowed).
+  bool output_failed();
   void stop_services();
   int write_outputs();
   nlohmann::json timing_json() const;
@@ -196,6 +219,11 @@ class Supervisor {
   std::array<DeadlineLog, 3> deadline_logs_{};
   std::unique_ptr<Recorder> recorder_;
   std::unique_ptr<HeartbeatLog> heartbeat_log_;
+  std::unique_ptr<report::TimeseriesSink> timeseries_;
+  RingRows ring_rows_;
+  report::StreamWriter writer_;
+  /// Why the recording could not be written while flying ("" while it can).
+  std::string output_error_;
 
   msg::PlantState plant_msg_{};
   msg::SensorSample sensor_msg_{};
@@ -238,13 +266,24 @@ void Supervisor::setup() {
   const model::TrimResult trim = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);
   if (!trim.converged) throw std::runtime_error("plant: hover trim did not converge");
   references_ = scenario::ReferenceGenerator(sc.references, trim.attitude);
-  recorder_ = std::make_unique<Recorder>(total_steps_, record_every_, dt_s_);
+  // The recording is streamed to OUT while the run flies: the files exist before anything
+  // flies (a folder that cannot take them stops the run before it starts, exit 4).
+  try {
+    timeseries_ = std::make_unique<report::TimeseriesSink>(out.string(), kRowRing);
+    heartbeat_log_ =
+        std::make_unique<HeartbeatLog>((out / "heartbeats.csv").string(), kHeartbeatRing);
+  } catch (const std::exception& e) {
+    throw OutputError(e.what());
+  }
+  ring_rows_.sink = timeseries_.get();
+  writer_.add(*timeseries_);
+  writer_.add(*heartbeat_log_);
+  writer_.start();
+  recorder_ =
+      std::make_unique<Recorder>(total_steps_, record_every_, controller_every_, dt_s_, ring_rows_);
   plant_hop_ = &probe_.add_channel("plant_to_supervisor",
                                    "PlantState stamp_ns -> taken by the supervisor [ns]",
                                    runtime::channel_capacity(total_steps_));
-  // Three services at 10 Hz over start-up, the run (at real time or faster) and its end.
-  heartbeat_log_ = std::make_unique<HeartbeatLog>(static_cast<std::size_t>(
-      3.0 * dds::kHeartbeatRateHz * (o_.startup_timeout_s + sc.duration_s + kEndLingerS + 10.0)));
   log_->info("scenario '{}' ({}): {:.1f} s = {} plant steps at {:.0f} Hz, clock {}, run id {}",
              sc.name, o_.common.scenario_file, sc.duration_s, total_steps_, sc.plant_rate_hz,
              runtime::to_string(o_.common.clock), o_.common.run_id);
@@ -351,7 +390,7 @@ void Supervisor::poll_heartbeats() {
       w.seen = true;
       w.last = Clock::now();
       w.last_msg = hb;
-      heartbeat_log_->add(runtime::to_string(w.id), hb, dds::steady_now_ns());
+      heartbeat_log_->add(runtime::to_string(w.id), hb, dds::steady_now_ns());  // full: dropped
     }
   }
 }
@@ -623,6 +662,11 @@ void Supervisor::run_loop() {
       divergence_time_s_ = runtime::step_time_s(end_step_, dt_s_);
       break;
     }
+    if (output_failed()) {
+      log_->error("recording stopped at step {}: {}; the run stops (exit {})",
+                  recorder_->plant_step(), output_error_, runtime::kExitOutput);
+      break;
+    }
     if (auto why = watch_failure()) {
       failsafe_ = true;
       failsafe_reason_ = *why;
@@ -641,6 +685,17 @@ void Supervisor::run_loop() {
   for (Watch& w : watches_) w.not_alive_at_end = w.not_alive_seen;
 }
 
+bool Supervisor::output_failed() {
+  if (!output_error_.empty()) return true;
+  if (writer_.failed()) {
+    output_error_ = writer_.error();
+  } else if (ring_rows_.overflow) {
+    output_error_ = "timeseries.csv: the writer fell " + std::to_string(kRowRing) +
+                    " rows behind (disk too slow)";
+  }
+  return !output_error_.empty();
+}
+
 void Supervisor::stop_services() {
   publish_mode(dds::Mode::kStop);
   heartbeat_->set_state(dds::ServiceState::kStopping);
@@ -657,18 +712,24 @@ nlohmann::json Supervisor::timing_json() const {
   j["steps"] = end_step_;
   j["steps_per_wall_s"] = wall_time_s_ > 0 ? static_cast<double>(end_step_) / wall_time_s_ : 0.0;
   j["incomplete_rows"] = recorder_->incomplete_rows(end_step_);
+  j["heartbeats_not_logged"] = heartbeat_log_->dropped();
   nlohmann::json topics = nlohmann::json::object();
   for (LoopTopic t : {LoopTopic::kPlantState, LoopTopic::kSensorSample, LoopTopic::kActuatorCommand,
                       LoopTopic::kControllerTelemetry}) {
     const TopicTiming& tt = recorder_->timing(t);
-    const PeriodFigures f = period_figures(tt.periods_us);
+    const PeriodFigures f = period_figures(tt);
     // null: no deadline monitored on that topic
     const nlohmann::json missed =
         deadline_monitored(t) ? nlohmann::json(tt.deadline_missed) : nlohmann::json(nullptr);
-    topics[to_string(t)] = {{"samples", tt.samples},     {"duplicates", tt.duplicates},
-                            {"invalid", tt.invalid},     {"out_of_range", tt.out_of_range},
-                            {"seq_gaps", tt.seq_gaps},   {"requested_deadline_missed", missed},
-                            {"period_p50_us", f.p50_us}, {"period_p99_us", f.p99_us},
+    topics[to_string(t)] = {{"samples", tt.samples},
+                            {"duplicates", tt.duplicates},
+                            {"invalid", tt.invalid},
+                            {"out_of_range", tt.out_of_range},
+                            {"seq_gaps", tt.seq_gaps},
+                            {"late", tt.late},
+                            {"requested_deadline_missed", missed},
+                            {"period_p50_us", f.p50_us},
+                            {"period_p99_us", f.p99_us},
                             {"period_max_us", f.max_us}};
   }
   j["topics"] = topics;
@@ -692,31 +753,45 @@ nlohmann::json Supervisor::timing_json() const {
 
 int Supervisor::write_outputs() {
   const std::filesystem::path out(o_.common.out_dir);
-  const std::vector<sim::Row> rows = recorder_->complete_rows(end_step_);
+  recorder_->finish(end_step_);
+  if (const std::string err = writer_.finish(); !err.empty() && output_error_.empty()) {
+    output_error_ = err;
+  }
+  output_failed();
+  const bool stopped = failsafe_ || interrupted_ || !finished_ || !output_error_.empty();
   sim::RunOutcome oc;
   oc.status = (status_ == sim::RunStatus::kDiverged) ? sim::RunStatus::kDiverged
               : finished_                            ? sim::RunStatus::kCompleted
                                                      : sim::RunStatus::kRunning;
-  oc.divergence_reason = failsafe_      ? "failsafe: " + failsafe_reason_
-                         : interrupted_ ? "interrupted: " + stop_cause()
-                                        : divergence_reason_;
-  oc.divergence_time_s =
-      failsafe_ || interrupted_ ? runtime::step_time_s(end_step_, dt_s_) : divergence_time_s_;
+  oc.divergence_reason = !output_error_.empty() ? "results could not be written: " + output_error_
+                         : failsafe_            ? "failsafe: " + failsafe_reason_
+                         : interrupted_         ? "interrupted: " + stop_cause()
+                                                : divergence_reason_;
+  oc.divergence_time_s = failsafe_ || interrupted_ || !output_error_.empty()
+                             ? runtime::step_time_s(end_step_, dt_s_)
+                             : divergence_time_s_;
   oc.steps = end_step_;
-  oc.rejected_controller_inputs = recorder_->rejected_controller_inputs(controller_every_);
+  oc.rejected_controller_inputs = recorder_->rejected_controller_inputs();
   oc.sensor_dropouts = recorder_->sensor_dropouts();
   oc.wall_time_s = wall_time_s_;
-  const sim::RunSummary summary =
-      sim::summarise(inputs_.scenario, inputs_.controller.preset_name(), rows, oc);
+  sim::RunSummary summary;
+  try {
+    summary = sim::summarise(inputs_.scenario, inputs_.controller.preset_name(),
+                             timeseries_->series(), oc);
+  } catch (const std::exception& e) {
+    log_->error("{}", e.what());
+    return runtime::kExitOutput;
+  }
   const std::uint64_t incomplete = recorder_->incomplete_rows(end_step_);
+  const std::uint64_t rows = recorder_->rows_out();
   log_->info(
       "recorded {} complete rows, {} incomplete (left out), {} plant steps in {:.3f} s "
       "wall",
-      rows.size(), incomplete, end_step_, wall_time_s_);
+      rows, incomplete, end_step_, wall_time_s_);
   for (LoopTopic t : {LoopTopic::kPlantState, LoopTopic::kSensorSample, LoopTopic::kActuatorCommand,
                       LoopTopic::kControllerTelemetry}) {
     const TopicTiming& tt = recorder_->timing(t);
-    const PeriodFigures f = period_figures(tt.periods_us);
+    const PeriodFigures f = period_figures(tt);
     const std::string missed = deadline_monitored(t)
                                    ? std::to_string(tt.deadline_missed) + " deadline missed"
                                    : std::string("no deadline");
@@ -727,10 +802,8 @@ int Supervisor::write_outputs() {
         f.p99_us, f.max_us);
   }
   try {
-    report::write_csv((out / "timeseries.csv").string(), rows);
-    heartbeat_log_->write_csv((out / "heartbeats.csv").string());
     nlohmann::json j = report::summary_to_json(summary);
-    if (failsafe_ || interrupted_ || !finished_) {
+    if (stopped) {
       // summarise() knows completed and diverged only; a stopped run says why it stopped.
       j["status"] = "aborted";
       j["abort_reason"] = oc.divergence_reason;
@@ -747,7 +820,12 @@ int Supervisor::write_outputs() {
              : log_->warn("criterion {}.{} <= {}: {:.4g} FAIL", cr.criterion.channel,
                           cr.criterion.metric, cr.criterion.max, cr.value));
   }
-  if (!o_.no_plots && !rows.empty()) {
+  if (!output_error_.empty()) {
+    log_->error("results incomplete: {}; timeseries.csv holds the {} rows written before",
+                output_error_, timeseries_->rows_written());
+    return runtime::kExitOutput;
+  }
+  if (!o_.no_plots && rows > 0) {
     std::string err;
     if (report::write_plots(out.string(), err) != 0) log_->warn("plots not written: {}", err);
   }
@@ -758,7 +836,7 @@ int Supervisor::write_outputs() {
   if (runtime::write_stats(probe_, o_.common, *log_) != runtime::kExitOk) {
     return runtime::kExitOutput;
   }
-  if (failsafe_ || interrupted_ || !finished_) return runtime::kExitFailsafe;
+  if (stopped) return runtime::kExitFailsafe;
   return summary.pass ? runtime::kExitOk : runtime::kExitFailsafe;
 }
 
@@ -776,6 +854,9 @@ int Supervisor::run() {
   }
   try {
     setup();
+  } catch (const OutputError& e) {
+    log_->error("{}", e.what());
+    return runtime::kExitOutput;
   } catch (const std::exception& e) {
     if (log_) {
       log_->error("{}", e.what());

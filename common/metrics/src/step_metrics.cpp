@@ -18,12 +18,6 @@ constexpr double kPercent = 100.0;
 // A step smaller than this (relative to max(1, |target|)) is treated as no step at all.
 constexpr double kZeroStepRelative = 1e-12;
 
-struct Window {
-  std::size_t begin{0};  // first index with t >= t_start
-  std::size_t end{0};    // one past the last index with t <= t_end
-  bool empty() const { return begin >= end; }
-};
-
 void check_series(const std::vector<double>& t_s, const std::vector<double>& x, const char* what) {
   if (t_s.size() != x.size()) {
     std::ostringstream msg;
@@ -41,55 +35,53 @@ void check_series(const std::vector<double>& t_s, const std::vector<double>& x, 
   }
 }
 
-Window window(const std::vector<double>& t_s, double t_start, double t_end) {
-  Window w;
-  w.begin =
-      static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), t_start) - t_s.begin());
-  w.end = static_cast<std::size_t>(std::upper_bound(t_s.begin(), t_s.end(), t_end) - t_s.begin());
-  if (w.end < w.begin) w.end = w.begin;
-  return w;
+// t in [t_start, t_end], as lower_bound(t_start) .. upper_bound(t_end) select on sorted times.
+bool in_window(double t, double t_start, double t_end) noexcept {
+  return !(t < t_start) && !(t_end < t);
 }
 
 // Time at which the segment (ta, xa) -> (tb, xb) reaches level x (xa and xb on either side).
-double cross(double ta, double xa, double tb, double xb, double level) {
+double cross(double ta, double xa, double tb, double xb, double level) noexcept {
   if (xb == xa) return tb;
   return ta + (level - xa) / (xb - xa) * (tb - ta);
 }
 
-// Index of the first sample in [from, w.end) with s >= level, or w.end.
-std::size_t first_at_or_above(const std::vector<double>& s, std::size_t from, const Window& w,
-                              double level) {
-  for (std::size_t i = from; i < w.end; ++i) {
-    if (s[i] >= level) return i;
-  }
-  return w.end;
-}
-
-double crossing_time(const std::vector<double>& t_s, const std::vector<double>& s, std::size_t i,
-                     const Window& w, double level) {
-  if (i == w.begin) return t_s[i];
-  return cross(t_s[i - 1], s[i - 1], t_s[i], s[i], level);
-}
-
-// Time after which |dev| stays <= tol for the rest of the window; NaN if the last sample is
-// outside. `dev` is |signal - target| per sample.
-double enter_for_good(const std::vector<double>& t_s, const std::vector<double>& dev,
-                      const Window& w, double tol) {
-  std::size_t last_out = w.end;  // none
-  for (std::size_t i = w.begin; i < w.end; ++i) {
-    if (dev[i] > tol) last_out = i;
-  }
-  if (last_out == w.end) return t_s[w.begin];
-  if (last_out + 1U == w.end) return kNaN;
-  return cross(t_s[last_out], dev[last_out], t_s[last_out + 1U], dev[last_out + 1U], tol);
-}
-
 }  // namespace
 
-StepMetrics step_metrics(const std::vector<double>& t_s, const std::vector<double>& y,
-                         double t_step_s, double y_initial, double y_target, double t_end_s,
-                         double band_fraction, double steady_window_s) {
-  check_series(t_s, y, "y");
+void SettleTracker::add(double t, double dev) noexcept {
+  if (!any_) t_first_ = t;
+  any_ = true;
+  if (need_next_) {
+    t_next_ = t;
+    dev_next_ = dev;
+    need_next_ = false;
+  }
+  if (dev > tol_) {
+    out_ = true;
+    t_out_ = t;
+    dev_out_ = dev;
+    need_next_ = true;
+  }
+}
+
+double SettleTracker::entry_time() const noexcept {
+  if (!out_) return t_first_;
+  if (need_next_) return kNaN;  // the last sample is outside
+  return cross(t_out_, dev_out_, t_next_, dev_next_, tol_);
+}
+
+StepAccumulator::StepAccumulator(double t_step_s, double y_initial, double y_target, double t_end_s,
+                                 double band_fraction, double steady_window_s)
+    : t_step_(t_step_s),
+      y0_(y_initial),
+      y1_(y_target),
+      t_end_(t_end_s),
+      tail_start_(std::fmax(t_step_s, t_end_s - steady_window_s)),
+      step_(y_target - y_initial),
+      zero_step_(std::fabs(y_target - y_initial) <=
+                 kZeroStepRelative * std::fmax(1.0, std::fabs(y_target))),
+      s_max_(-std::numeric_limits<double>::infinity()),
+      settle_(band_fraction * std::fabs(y_target - y_initial)) {
   if (!(band_fraction > 0.0 && band_fraction < 1.0)) {
     std::ostringstream msg;
     msg << "band_fraction: got " << band_fraction << ", accepted: 0 < band_fraction < 1";
@@ -100,112 +92,142 @@ StepMetrics step_metrics(const std::vector<double>& t_s, const std::vector<doubl
     msg << "steady_window_s: got " << steady_window_s << ", accepted: > 0";
     throw std::invalid_argument(msg.str());
   }
+}
 
-  StepMetrics m{0.0, kNaN, kNaN, kNaN, false};
-  const Window w = window(t_s, t_step_s, t_end_s);
-  if (w.empty()) return m;
-
+void StepAccumulator::add(double t, double y) noexcept {
+  if (!in_window(t, t_step_, t_end_)) return;
+  const bool first = n_ == 0;
+  ++n_;
   // Steady-state error: defined for any step size.
-  const Window tail = window(t_s, std::fmax(t_step_s, t_end_s - steady_window_s), t_end_s);
-  if (!tail.empty()) {
-    double sum = 0.0;
-    for (std::size_t i = tail.begin; i < tail.end; ++i) sum += std::fabs(y[i] - y_target);
-    m.steady_state_error = sum / static_cast<double>(tail.end - tail.begin);
+  if (in_window(t, tail_start_, t_end_)) {
+    tail_sum_ += std::fabs(y - y1_);
+    ++tail_n_;
   }
-
-  const double step = y_target - y_initial;
-  if (std::fabs(step) <= kZeroStepRelative * std::fmax(1.0, std::fabs(y_target))) return m;
-
-  // Normalise so the step goes 0 -> 1 whatever its sign: overshoot and rise are then measured
+  if (zero_step_) return;
+  // Normalised so the step goes 0 -> 1 whatever its sign: overshoot and rise are then measured
   // in the direction of the step.
-  std::vector<double> s(y.size(), 0.0);
-  std::vector<double> dev(y.size(), 0.0);
-  double s_max = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = w.begin; i < w.end; ++i) {
-    s[i] = (y[i] - y_initial) / step;
-    dev[i] = std::fabs(y[i] - y_target);
-    s_max = std::fmax(s_max, s[i]);
+  const double s = (y - y0_) / step_;
+  s_max_ = std::fmax(s_max_, s);
+  // First 10 % and 90 % crossings, interpolated from the window's previous sample.
+  if (!low_found_ && s >= kRiseLow) {
+    low_found_ = true;
+    t_low_ = first ? t : cross(prev_t_, prev_s_, t, s, kRiseLow);
   }
-  m.overshoot_pct = std::fmax(0.0, s_max - 1.0) * kPercent;
-
-  const std::size_t i_low = first_at_or_above(s, w.begin, w, kRiseLow);
-  if (i_low < w.end) {
-    const std::size_t i_high = first_at_or_above(s, i_low, w, kRiseHigh);
-    if (i_high < w.end) {
-      m.rise_time_s =
-          crossing_time(t_s, s, i_high, w, kRiseHigh) - crossing_time(t_s, s, i_low, w, kRiseLow);
-    }
+  if (low_found_ && !high_found_ && s >= kRiseHigh) {
+    high_found_ = true;
+    t_high_ = first ? t : cross(prev_t_, prev_s_, t, s, kRiseHigh);
   }
+  settle_.add(t, std::fabs(y - y1_));
+  prev_t_ = t;
+  prev_s_ = s;
+}
 
-  const double t_in = enter_for_good(t_s, dev, w, band_fraction * std::fabs(step));
+StepMetrics StepAccumulator::result() const noexcept {
+  StepMetrics m{0.0, kNaN, kNaN, kNaN, false};
+  if (n_ == 0) return m;
+  if (tail_n_ > 0) m.steady_state_error = tail_sum_ / static_cast<double>(tail_n_);
+  if (zero_step_) return m;
+  m.overshoot_pct = std::fmax(0.0, s_max_ - 1.0) * kPercent;
+  if (high_found_) m.rise_time_s = t_high_ - t_low_;
+  const double t_in = settle_.entry_time();
   m.settled = !std::isnan(t_in);
-  m.settling_time_s = m.settled ? t_in - t_step_s : kNaN;
+  m.settling_time_s = m.settled ? t_in - t_step_ : kNaN;
   return m;
+}
+
+DisturbanceAccumulator::DisturbanceAccumulator(double t_dist_s, double t_end_s, double tolerance)
+    : t_dist_(t_dist_s), t_end_(t_end_s), tol_(tolerance), peak_time_(kNaN), settle_(tolerance) {
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    std::ostringstream msg;
+    msg << "tolerance: got " << tolerance << ", accepted: > 0 and finite";
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+void DisturbanceAccumulator::add(double t, double err) noexcept {
+  if (!in_window(t, t_dist_, t_end_)) return;
+  ++n_;
+  if (non_finite_) return;
+  // A non-finite error is no measurement: the whole window has none (NaN, not recovered).
+  if (!std::isfinite(err)) {
+    non_finite_ = true;
+    return;
+  }
+  const double dev = std::fabs(err);
+  if (dev > peak_) {
+    peak_ = dev;
+    peak_time_ = t - t_dist_;
+  }
+  ever_out_ = ever_out_ || dev > tol_;
+  settle_.add(t, dev);
+}
+
+DisturbanceMetrics DisturbanceAccumulator::result() const noexcept {
+  DisturbanceMetrics m{kNaN, kNaN, false, kNaN};
+  if (n_ == 0) return m;
+  m.peak_time_s = peak_time_;  // as far as the samples before a non-finite one
+  if (non_finite_) return m;
+  m.peak_deviation = peak_;
+  if (!ever_out_) {
+    m.recovered = true;
+    m.recovery_time_s = 0.0;
+    return m;
+  }
+  const double t_in = settle_.entry_time();
+  m.recovered = !std::isnan(t_in);
+  m.recovery_time_s = m.recovered ? t_in - t_dist_ : kNaN;
+  return m;
+}
+
+void IaeAccumulator::add(double t_s, double err) noexcept {
+  const double ta = prev_t_;
+  const double err_a = prev_e_;
+  const bool first = !any_;
+  any_ = true;
+  prev_t_ = t_s;
+  prev_e_ = err;
+  if (first) return;
+  const double tb = t_s;
+  if (!(tb > ta)) return;
+  const double a = std::fmax(ta, t0_);
+  const double b = std::fmin(tb, t1_);
+  if (!(b > a)) return;
+  const double slope = (err - err_a) / (tb - ta);
+  const double ea = err_a + slope * (a - ta);
+  const double eb = err_a + slope * (b - ta);
+  if (ea * eb >= 0.0) {
+    sum_ += 0.5 * (std::fabs(ea) + std::fabs(eb)) * (b - a);
+  } else {
+    // The linear piece crosses zero: integrate the two triangles separately.
+    const double tz = a + ea / (ea - eb) * (b - a);
+    sum_ += 0.5 * (std::fabs(ea) * (tz - a) + std::fabs(eb) * (b - tz));
+  }
+}
+
+StepMetrics step_metrics(const std::vector<double>& t_s, const std::vector<double>& y,
+                         double t_step_s, double y_initial, double y_target, double t_end_s,
+                         double band_fraction, double steady_window_s) {
+  check_series(t_s, y, "y");
+  StepAccumulator acc(t_step_s, y_initial, y_target, t_end_s, band_fraction, steady_window_s);
+  for (std::size_t i = 0; i < t_s.size(); ++i) acc.add(t_s[i], y[i]);
+  return acc.result();
 }
 
 DisturbanceMetrics disturbance_metrics(const std::vector<double>& t_s,
                                        const std::vector<double>& err, double t_dist_s,
                                        double t_end_s, double tolerance) {
   check_series(t_s, err, "err");
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
-    std::ostringstream msg;
-    msg << "tolerance: got " << tolerance << ", accepted: > 0 and finite";
-    throw std::invalid_argument(msg.str());
-  }
-  DisturbanceMetrics m{kNaN, kNaN, false, kNaN};
-  const Window w = window(t_s, t_dist_s, t_end_s);
-  if (w.empty()) return m;
-
-  std::vector<double> dev(err.size(), 0.0);
-  double peak = -1.0;
-  for (std::size_t i = w.begin; i < w.end; ++i) {
-    // A non-finite error is no measurement: the whole window has none (NaN, not recovered).
-    if (!std::isfinite(err[i])) return m;
-    dev[i] = std::fabs(err[i]);
-    if (dev[i] > peak) {
-      peak = dev[i];
-      m.peak_time_s = t_s[i] - t_dist_s;
-    }
-  }
-  m.peak_deviation = peak;
-
-  bool ever_out = false;
-  for (std::size_t i = w.begin; i < w.end; ++i) ever_out = ever_out || dev[i] > tolerance;
-  if (!ever_out) {
-    m.recovered = true;
-    m.recovery_time_s = 0.0;
-    return m;
-  }
-  const double t_in = enter_for_good(t_s, dev, w, tolerance);
-  m.recovered = !std::isnan(t_in);
-  m.recovery_time_s = m.recovered ? t_in - t_dist_s : kNaN;
-  return m;
+  DisturbanceAccumulator acc(t_dist_s, t_end_s, tolerance);
+  for (std::size_t i = 0; i < t_s.size(); ++i) acc.add(t_s[i], err[i]);
+  return acc.result();
 }
 
 double integrated_absolute_error(const std::vector<double>& t_s, const std::vector<double>& err,
                                  double t0, double t1) {
   check_series(t_s, err, "err");
-  if (!(t1 > t0)) return 0.0;
-  double sum = 0.0;
-  for (std::size_t i = 0; i + 1U < t_s.size(); ++i) {
-    const double ta = t_s[i];
-    const double tb = t_s[i + 1U];
-    if (!(tb > ta)) continue;
-    const double a = std::fmax(ta, t0);
-    const double b = std::fmin(tb, t1);
-    if (!(b > a)) continue;
-    const double slope = (err[i + 1U] - err[i]) / (tb - ta);
-    const double ea = err[i] + slope * (a - ta);
-    const double eb = err[i] + slope * (b - ta);
-    if (ea * eb >= 0.0) {
-      sum += 0.5 * (std::fabs(ea) + std::fabs(eb)) * (b - a);
-    } else {
-      // The linear piece crosses zero: integrate the two triangles separately.
-      const double tz = a + ea / (ea - eb) * (b - a);
-      sum += 0.5 * (std::fabs(ea) * (tz - a) + std::fabs(eb) * (b - tz));
-    }
-  }
-  return sum;
+  IaeAccumulator acc(t0, t1);
+  for (std::size_t i = 0; i < t_s.size(); ++i) acc.add(t_s[i], err[i]);
+  return acc.result();
 }
 
 }  // namespace heli::metrics

@@ -14,6 +14,15 @@ void add3(std::vector<std::string>& cols, const std::string& prefix, const std::
   for (const char* a : kAxes) cols.push_back(prefix + "_" + a + "_" + unit);
 }
 
+// Appends printf output to buf[at..n); returns the new length (n on overflow: truncated).
+template <typename... Args>
+std::size_t put(char* buf, std::size_t n, std::size_t at, const char* fmt, Args... args) {
+  if (at >= n) return n;
+  const int w = std::snprintf(buf + at, n - at, fmt, args...);
+  if (w < 0) return n;
+  return at + static_cast<std::size_t>(w) >= n ? n : at + static_cast<std::size_t>(w);
+}
+
 }  // namespace
 
 std::vector<std::string> csv_columns() {
@@ -36,27 +45,36 @@ std::vector<std::string> csv_columns() {
   return c;
 }
 
+std::string csv_header_line() {
+  std::string line;
+  const auto cols = csv_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) line += (i ? "," : "") + cols[i];
+  return line + "\n";
+}
+
+std::size_t format_csv_row(const sim::Row& r, char* buf, std::size_t n) noexcept {
+  std::size_t at = put(buf, n, 0, "%.6f", r.t_s);
+  for (const sim::Vec3a* v :
+       {&r.reference, &r.td_v1, &r.td_v2, &r.angle, &r.euler_rate, &r.body_rate, &r.measured, &r.z1,
+        &r.z2, &r.z3, &r.u0, &r.u, &r.disturbance_torque}) {
+    if (v == &r.disturbance_torque) {
+      for (double x : r.command) at = put(buf, n, at, ",%.9g", x);
+      for (double x : r.servo) at = put(buf, n, at, ",%.9g", x);
+    }
+    at = put(buf, n, at, ",%.9g,%.9g,%.9g", (*v)[0], (*v)[1], (*v)[2]);
+  }
+  at = put(buf, n, at, "\n");
+  return at >= n ? 0 : at;
+}
+
 void write_csv(const std::string& path, const std::vector<sim::Row>& rows) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  const auto cols = csv_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) {
-    std::fprintf(f.get(), "%s%s", i ? "," : "", cols[i].c_str());
-  }
-  std::fputc('\n', f.get());
-  auto put3 = [&](const sim::Vec3a& v) {
-    std::fprintf(f.get(), ",%.9g,%.9g,%.9g", v[0], v[1], v[2]);
-  };
+  std::fputs(csv_header_line().c_str(), f.get());
+  char line[kCsvRowMax];
   for (const sim::Row& r : rows) {
-    std::fprintf(f.get(), "%.6f", r.t_s);
-    for (const sim::Vec3a* v : {&r.reference, &r.td_v1, &r.td_v2, &r.angle, &r.euler_rate,
-                                &r.body_rate, &r.measured, &r.z1, &r.z2, &r.z3, &r.u0, &r.u}) {
-      put3(*v);
-    }
-    for (double v : r.command) std::fprintf(f.get(), ",%.9g", v);
-    for (double v : r.servo) std::fprintf(f.get(), ",%.9g", v);
-    put3(r.disturbance_torque);
-    std::fputc('\n', f.get());
+    const std::size_t n = format_csv_row(r, line, sizeof line);
+    std::fwrite(line, 1, n, f.get());
   }
   // Close by hand: the final flush happens in fclose, and a full disk shows up only there.
   const bool failed = std::ferror(f.get()) != 0;

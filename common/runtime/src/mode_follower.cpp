@@ -32,8 +32,39 @@ void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb) noexcept 
 
 ModeFollower::ModeFollower(dds::Participant& p, dds::WaitSet& ws, std::uint32_t run_id)
     : reader_(std::make_unique<ModeReader>(p, dds::kTopicModeCommand, dds::kQosLatched)),
+      supervisor_(std::make_unique<HeartbeatReader>(p, heartbeat_topic(dds::ServiceId::kSupervisor),
+                                                    dds::kQosHeartbeat)),
       run_id_(run_id) {
+  // Not attached to the wait-set: each service's loop wakes at least every heartbeat period
+  // (0.1 s) and polls the watch then, far inside the 0.5 s lease.
   ws.attach(*reader_);
+}
+
+bool ModeFollower::supervisor_lost() noexcept {
+  if (*lost_reason_ != '\0') return true;
+  const std::int64_t now_ns = dds::steady_now_ns();
+  while (supervisor_->take_next(heartbeat_scratch_)) {
+    if (!dds::validate(heartbeat_scratch_).ok() ||
+        heartbeat_scratch_.service() != static_cast<std::uint8_t>(dds::ServiceId::kSupervisor)) {
+      continue;
+    }
+    if (!supervisor_seen_) supervisor_not_alive_ = supervisor_->liveliness_not_alive();
+    supervisor_seen_ = true;
+    supervisor_last_ns_ = now_ns;
+  }
+  // Armed by the first heartbeat: the services start before the supervisor.
+  if (!supervisor_seen_) return false;
+  if (supervisor_->liveliness_not_alive() > supervisor_not_alive_) {
+    lost_reason_ = "supervisor heartbeat liveliness lost (0.5 s lease)";
+  } else if (static_cast<double>(now_ns - supervisor_last_ns_) * 1e-9 > kSupervisorSilenceS) {
+    lost_reason_ = "no supervisor heartbeat for 1 s";
+  }
+  return *lost_reason_ != '\0';
+}
+
+int ModeFollower::exit_code(int rc) const noexcept {
+  if (rc != kExitOk) return rc;
+  return *lost_reason_ != '\0' ? kExitSupervisorLost : kExitOk;
 }
 
 bool ModeFollower::poll() noexcept {
@@ -62,6 +93,11 @@ bool ModeFollower::keep_running(const dds::WaitSet& ws, spdlog::logger& log, con
   if (changed != nullptr) *changed = false;
   if (ws.stop_requested()) {
     log.info("{}: stop signal received", who);
+    return false;
+  }
+  if (supervisor_lost()) {
+    log.error("{}: FAILSAFE {}: stopping on our own (exit {})", who, lost_reason_,
+              kExitSupervisorLost);
     return false;
   }
   if (!poll()) return true;

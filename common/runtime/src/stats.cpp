@@ -6,12 +6,14 @@
 namespace heli::runtime {
 namespace {
 constexpr std::size_t kChannelMargin = 1024;
+
 }  // namespace
 
 std::size_t channel_capacity(std::uint64_t steps) noexcept {
-  if (steps >= probe::kMaxChannelCapacity) return probe::kMaxChannelCapacity;  // no overflow
+  constexpr std::size_t kCap = std::min(kServiceChannelSamples, probe::kMaxChannelCapacity);
+  if (steps >= kCap) return kCap;  // no overflow
   const std::uint64_t n = steps + steps / 4 + kChannelMargin;
-  return static_cast<std::size_t>(std::min<std::uint64_t>(n, probe::kMaxChannelCapacity));
+  return static_cast<std::size_t>(std::min<std::uint64_t>(n, kCap));
 }
 
 int write_stats(const probe::LoopProbe& p, const ServiceOptions& o, spdlog::logger& log) noexcept {

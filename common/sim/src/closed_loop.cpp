@@ -190,7 +190,9 @@ void ClosedLoop::configure(const RunInputs& inputs) {
   divergence_reason_.clear();
   divergence_reason_.reserve(128);
   rows_.clear();
-  rows_.reserve(static_cast<std::size_t>(total_steps_ / record_every_ + 2));
+  rows_.shrink_to_fit();
+  // A sink takes the rows as they come (streamed to disk): nothing is held here then.
+  if (sink_ == nullptr) rows_.reserve(static_cast<std::size_t>(total_steps_ / record_every_ + 2));
   last_output_ = control::ControllerOutput{};
 }
 
@@ -281,7 +283,11 @@ void ClosedLoop::record(const model::Environment& env) noexcept {
   for (std::size_t i = 0; i < 4; ++i) {
     r.servo[i] = x[model::kServo + static_cast<Eigen::Index>(i)];
   }
-  if (rows_.size() < rows_.capacity()) rows_.push_back(r);  // never reallocates mid-run
+  if (sink_ != nullptr) {
+    sink_->take(r);
+  } else if (rows_.size() < rows_.capacity()) {
+    rows_.push_back(r);  // never reallocates mid-run
+  }
 }
 
 }  // namespace heli::sim

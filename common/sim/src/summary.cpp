@@ -13,25 +13,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSettlingBand = 0.02;  // the 2 % settling band
 constexpr double kSteadyWindowS = 0.5;
 
-struct Series {
-  std::vector<double> t, err, eso_err, td_err;
-};
-
-// Error and angle on the reference's branch, so a yaw that crosses +-180 deg does not count
-// as a 360 deg error.
-Series channel_series(const std::vector<Row>& rows, std::size_t c) {
-  Series s;
-  s.t.reserve(rows.size());
-  for (const Row& r : rows) {
-    const double e = math::wrap_pi(r.angle[c] - r.reference[c]);
-    s.t.push_back(r.t_s);
-    s.err.push_back(e);
-    s.eso_err.push_back(math::wrap_pi(r.z1[c] - r.angle[c]));
-    s.td_err.push_back(math::wrap_pi(r.angle[c] - r.td_v1[c]));
-  }
-  return s;
-}
-
 // End of the window that starts at t0: just before the earliest event strictly after t0 (a
 // reference change of this channel or any disturbance start), so the sample at the event
 // itself belongs to the next window; `half_dt` is half the recording interval [s].
@@ -76,7 +57,8 @@ double channel_metric(const ChannelSummary& c, const std::string& metric) {
   return kNaN;
 }
 
-RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
+namespace {
+RunOutcome outcome_of(const ClosedLoop& loop, double wall_time_s) {
   RunOutcome o;
   o.status = loop.status();
   o.divergence_reason = loop.divergence_reason();
@@ -85,11 +67,86 @@ RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
   o.rejected_controller_inputs = loop.rejected_controller_inputs();
   o.sensor_dropouts = loop.sensor_dropouts();
   o.wall_time_s = wall_time_s;
-  return summarise(loop.inputs().scenario, loop.inputs().controller.preset_name(), loop.rows(), o);
+  return o;
+}
+}  // namespace
+
+RunSummary summarise(const ClosedLoop& loop, double wall_time_s) {
+  return summarise(loop.inputs().scenario, loop.inputs().controller.preset_name(), loop.rows(),
+                   outcome_of(loop, wall_time_s));
+}
+
+RunSummary summarise(const ClosedLoop& loop, const SeriesView& series, double wall_time_s) {
+  return summarise(loop.inputs().scenario, loop.inputs().controller.preset_name(), series,
+                   outcome_of(loop, wall_time_s));
+}
+
+MetricSample metric_sample(const Row& r) noexcept {
+  MetricSample m;
+  m.t_s = r.t_s;
+  for (std::size_t c = 0; c < 3; ++c) {
+    m.err[c] = math::wrap_pi(r.angle[c] - r.reference[c]);
+    m.eso_err[c] = math::wrap_pi(r.z1[c] - r.angle[c]);
+    m.td_err[c] = math::wrap_pi(r.angle[c] - r.td_v1[c]);
+  }
+  return m;
 }
 
 RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
                      const std::vector<Row>& rows, const RunOutcome& outcome) {
+  SeriesView v;
+  v.count = rows.size();
+  if (!rows.empty()) {
+    v.t_first_s = rows.front().t_s;
+    v.t_second_s = rows.size() > 1 ? rows[1].t_s : rows.front().t_s;
+    v.t_last_s = rows.back().t_s;
+  }
+  v.replay = [&rows](const std::function<void(const MetricSample&)>& f) {
+    for (const Row& r : rows) f(metric_sample(r));
+  };
+  return summarise(sc, preset, v, outcome);
+}
+
+namespace {
+
+// Sum of squares and largest |value| of one series, as metrics::rms and metrics::max_abs
+// compute them (same order of operations, so the same bits).
+struct RmsMax {
+  double sum_sq{0.0};
+  double max_abs{0.0};
+  bool nan{false};
+  void add(double v) noexcept {
+    sum_sq += v * v;
+    if (std::isnan(v)) nan = true;
+    if (!nan) max_abs = std::max(max_abs, std::fabs(v));
+  }
+  double rms(std::size_t n) const noexcept {
+    return n == 0 ? kNaN : std::sqrt(sum_sq / static_cast<double>(n));
+  }
+  double max(std::size_t n) const noexcept { return n == 0 || nan ? kNaN : max_abs; }
+};
+
+// The metrics of one channel, fed one sample at a time.
+struct ChannelAccumulators {
+  RmsMax err, td_err, eso_err;
+  struct Step {
+    const scenario::ChannelReference* ref;
+    double t_step_s, y0, y1;
+    metrics::StepAccumulator acc;
+  };
+  struct Disturbance {
+    double t_start_s, torque_nm;
+    metrics::DisturbanceAccumulator acc;
+    metrics::IaeAccumulator iae;
+  };
+  std::vector<Step> steps;
+  std::vector<Disturbance> disturbances;
+};
+
+}  // namespace
+
+RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
+                     const SeriesView& series, const RunOutcome& outcome) {
   RunSummary out;
   out.scenario = sc.name;
   out.preset = preset;
@@ -104,32 +161,61 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
   out.rejected_controller_inputs = outcome.rejected_controller_inputs;
   out.sensor_dropouts = outcome.sensor_dropouts;
 
-  const double t_end = rows.empty() ? 0.0 : rows.back().t_s;
-  const double half_dt = rows.size() > 1 ? 0.5 * (rows[1].t_s - rows[0].t_s) : 0.0;
+  const double t_end = series.count == 0 ? 0.0 : series.t_last_s;
+  const double half_dt = series.count > 1 ? 0.5 * (series.t_second_s - series.t_first_s) : 0.0;
+  std::array<ChannelAccumulators, scenario::kChannelCount> acc;
+  if (series.count > 0) {
+    for (std::size_t c = 0; c < scenario::kChannelCount; ++c) {
+      const scenario::ChannelReference& ref = sc.references[c];
+      const std::vector<double> changes = ref.change_times();
+      for (const auto& seg : ref.segments) {
+        if (seg.type != scenario::SignalType::kStep || seg.t_start_s >= t_end) continue;
+        const double t1 = next_event(seg.t_start_s, changes, sc.disturbances, t_end, half_dt);
+        const double y0 = ref.value(seg.t_start_s - 1e-9);
+        const double y1 = ref.value(seg.t_start_s);
+        acc[c].steps.push_back(
+            {&ref, seg.t_start_s, y0, y1,
+             metrics::StepAccumulator(seg.t_start_s, y0, y1, t1, kSettlingBand, kSteadyWindowS)});
+      }
+      for (const auto& d : sc.disturbances) {
+        if (d.kind != scenario::DisturbanceKind::kTorque) continue;
+        const double torque = d.vector[static_cast<Eigen::Index>(c)];
+        if (torque == 0.0 || d.t_start_s >= t_end) continue;
+        const double t1 = next_event(d.t_start_s, changes, sc.disturbances, t_end, half_dt);
+        acc[c].disturbances.push_back(
+            {d.t_start_s, torque,
+             metrics::DisturbanceAccumulator(d.t_start_s, t1, sc.recovery_tolerance_rad),
+             metrics::IaeAccumulator(d.t_start_s, t1)});
+      }
+    }
+    series.replay([&acc](const MetricSample& m) {
+      for (std::size_t c = 0; c < scenario::kChannelCount; ++c) {
+        ChannelAccumulators& a = acc[c];
+        a.err.add(m.err[c]);
+        a.td_err.add(m.td_err[c]);
+        a.eso_err.add(m.eso_err[c]);
+        // The angle relative to trim, on the reference's branch: scenario value + error.
+        for (auto& st : a.steps) st.acc.add(m.t_s, st.ref->value(m.t_s) + m.err[c]);
+        for (auto& d : a.disturbances) {
+          d.acc.add(m.t_s, m.err[c]);
+          d.iae.add(m.t_s, m.err[c]);
+        }
+      }
+    });
+  }
   for (std::size_t c = 0; c < scenario::kChannelCount; ++c) {
     ChannelSummary& cs = out.channels[c];
-    if (rows.empty()) break;
-    const Series s = channel_series(rows, c);
-    cs.rms_error_deg = math::rad_to_deg(metrics::rms(s.err));
-    cs.max_error_deg = math::rad_to_deg(metrics::max_abs(s.err));
-    cs.td_rms_error_deg = math::rad_to_deg(metrics::rms(s.td_err));
-    cs.eso_rms_error_deg = math::rad_to_deg(metrics::rms(s.eso_err));
-
-    const scenario::ChannelReference& ref = sc.references[c];
-    const std::vector<double> changes = ref.change_times();
-    for (const auto& seg : ref.segments) {
-      if (seg.type != scenario::SignalType::kStep || seg.t_start_s >= t_end) continue;
-      const double t1 = next_event(seg.t_start_s, changes, sc.disturbances, t_end, half_dt);
-      const double y0 = ref.value(seg.t_start_s - 1e-9);
-      const double y1 = ref.value(seg.t_start_s);
-      // The angle relative to trim, on the reference's branch: scenario value + error.
-      std::vector<double> y(s.err.size());
-      for (std::size_t i = 0; i < y.size(); ++i) y[i] = ref.value(s.t[i]) + s.err[i];
-      const metrics::StepMetrics m =
-          metrics::step_metrics(s.t, y, seg.t_start_s, y0, y1, t1, kSettlingBand, kSteadyWindowS);
+    if (series.count == 0) break;
+    const ChannelAccumulators& a = acc[c];
+    cs.rms_error_deg = math::rad_to_deg(a.err.rms(series.count));
+    cs.max_error_deg = math::rad_to_deg(a.err.max(series.count));
+    cs.td_rms_error_deg = math::rad_to_deg(a.td_err.rms(series.count));
+    cs.eso_rms_error_deg = math::rad_to_deg(a.eso_err.rms(series.count));
+    for (const auto& st : a.steps) {
+      const metrics::StepMetrics m = st.acc.result();
       StepResult r;
-      r.t_step_s = seg.t_start_s;
-      r.amplitude_deg = math::rad_to_deg(y1 - y0);
+      r.t_step_s = st.t_step_s;
+      r.amplitude_deg = math::rad_to_deg(st.y1 - st.y0);
       r.overshoot_pct = m.overshoot_pct;
       r.rise_time_s = m.rise_time_s;
       r.settling_time_s = m.settling_time_s;
@@ -141,22 +227,15 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
       cs.has_step = true;
       cs.first_step = cs.steps.front();
     }
-
-    for (const auto& d : sc.disturbances) {
-      if (d.kind != scenario::DisturbanceKind::kTorque) continue;
-      const double torque = d.vector[static_cast<Eigen::Index>(c)];
-      if (torque == 0.0 || d.t_start_s >= t_end) continue;
-      const double t1 = next_event(d.t_start_s, changes, sc.disturbances, t_end, half_dt);
-      const metrics::DisturbanceMetrics m =
-          metrics::disturbance_metrics(s.t, s.err, d.t_start_s, t1, sc.recovery_tolerance_rad);
+    for (const auto& d : a.disturbances) {
+      const metrics::DisturbanceMetrics m = d.acc.result();
       DisturbanceResult r;
       r.t_start_s = d.t_start_s;
-      r.torque_nm = torque;
+      r.torque_nm = d.torque_nm;
       r.peak_deviation_deg = math::rad_to_deg(m.peak_deviation);
       r.recovery_time_s = m.recovery_time_s;
       r.recovered = m.recovered;
-      r.iae_deg_s =
-          math::rad_to_deg(metrics::integrated_absolute_error(s.t, s.err, d.t_start_s, t1));
+      r.iae_deg_s = math::rad_to_deg(d.iae.result());
       cs.disturbances.push_back(r);
     }
   }

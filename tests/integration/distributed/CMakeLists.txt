@@ -13,6 +13,14 @@ add_dependencies(test_integration_distributed_faults heli-launch heli-supervisor
                  heli-sensors heli-controller)
 set_tests_properties(integration.distributed.faults PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
+# No single point of failure (domains 190-199): SIGKILL of each of the five processes, SIGSTOP /
+# SIGCONT of each service; what is on disk, exit codes, no survivor, no /dev/shm leftover.
+heli_add_test(integration.distributed.spof SOURCES test_spof.cpp
+              LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_integration_distributed_spof heli-launch heli-supervisor heli-plant
+                 heli-sensors heli-controller)
+set_tests_properties(integration.distributed.spof PROPERTIES RESOURCE_LOCK heli_dev_shm)
+
 # The plant replaced (domains 142-144): heli-plant-linear with the unchanged other services.
 heli_add_test(integration.distributed.hil_linear_plant SOURCES test_hil_linear_plant.cpp
               LIBS nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "fault_helpers.hpp"
 #include "launch_process.hpp"
 
 namespace heli::test {
@@ -33,7 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kPaper = kDeploy + "/scenarios/paper.yaml";
 // heli::dds::kTopicSensorSample (this test links no heli library).
 const std::string kTopicSensorSample = "heli/sensor_sample";
 
@@ -43,130 +43,18 @@ constexpr std::chrono::seconds kUnderWayTimeout{30};  // the brief's poll limit 
 // the recording grow past its first rows (the run it interrupts has 9 s more).
 constexpr std::chrono::seconds kRecordBeforeStop{1};
 
-/// paper.yaml with `from` replaced by `to` and its relative config paths made absolute, written
-/// into `dir`.
-fs::path paper_variant(const fs::path& dir, const std::string& name, const std::string& from,
-                       const std::string& to) {
-  std::string text = slurp(kPaper);
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  const std::string rel = "../config/";
-  const std::string abs = kDeploy + "/config/";
-  for (auto p = text.find(rel); p != std::string::npos; p = text.find(rel, p + abs.size())) {
-    text.replace(p, rel.size(), abs);
-  }
-  const fs::path path = dir / name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-/// True if one line of `text` holds `first` and, after it, `second`.
-bool line_with_both(const std::string& text, const std::string& first, const std::string& second) {
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(start, end - start);
-    const auto at = line.find(first);
-    if (at != std::string::npos && line.find(second, at) != std::string::npos) return true;
-    start = end + 1;
-  }
-  return false;
-}
-
-/// The pid heli-launch logged for `service` ("started controller (pid N)"), if any.
-std::optional<pid_t> service_pid(const fs::path& launch_log, const std::string& service) {
-  const std::string text = slurp(launch_log);
-  // Plain string search: <regex> trips GCC 12's -Wmaybe-uninitialized under the sanitizers.
-  const std::string key = "started " + service + " (pid ";
-  const auto at = text.find(key);
-  if (at == std::string::npos) return std::nullopt;
-  const std::size_t begin = at + key.size();
-  const std::size_t end = text.find_first_not_of("0123456789", begin);
-  if (end == begin || end == std::string::npos) return std::nullopt;
-  return static_cast<pid_t>(std::stol(text.substr(begin, end - begin)));
-}
-
-/// Sends `sig` to `pid` only if it still is heli-<service> (guards against a reused pid).
-bool kill_service(pid_t pid, const std::string& service, int sig = SIGKILL) {
-  std::string comm = slurp("/proc/" + std::to_string(pid) + "/comm");
-  while (!comm.empty() && comm.back() == '\n') comm.pop_back();
-  // /proc/<pid>/comm is cut at 15 characters: "heli-controller" just fits.
-  if (comm != ("heli-" + service).substr(0, 15)) return false;
-  return kill(pid, sig) == 0;
-}
-
-/// The /dev/shm files some live process has mapped or open (other runs on this machine).
-std::set<std::string> held_shm_files() {
-  std::set<std::string> held;
-  std::error_code ec;
-  for (const auto& proc : fs::directory_iterator("/proc", ec)) {
-    const std::string pid = proc.path().filename().string();
-    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::istringstream maps(slurp(proc.path() / "maps"));
-    for (std::string line; std::getline(maps, line);) {
-      const auto p = line.find("/dev/shm/");
-      if (p != std::string::npos) held.insert(line.substr(p + 9));
-    }
-    std::error_code fd_ec;
-    for (const auto& fd : fs::directory_iterator(proc.path() / "fd", fd_ec)) {
-      std::error_code link_ec;
-      const std::string target = fs::read_symlink(fd.path(), link_ec).string();
-      if (!link_ec && target.rfind("/dev/shm/", 0) == 0) held.insert(target.substr(9));
-    }
-  }
-  return held;
-}
-
-// RTPS well-known ports (RTPS 2.2 §9.6.1.1, Fast DDS defaults): port = PB + DG * domain + offset
-// with the offsets below DG; the SHM transport names its port files after these numbers.
-constexpr long kPortBase = 7400;
-constexpr long kDomainGain = 250;
 constexpr long kFirstDomain = 150;  // this file's domains: 150-159
 constexpr long kLastDomain = 159;
-
-/// For a port file (fastrtps_port<N>..., sem.fastrtps_port<N>_mutex) its domain, else nullopt.
-std::optional<long> port_file_domain(const std::string& name) {
-  std::string rest = name;
-  if (rest.rfind("sem.", 0) == 0) rest = rest.substr(4);
-  const std::string prefix = "fastrtps_port";
-  if (rest.rfind(prefix, 0) != 0) return std::nullopt;
-  const std::size_t end = rest.find_first_not_of("0123456789", prefix.size());
-  const std::size_t len = (end == std::string::npos ? rest.size() : end) - prefix.size();
-  if (len == 0) return std::nullopt;
-  return (std::stol(rest.substr(prefix.size(), len)) - kPortBase) / kDomainGain;
-}
-
-/// Files that appeared since `before`, that no live process holds, and that can be this file's:
-/// port files of domains 150-159, and unheld segments / data-sharing pools (a live one is always
-/// mapped by its owner). Port files of other domains belong to other runs on this machine: their
-/// semaphores are not held between uses, so they are never taken for ours.
-std::vector<std::string> left_behind(const std::set<std::string>& before) {
-  const std::set<std::string> held = held_shm_files();
-  std::vector<std::string> out;
-  for (const std::string& f : dds_shm_files()) {
-    if (before.count(f) != 0U || held.count(f) != 0U) continue;
-    const std::optional<long> domain = port_file_domain(f);
-    if (domain && (*domain < kFirstDomain || *domain > kLastDomain)) continue;
-    out.push_back(f);
-  }
-  return out;
-}
 
 class DistributedFaults : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("heli_faults_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = fresh_test_dir("heli_faults_");
     shm_before_ = dds_shm_files();
   }
 
   void TearDown() override {
-    const std::vector<std::string> left = left_behind(shm_before_);
+    const std::vector<std::string> left = left_behind(shm_before_, kFirstDomain, kLastDomain);
     if (killed_) {
       // The SIGKILLed service could not delete its files: remove exactly the new, unheld ones.
       for (const std::string& f : left) fs::remove(fs::path("/dev/shm") / f);
@@ -226,15 +114,7 @@ class DistributedFaults : public ::testing::Test {
   }
 
   /// Everything the run wrote, for failure messages.
-  std::string logs() const {
-    std::string all;
-    for (const char* f :
-         {"launch.txt", "out/launch.log", "out/supervisor.log", "out/supervisor.console.log",
-          "out/plant.log", "out/sensors.log", "out/controller.log"}) {
-      all += std::string("--- ") + f + "\n" + slurp(dir_ / f);
-    }
-    return all;
-  }
+  std::string logs() const { return fault_logs(dir_); }
 
   fs::path dir_;
   std::set<std::string> shm_before_;

@@ -37,13 +37,14 @@ TEST(ChannelCapacity, GivenGrowingStepCounts_WhenSized_ThenRoomForEveryStepAndGr
   }
 }
 
-TEST(ChannelCapacity, GivenHugeStepCounts_WhenSized_ThenCappedAtKMaxChannelCapacity) {
+TEST(ChannelCapacity, GivenHugeStepCounts_WhenSized_ThenCappedAtKServiceChannelSamples) {
   // GIVEN runs far longer than a channel may hold
   for (const std::uint64_t steps :
        {std::uint64_t{probe::kMaxChannelCapacity}, std::uint64_t{10'000'000},
         std::uint64_t{1} << 40, std::numeric_limits<std::uint64_t>::max()}) {
-    // WHEN sized  THEN never beyond the probe's cap, and at it
-    EXPECT_EQ(channel_capacity(steps), probe::kMaxChannelCapacity) << steps;
+    // WHEN sized  THEN never beyond the services' cap (itself within the probe's), and at it
+    EXPECT_EQ(channel_capacity(steps), kServiceChannelSamples) << steps;
+    EXPECT_LE(channel_capacity(steps), probe::kMaxChannelCapacity) << steps;
   }
 }
 

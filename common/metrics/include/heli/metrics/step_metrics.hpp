@@ -11,6 +11,7 @@
 //    small fraction of the sample period rather than rounded to it.
 //  - A quantity that does not exist (never settles, no samples, zero-size step) is NaN, never a
 //    made-up number such as t_end - t_step: NaN cannot be mistaken for a measurement in a table.
+#include <cstddef>
 #include <vector>
 
 namespace heli::metrics {
@@ -64,5 +65,82 @@ DisturbanceMetrics disturbance_metrics(const std::vector<double>& t_s,
 /// data). Parts of [t0, t1] outside the recorded time span contribute nothing; 0 if t1 <= t0.
 double integrated_absolute_error(const std::vector<double>& t_s, const std::vector<double>& err,
                                  double t0, double t1);
+
+// Streaming forms of the three functions above: the samples of the whole series are fed one
+// at a time, in time order, with O(1) memory (a recording of any length is summarised without
+// holding it). The vector functions above are these accumulators fed every sample, so both give
+// the same bits. add() is noexcept and allocates nothing.
+
+/// Time after which |dev| stays <= tol for the rest of a window, from the window's samples.
+class SettleTracker {
+ public:
+  explicit SettleTracker(double tol) noexcept : tol_(tol) {}
+  void add(double t, double dev) noexcept;
+  /// The entry time; NaN if the last sample is outside. Only meaningful after one add().
+  double entry_time() const noexcept;
+
+ private:
+  double tol_;
+  double t_first_{0.0};
+  bool any_{false};
+  bool out_{false};        // a sample outside was seen
+  bool need_next_{false};  // the last sample seen was outside
+  double t_out_{0.0}, dev_out_{0.0}, t_next_{0.0}, dev_next_{0.0};
+};
+
+/// step_metrics() on a stream. The constructor checks band_fraction and steady_window_s as
+/// step_metrics() does (std::invalid_argument).
+class StepAccumulator {
+ public:
+  StepAccumulator(double t_step_s, double y_initial, double y_target, double t_end_s,
+                  double band_fraction = 0.02, double steady_window_s = 0.5);
+  /// Sample y at t_s; samples outside [t_step_s, t_end_s] are ignored.
+  void add(double t_s, double y) noexcept;
+  StepMetrics result() const noexcept;
+
+ private:
+  double t_step_, y0_, y1_, t_end_, tail_start_, step_;
+  bool zero_step_;
+  std::size_t n_{0}, tail_n_{0};
+  double tail_sum_{0.0};
+  double s_max_;
+  bool low_found_{false}, high_found_{false};
+  double t_low_{0.0}, t_high_{0.0};
+  double prev_t_{0.0}, prev_s_{0.0};
+  SettleTracker settle_;
+};
+
+/// disturbance_metrics() on a stream (tolerance checked as there).
+class DisturbanceAccumulator {
+ public:
+  DisturbanceAccumulator(double t_dist_s, double t_end_s, double tolerance);
+  /// Error err at t_s; samples outside [t_dist_s, t_end_s] are ignored.
+  void add(double t_s, double err) noexcept;
+  DisturbanceMetrics result() const noexcept;
+
+ private:
+  double t_dist_, t_end_, tol_;
+  std::size_t n_{0};
+  bool non_finite_{false};
+  double peak_{-1.0};
+  double peak_time_;
+  bool ever_out_{false};
+  SettleTracker settle_;
+};
+
+/// integrated_absolute_error() on a stream: every sample of the series (not only those in
+/// [t0, t1]), in order.
+class IaeAccumulator {
+ public:
+  IaeAccumulator(double t0, double t1) noexcept : t0_(t0), t1_(t1) {}
+  void add(double t_s, double err) noexcept;
+  double result() const noexcept { return t1_ > t0_ ? sum_ : 0.0; }
+
+ private:
+  double t0_, t1_;
+  double sum_{0.0};
+  bool any_{false};
+  double prev_t_{0.0}, prev_e_{0.0};
+};
 
 }  // namespace heli::metrics

@@ -1,5 +1,6 @@
 #pragma once
 // The files of a run: timeseries.csv, summary.json and PNG plots, all in one folder.
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -11,6 +12,14 @@ namespace heli::report {
 
 /// The CSV header: SI units in every column name (angles [rad], rates [rad/s], U [rad/s^2]).
 std::vector<std::string> csv_columns();
+
+/// The header line of timeseries.csv, newline included.
+std::string csv_header_line();
+/// Room one formatted row needs [bytes] (48 numbers of at most 16 characters and a comma).
+constexpr std::size_t kCsvRowMax = 1024;
+/// Formats one row of timeseries.csv, newline included, into buf[0..n); returns its length, 0
+/// if it does not fit. No allocation.
+std::size_t format_csv_row(const sim::Row& r, char* buf, std::size_t n) noexcept;
 
 /// Writes rows as CSV. Throws std::runtime_error naming the file if it cannot be written.
 void write_csv(const std::string& path, const std::vector<sim::Row>& rows);

@@ -1,7 +1,10 @@
 #pragma once
 // The services' side of the run lifecycle: reads the latched ModeCommand topic and keeps the
 // newest valid command of this process's run (commands with another run_id are ignored and
-// counted; invalid ones are rejected and counted).
+// counted; invalid ones are rejected and counted), and watches the supervisor's heartbeat: once
+// seen, its loss (liveliness lost on the 0.5 s lease, or silent for kSupervisorSilenceS: the
+// steady-clock backstop of notes/fastdds-2.9.md pitfall 5) stops the service as mode=stop would,
+// and the service exits kExitSupervisorLost. No service flies on without its supervisor.
 #include <spdlog/logger.h>
 
 #include <cstdint>
@@ -20,6 +23,10 @@ namespace heli::runtime {
 using ModeReader = dds::Reader<msg::ModeCommand, msg::ModeCommandPubSubType>;
 using ModeWriter = dds::Writer<msg::ModeCommand, msg::ModeCommandPubSubType>;
 
+/// Steady-clock backstop of the supervisor watch [s]: 10 heartbeat periods, as the supervisor's
+/// own kHeartbeatSilenceS.
+constexpr double kSupervisorSilenceS = 1.0;
+
 class ModeFollower {
  public:
   /// Creates the reader (QoS "latched": a service that joins late still gets the current mode)
@@ -29,11 +36,18 @@ class ModeFollower {
   /// Takes every pending command. Returns true when the accepted mode changed.
   bool poll() noexcept;
 
-  /// The lifecycle check each service makes once per loop pass: false on a stop signal of `ws`
-  /// or mode=stop (both logged as `who`), else true; polls and logs mode changes. `changed`,
-  /// if given, says whether the mode changed in this call.
+  /// The lifecycle check each service makes once per loop pass: false on a stop signal of `ws`,
+  /// mode=stop or the supervisor lost (each logged as `who`), else true; polls and logs mode
+  /// changes. `changed`, if given, says whether the mode changed in this call.
   bool keep_running(const dds::WaitSet& ws, spdlog::logger& log, const char* who,
                     bool* changed = nullptr) noexcept;
+
+  /// Takes the supervisor's heartbeats; true once it is lost (stays true).
+  bool supervisor_lost() noexcept;
+  /// Why the supervisor counts as lost ("" while it does not).
+  const char* supervisor_lost_reason() const noexcept { return lost_reason_; }
+  /// The service's exit code: `rc` when not 0, else kExitSupervisorLost after a loss, else 0.
+  int exit_code(int rc) const noexcept;
 
   dds::Mode mode() const noexcept { return mode_; }
   dds::ClockMode clock() const noexcept { return clock_; }
@@ -45,6 +59,12 @@ class ModeFollower {
 
  private:
   std::unique_ptr<ModeReader> reader_;
+  std::unique_ptr<HeartbeatReader> supervisor_;  // one reader on the topic (pitfall 5)
+  msg::Heartbeat heartbeat_scratch_{};
+  bool supervisor_seen_{false};
+  std::int64_t supervisor_last_ns_{0};
+  std::uint64_t supervisor_not_alive_{0};  // liveliness losses before the first heartbeat
+  const char* lost_reason_{""};
   std::uint32_t run_id_;
   msg::ModeCommand scratch_{};
   dds::Mode mode_{dds::Mode::kIdle};

@@ -21,6 +21,8 @@ constexpr int kExitConfig = 1;    ///< bad command line or input file (the messa
 constexpr int kExitRuntime = 2;   ///< DDS or another run-time failure
 constexpr int kExitFailsafe = 3;  ///< the run was stopped by a failsafe or missed its criteria
 constexpr int kExitOutput = 4;    ///< results could not be written
+/// A service lost the supervisor's heartbeat (liveliness or silence) and stopped on its own.
+constexpr int kExitSupervisorLost = 5;
 
 /// Domain id used when neither --domain nor HELI_DOMAIN_ID is given (issue 3).
 constexpr int kDefaultDomainId = 42;

@@ -1,6 +1,6 @@
 #pragma once
-// Child processes of the launchers (heli-launch, heli-bench): posix_spawn with the child's
-// stdout and stderr in one log file.
+// Child processes of the launchers (heli-launch, heli-bench): fork + exec with the child's
+// stdout and stderr in one log file, and the child tied to the launcher's life.
 #include <sys/types.h>
 
 #include <string>
@@ -8,8 +8,16 @@
 
 namespace heli::runtime {
 
+/// Signal a child started by spawn_logged() gets when the launcher dies (SIGKILL included):
+/// SIGTERM, so that a service stops as on a stop request (deletes its DDS entities, leaves no
+/// /dev/shm files, the supervisor writes what it recorded).
+constexpr int kParentDeathSignal = 15;  // SIGTERM
+
 /// Starts argv[0] (a path) with argv, stdout and stderr appended to nothing but `log_file`
-/// (created or truncated). Returns the pid, or -1 when the program could not be started.
+/// (created or truncated). The child gets kParentDeathSignal as soon as the launcher dies
+/// (PR_SET_PDEATHSIG, set between fork and exec; a launcher already gone before it was set
+/// makes the child exit 127 instead of running orphaned). Returns the pid, or -1 when the
+/// program could not be started.
 pid_t spawn_logged(const std::vector<std::string>& argv, const std::string& log_file);
 
 }  // namespace heli::runtime

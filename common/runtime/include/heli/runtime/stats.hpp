@@ -11,8 +11,14 @@
 
 namespace heli::runtime {
 
+/// Samples a service keeps per channel [-]: 131 s at 1 kHz (2 MiB), enough for the benchmarks'
+/// runs; a longer run keeps its first samples (the rest are counted as dropped) so that a
+/// service's memory stays flat however long it flies.
+constexpr std::size_t kServiceChannelSamples = std::size_t{1} << 17;
+
 /// Samples a per-step channel needs for a run of `steps` plant steps [-]: the steps plus 25 %
-/// and a fixed margin for retransmits and republished samples (lockstep) and start-up.
+/// and a fixed margin for retransmits and republished samples (lockstep) and start-up, at most
+/// 2^17 (131 s at 1 kHz: a longer run keeps its first samples, memory stays flat).
 std::size_t channel_capacity(std::uint64_t steps) noexcept;
 
 /// Writes `p` to o.stats_file and its samples CSV (probe::samples_csv_path) when --stats was

@@ -55,8 +55,20 @@ const char* divergence_reason(const math::Euler& attitude,
                               const math::Vec3& rates_body_radps) noexcept;
 const char* to_string(RunStatus s) noexcept;
 
+/// Where a ClosedLoop's rows go when they are not kept in rows() (a recording streamed to
+/// disk while the run goes on: memory flat in the run's length).
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  /// Called from step() for every recorded row: noexcept, and should not allocate.
+  virtual void take(const Row& r) noexcept = 0;
+};
+
 class ClosedLoop {
  public:
+  /// Before configure(): rows go to `sink` (not owned; nullptr: kept in rows(), the default).
+  void set_row_sink(RowSink* sink) noexcept { sink_ = sink; }
+
   /// Trims the plant, builds the controller's nominal model (with the scenario's mismatch),
   /// configures every component and reserves the recording. May throw.
   void configure(const RunInputs& inputs);
@@ -71,6 +83,7 @@ class ClosedLoop {
   const std::string& divergence_reason() const { return divergence_reason_; }
   double divergence_time_s() const { return divergence_time_s_; }
 
+  /// The recording (empty when a RowSink takes the rows).
   const std::vector<Row>& rows() const { return rows_; }
   const model::TrimResult& plant_trim() const { return plant_trim_; }
   const control::NominalModel& nominal_model() const { return nominal_; }
@@ -103,6 +116,7 @@ class ClosedLoop {
   std::string divergence_reason_;
   double divergence_time_s_{0.0};
   std::vector<Row> rows_;
+  RowSink* sink_{nullptr};
 };
 
 /// Builds the controller's nominal model from a helicopter parameter set and a mismatch:

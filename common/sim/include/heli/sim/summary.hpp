@@ -2,6 +2,9 @@
 // What a run achieved, computed from its recording by heli_metrics (never typed in): the
 // per-channel figures of summary.json and the scenario's pass criteria.
 #include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -76,13 +79,37 @@ struct RunOutcome {
   double wall_time_s{0.0};
 };
 
+/// What the metrics take of one recorded row: its time and, per channel, the tracking error
+/// (angle - reference), the ESO error (z1 - angle) and the TD error (angle - v1), each wrapped
+/// to (-pi, pi] so a yaw crossing +-180 deg is no 360 deg error [s], [rad].
+struct MetricSample {
+  double t_s{0.0};
+  Vec3a err{}, eso_err{}, td_err{};
+};
+MetricSample metric_sample(const Row& r) noexcept;
+
+/// A recording as summarise() reads it: the number of rows, the times of the first two and the
+/// last [s] (the windows' ends), and a replay of every sample in time order.
+struct SeriesView {
+  std::size_t count{0};
+  double t_first_s{0.0}, t_second_s{0.0}, t_last_s{0.0};
+  std::function<void(const std::function<void(const MetricSample&)>&)> replay;
+};
+
 /// Computes the summary from a recording: the rows and the scenario that produced them. Any
 /// recorder (heli-sim, or a supervisor recording topics) can call it.
 RunSummary summarise(const scenario::Scenario& scenario, const std::string& preset,
                      const std::vector<Row>& rows, const RunOutcome& outcome);
 
+/// The same from a recording replayed once (sim::SeriesSpill: a run of any length in constant
+/// memory); bit for bit what the rows' overload gives for the same rows.
+RunSummary summarise(const scenario::Scenario& scenario, const std::string& preset,
+                     const SeriesView& series, const RunOutcome& outcome);
+
 /// The same for an in-process run.
 RunSummary summarise(const ClosedLoop& loop, double wall_time_s);
+/// ... whose rows went to a RowSink that kept them as `series`.
+RunSummary summarise(const ClosedLoop& loop, const SeriesView& series, double wall_time_s);
 
 /// The value of a per-channel metric by its summary.json name; NaN if not applicable.
 double channel_metric(const ChannelSummary& c, const std::string& metric);
