@@ -32,6 +32,9 @@ constexpr int kSignalExitBase = 128;  // shell convention: killed by signal N ->
 /// files and data-sharing pools all exist within the first second of a run.
 constexpr double kShmNotePeriodS = 1.0;
 constexpr const char* kShmDir = "/dev/shm/";
+/// Fast DDS SHM port files: fastrtps_port<N>, with fastrtps_port<N>_el / _sl and the semaphore
+/// sem.fastrtps_port<N>_mutex.
+constexpr const char* kPortFilePrefix = "fastrtps_port";
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
@@ -43,7 +46,6 @@ struct Child {
   pid_t pid{-1};
   bool running{false};
   int exit_code{0};
-  bool killed{false};                 ///< ended by a signal: could not delete its DDS files
   std::set<std::string> shm_files{};  ///< /dev/shm names it had mapped or open
 };
 
@@ -75,14 +77,24 @@ std::set<std::string> held_shm_files() {
   return held;
 }
 
-/// A service killed by a signal cannot delete its Fast DDS files (segments, port files, their
-/// semaphores, data-sharing pools: notes/fastdds-2.9.md pitfall 6). Once every service has
-/// ended, the files a killed one held and no live process holds are removed: by name, so that
-/// nothing of another run on this machine is touched.
-void remove_killed_files(const std::vector<Child>& children, spdlog::logger& log) {
+/// A service killed by a signal, or one that stopped after a lost Fast DDS thread (it must not
+/// delete its entities, dds/thread_fault.hpp), leaves its Fast DDS files behind (segments, port
+/// files, their semaphores, data-sharing pools: notes/fastdds-2.9.md pitfall 6); so does a
+/// clean peer whose port a killed one still referenced. Once every service has ended, the files
+/// any of them held and no live process holds are removed: by name, so that nothing of another
+/// run on this machine is touched (a file another process maps is held).
+void remove_left_files(const std::vector<Child>& children, spdlog::logger& log) {
   std::set<std::string> candidates;
   for (const Child& c : children) {
-    if (c.killed) candidates.insert(c.shm_files.begin(), c.shm_files.end());
+    for (const std::string& f : c.shm_files) {
+      candidates.insert(f);
+      // A port's semaphore is opened only while the port is used, so it is never seen held;
+      // the port is of this run's domain, whose processes have all ended by now.
+      const std::size_t prefix = std::strlen(kPortFilePrefix);
+      if (f.rfind(kPortFilePrefix, 0) == 0 && f.find('_', prefix) == std::string::npos) {
+        candidates.insert("sem." + f + "_mutex");
+      }
+    }
   }
   if (candidates.empty()) return;
   const std::set<std::string> held = held_shm_files();
@@ -91,7 +103,7 @@ void remove_killed_files(const std::vector<Child>& children, spdlog::logger& log
     std::error_code ec;
     if (held.count(f) == 0U && std::filesystem::remove(kShmDir + f, ec)) ++removed;
   }
-  log.info("removed {} /dev/shm file(s) left by killed service(s)", removed);
+  if (removed > 0) log.info("removed {} /dev/shm file(s) the services left behind", removed);
 }
 
 std::string default_bin_dir() {
@@ -107,7 +119,6 @@ bool reap(Child& c, spdlog::logger& log) {
   const pid_t r = waitpid(c.pid, &status, WNOHANG);
   if (r != c.pid) return false;
   c.running = false;
-  c.killed = WIFSIGNALED(status);
   c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : kSignalExitBase + WTERMSIG(status);
   (c.exit_code == 0 ? log.info("{} exited with code 0", c.name)
                     : log.warn("{} exited with code {}", c.name, c.exit_code));
@@ -226,7 +237,7 @@ int run_launch(const LaunchOptions& o) {
     }
     std::this_thread::sleep_for(kPollPeriod);
   }
-  remove_killed_files(children, *log);
+  remove_left_files(children, *log);
   int code = supervisor.exit_code;
   for (const Child& c : children) {
     if (code == 0 && c.exit_code != 0) code = c.exit_code;

@@ -278,7 +278,6 @@ void Supervisor::setup() {
   ring_rows_.sink = timeseries_.get();
   writer_.add(*timeseries_);
   writer_.add(*heartbeat_log_);
-  writer_.start();
   recorder_ =
       std::make_unique<Recorder>(total_steps_, record_every_, controller_every_, dt_s_, ring_rows_);
   plant_hop_ = &probe_.add_channel("plant_to_supervisor",
@@ -294,6 +293,9 @@ void Supervisor::setup() {
   runtime::set_rt_priority(o_.common.rt_priority);  // throws naming --rt-priority
   ws_ = std::make_unique<dds::WaitSet>();
   signals_ = std::make_unique<dds::StopSignals>(*ws_);  // before the participant (wait_set.hpp)
+  // After StopSignals: the writer thread inherits the blocked SIGINT/SIGTERM (a stop signal
+  // delivered to it would otherwise end the process unhandled).
+  writer_.start();
   participant_ = std::make_unique<dds::Participant>(runtime::participant_options(o_.common));
   log_->info("DDS participant: domain {}, profile '{}' ({})", participant_->domain_id(),
              participant_->profile(), o_.common.profiles_file);

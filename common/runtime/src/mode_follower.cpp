@@ -95,15 +95,19 @@ bool ModeFollower::keep_running(const dds::WaitSet& ws, spdlog::logger& log, con
     log.info("{}: stop signal received", who);
     return false;
   }
+  // The mode first: a stop the supervisor sent is the reason to stop, even if its heartbeat
+  // seems lost since (this process frozen and resumed finds both at once).
+  if (poll()) {
+    if (changed != nullptr) *changed = true;
+    log.info("{}: mode {} (clock {})", who, to_string(mode_), to_string(clock_));
+    if (mode_ == dds::Mode::kStop) return false;
+  }
   if (supervisor_lost()) {
     log.error("{}: FAILSAFE {}: stopping on our own (exit {})", who, lost_reason_,
               kExitSupervisorLost);
     return false;
   }
-  if (!poll()) return true;
-  if (changed != nullptr) *changed = true;
-  log.info("{}: mode {} (clock {})", who, to_string(mode_), to_string(clock_));
-  return mode_ != dds::Mode::kStop;
+  return true;
 }
 
 }  // namespace heli::runtime

@@ -48,6 +48,7 @@ constexpr double kStopBound = 4.0;
 /// The recording may lag the fault by this [s] (the requirement: rows up to <= 1 s before).
 constexpr double kRecordingLagS = 1.0;
 /// Exit codes (heli/runtime/options.hpp; this test links no heli library).
+constexpr int kExitRuntime = 2;
 constexpr int kExitFailsafe = 3;
 constexpr int kExitSupervisorLost = 5;
 constexpr int kKilledBySigkill = 128 + SIGKILL;
@@ -218,6 +219,17 @@ class SinglePointFaults : public ::testing::Test {
     expect_recording_kept();
   }
 
+  /// `service` stopped without its supervisor: exit 5 after logging the loss, or exit 2 when
+  /// a Fast DDS thread of it was lost first on a lock the stopped or killed supervisor held
+  /// (Fast DDS 2.9.1, see the README: it then stops as on SIGTERM).
+  void expect_stopped_on_its_own(const std::string& service) const {
+    const int code = service_code(service);
+    const std::string log = slurp(out_ / (service + ".log"));
+    if (code == kExitRuntime && contains(log, "a Fast DDS thread")) return;
+    EXPECT_EQ(code, kExitSupervisorLost) << service << "\n" << logs();
+    EXPECT_TRUE(contains(log, "FAILSAFE supervisor")) << service << "\n" << logs();
+  }
+
   fs::path dir_, out_;
   std::set<std::string> shm_before_;
   pid_t launch_{-1};
@@ -268,12 +280,7 @@ TEST_F(SinglePointFaults, GivenSupervisorSigkill_WhenFlying_ThenServicesStopOnTh
   // supervisor's code on
   EXPECT_GE(gone_s, 0.0) << logs();
   EXPECT_LE(gone_s, kStopBound) << logs();
-  for (const char* s : {"plant", "sensors", "controller"}) {
-    EXPECT_EQ(service_code(s), kExitSupervisorLost) << s << "\n" << logs();
-    EXPECT_TRUE(contains(slurp(out_ / (std::string(s) + ".log")), "FAILSAFE supervisor"))
-        << s << "\n"
-        << logs();
-  }
+  for (const char* s : {"plant", "sensors", "controller"}) expect_stopped_on_its_own(s);
   EXPECT_EQ(launch_code_, kKilledBySigkill) << logs();
   // ... and the recording streamed so far is on disk (there is no summary: nobody wrote it)
   expect_recording_kept();
@@ -306,9 +313,11 @@ TEST_F(SinglePointFaults, GivenPlantStopped_WhenResumed_ThenSupervisorFailsafeAn
   std::this_thread::sleep_for(kFrozen);
   kill_service(pids_.at("plant"), "plant", SIGCONT);
   const double gone_s = seconds_until_all_gone();
-  // THEN the supervisor failed safe on the silent plant, and the plant, resumed, took the stop
+  // THEN the supervisor failed safe on the silent plant, and the plant, resumed, stopped: on
+  // the stop command, or on the supervisor's heartbeat lapsed while it was frozen itself
   expect_supervisor_failsafe("plant", gone_s);
-  EXPECT_EQ(service_code("plant"), 0) << logs();
+  const int plant = service_code("plant");
+  EXPECT_TRUE(plant == 0 || plant == kExitSupervisorLost) << plant << "\n" << logs();
 }
 
 TEST_F(SinglePointFaults, GivenSensorsStopped_WhenResumed_ThenControllerHeldAndSupervisorFailsafe) {
@@ -344,7 +353,7 @@ TEST_F(SinglePointFaults, GivenSupervisorStopped_WhenResumed_ThenServicesStopped
   // the supervisor, resumed, found them gone: failsafe, an aborted summary, the recording kept
   EXPECT_GE(gone_s, 0.0) << logs();
   for (const char* s : {"plant", "sensors", "controller"}) {
-    EXPECT_EQ(service_code(s), kExitSupervisorLost) << s << "\n" << logs();
+    expect_stopped_on_its_own(s);
   }
   EXPECT_EQ(service_code("supervisor"), kExitFailsafe) << logs();
   EXPECT_EQ(launch_code_, kExitFailsafe) << logs();
