@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bitset>
+#include <chrono>
 #include <cmath>
 
 #include "heli/dds/codes.hpp"
@@ -14,6 +15,15 @@ constexpr double kNsPerUs = 1e3;
 /// Steps a part may run ahead of the newest plant state taken (the readers keep 64 samples; a
 /// sensor sample of step k can be taken before PlantState(k) in one drain) [-].
 constexpr std::uint64_t kAheadSteps = 256;
+/// Rows the ring holds at least [-]: kReleaseAgeS of a lockstep run at 5 000 steps/s with
+/// room to spare (3.5 MB).
+constexpr std::uint64_t kMinRingSteps = 8192;
+
+std::int64_t steady_ns() noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 
 sim::Vec3a to_array(const math::Euler& e) {
   return {e.roll_rad, e.pitch_rad, e.yaw_rad};
@@ -38,7 +48,7 @@ std::uint64_t multiples_in(std::uint64_t a, std::uint64_t b, std::uint64_t every
 
 std::size_t ring_size(std::uint64_t window) {
   std::size_t n = 1;
-  while (n < window + kAheadSteps) n <<= 1U;
+  while (n < std::max(window + kAheadSteps, kMinRingSteps)) n <<= 1U;
   return n;
 }
 
@@ -95,11 +105,12 @@ void Recorder::release_until(std::uint64_t end) noexcept {
     }
     s.step = k + slots_.size();
     s.parts = 0;
+    s.first_ns = 0;
   }
   if (end > held_end) {
     // A jump past every held step: the steps in between never had a part.
     incomplete_out_ += multiples_in(held_end, std::min(end, total_steps_), record_every_);
-    for (std::uint64_t k = end; k < end + slots_.size(); ++k) at(k) = Slot{k, 0, {}};
+    for (std::uint64_t k = end; k < end + slots_.size(); ++k) at(k) = Slot{k, 0, 0, {}};
   }
   base_ = std::max(base_, end);
 }
@@ -117,10 +128,22 @@ Recorder::Slot* Recorder::slot(std::uint64_t k, LoopTopic t) noexcept {
   return &at(k);
 }
 
+void Recorder::release_ready() noexcept {
+  const std::int64_t now = steady_ns();
+  std::uint64_t end = base_;
+  while (end + window_ <= plant_step_ && end < base_ + slots_.size()) {
+    const Slot& s = at(end);
+    if (s.first_ns != 0 && now - s.first_ns < kReleaseAgeNs) break;
+    ++end;
+  }
+  if (end > base_) release_until(end);
+}
+
 bool Recorder::claim(std::uint64_t k, std::uint8_t part, LoopTopic t) noexcept {
   Slot* s = slot(k, t);
   if (s == nullptr) return false;
   if ((s->parts & part) != 0U) return false;
+  if (s->parts == 0U) s->first_ns = steady_ns();
   s->parts = static_cast<std::uint8_t>(s->parts | part);
   return true;
 }
@@ -159,7 +182,7 @@ bool Recorder::on_plant_state(const msg::PlantState& m) noexcept {
   if (!plant_seen_ || k > plant_step_) plant_step_ = k;
   plant_seen_ = true;
   sim::Row& r = at(k).row;
-  if (k >= window_) release_until(k - window_);
+  release_ready();
   if (k == total_steps_ || !recorded(k)) return true;
   // The same time expression as ClosedLoop::record (step * dt), not the message's sim_time_s.
   r.t_s = static_cast<double>(k) * dt_s_;

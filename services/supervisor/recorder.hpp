@@ -73,8 +73,11 @@ class Recorder {
            double dt_s, sim::RowSink& out);
 
   /// Steps a row waits for its parts after the plant has passed it [-]: max(kMinWindowSteps,
-  /// kWindowS of steps). Its parts were published before the plant's next step (lockstep waits
-  /// for each), so a part still missing that many steps later has been lost (realtime).
+  /// kWindowS of steps); and at least kReleaseAgeS of wall time after its first part came. Its
+  /// parts were published before the plant's next step (lockstep waits for each), but each
+  /// topic's data-sharing listener thread delivers on its own: a starved one delivers late
+  /// (seen in lockstep at 2 600 steps/s: 32 steps were 12 ms). A part still missing then has
+  /// been lost (realtime).
   std::uint64_t window_steps() const noexcept { return window_; }
 
   // Each returns true when the sample was new (a step not seen before on that topic) and valid;
@@ -118,10 +121,12 @@ class Recorder {
       kPartPlant | kPartReference | kPartTelemetry | kPartCommand | kPartSensor;
   static constexpr double kWindowS = 0.1;
   static constexpr std::uint64_t kMinWindowSteps = 32;
+  static constexpr std::int64_t kReleaseAgeNs = 300'000'000;  // kReleaseAgeS = 0.3 s
 
   struct Slot {
     std::uint64_t step{0};
     std::uint8_t parts{0};
+    std::int64_t first_ns{0};  ///< steady time its first part came [ns]; 0: none yet
     sim::Row row{};
   };
 
@@ -134,6 +139,8 @@ class Recorder {
   bool recorded(std::uint64_t k) const noexcept { return k % record_every_ == 0; }
   /// Hands on the rows of steps [base_, end) and frees their slots.
   void release_until(std::uint64_t end) noexcept;
+  /// Hands on the rows that waited long enough (window_steps() and kReleaseAgeNs).
+  void release_ready() noexcept;
   Slot& at(std::uint64_t k) noexcept { return slots_[static_cast<std::size_t>(k % slots_.size())]; }
 
   std::uint64_t total_steps_;

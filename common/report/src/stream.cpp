@@ -42,12 +42,17 @@ void LineFile::flush() {
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) {
       const std::string why = w < 0 ? std::strerror(errno) : "nothing written";
-      // What could not be written is dropped: the file keeps whole lines up to here.
+      // A full disk takes part of a buffer (a short write ends mid-line): cut the file back to
+      // the last whole line written, so that it stays parseable; the rest is dropped.
+      const std::size_t nl = done == 0 ? std::string::npos : buf_.rfind('\n', done - 1U);
+      const std::size_t keep = nl == std::string::npos ? 0U : nl + 1U;
+      if (ftruncate(fd_, static_cast<off_t>(size_ + keep)) == 0) size_ += keep;
       buf_.clear();
       throw std::runtime_error(path_ + ": write error: " + why);
     }
     done += static_cast<std::size_t>(w);
   }
+  size_ += buf_.size();
   buf_.clear();
 }
 

@@ -12,9 +12,12 @@
 // supervisor logged it before the fault (itself up to a writer period late).
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -54,6 +57,25 @@ constexpr int kExitSupervisorLost = 5;
 constexpr int kKilledBySigkill = 128 + SIGKILL;
 
 const std::vector<std::string> kServices{"plant", "sensors", "controller", "supervisor"};
+
+/// Size of the tmpfs of the full-disk case: the 20 s paper run records ~11 MB.
+constexpr const char* kSmallDiskOptions = "size=2m";
+constexpr int kExitOutput = 4;
+
+/// A tmpfs mounted on `dir` for the life of the object (root only).
+struct SmallDisk {
+  explicit SmallDisk(const fs::path& d) : dir(d) {
+    fs::create_directories(dir);
+    mounted = mount("heli_spof_tmpfs", dir.c_str(), "tmpfs", 0, kSmallDiskOptions) == 0;
+  }
+  ~SmallDisk() {
+    if (mounted) umount2(dir.c_str(), MNT_DETACH);
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  fs::path dir;
+  bool mounted{false};
+};
 
 /// timeseries.csv as a reader sees it.
 struct Csv {
@@ -171,7 +193,11 @@ class SinglePointFaults : public ::testing::Test {
       }
       bool any = launch_ > 0;
       for (const auto& [name, pid] : pids_) any = any || (name != "launch" && alive(pid));
-      if (!any) return std::chrono::duration<double>(Clock::now() - fault_at_).count();
+      if (!any) {
+        const double s = std::chrono::duration<double>(Clock::now() - fault_at_).count();
+        std::printf("[ measured ] every process of the run gone %.2f s after the fault\n", s);
+        return s;
+      }
       std::this_thread::sleep_for(kPollPeriod);
     }
     return -1.0;
@@ -361,6 +387,32 @@ TEST_F(SinglePointFaults, GivenSupervisorStopped_WhenResumed_ThenServicesStopped
   ASSERT_TRUE(s.is_object()) << logs();
   EXPECT_EQ(s.value("status", ""), "aborted") << s.dump(2);
   expect_recording_kept();
+}
+
+TEST_F(SinglePointFaults, GivenFullDisk_WhenFlying_ThenRunStopsWithExit4AndWrittenRowsStay) {
+  if (geteuid() != 0) GTEST_SKIP() << "mounting a tmpfs needs root";
+  // GIVEN an output folder on a 2 MiB tmpfs, far too small for the paper run's recording
+  const SmallDisk disk(dir_ / "small");
+  ASSERT_TRUE(disk.mounted) << "mount tmpfs on " << disk.dir;
+  out_ = disk.dir / "out";
+  // WHEN heli-launch flies the paper scenario into it (lockstep: as fast as it goes)
+  const int code = run_launch({"--scenario", kPaper, "--mode", "lockstep", "--domain", "199",
+                               "--out", out_.string(), "--no-plots"},
+                              dir_ / "launch.txt");
+  // THEN the run stopped when the disk filled, with exit 4 (its log may not fit on the disk),
+  // and what was written stays: whole lines, fewer rows than the 20 000 of the whole run
+  std::string listing;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out_, ec)) {
+    listing +=
+        e.path().filename().string() + " " + std::to_string(fs::file_size(e.path(), ec)) + "\n";
+  }
+  const std::string why = slurp(dir_ / "launch.txt") + listing + slurp(out_ / "supervisor.log");
+  EXPECT_EQ(code, kExitOutput) << why;
+  const Csv csv = read_csv(out_ / "timeseries.csv");
+  EXPECT_TRUE(csv.whole_lines) << why;
+  EXPECT_GT(csv.rows, 0U) << why;
+  EXPECT_LT(csv.rows, 20000U) << why;
 }
 
 }  // namespace

@@ -57,7 +57,8 @@ class SpscRing {
 };
 
 /// A text file appended in whole lines: append() buffers complete lines, flush() hands them
-/// to write(2). Throws std::runtime_error naming the file on any error.
+/// to write(2); after a failed write (full disk) the file is cut back to its last whole line.
+/// Throws std::runtime_error naming the file on any error.
 class LineFile {
  public:
   /// Creates or truncates `path`.
@@ -75,6 +76,7 @@ class LineFile {
  private:
   std::string path_;
   int fd_{-1};
+  std::size_t size_{0};  ///< bytes of whole lines in the file
   std::string buf_;
 };
 

@@ -26,6 +26,8 @@ using ModeWriter = dds::Writer<msg::ModeCommand, msg::ModeCommandPubSubType>;
 /// Steady-clock backstop of the supervisor watch [s]: 10 heartbeat periods, as the supervisor's
 /// own kHeartbeatSilenceS.
 constexpr double kSupervisorSilenceS = 1.0;
+/// The heartbeat QoS's liveliness lease [s] (deploy/dds/profiles.xml, profile "heartbeat").
+constexpr double kSupervisorLeaseS = 0.5;
 
 class ModeFollower {
  public:
