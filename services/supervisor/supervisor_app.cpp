@@ -88,8 +88,11 @@ constexpr double kEndLingerS = 0.1;
 /// After the plant's heartbeat says stopping, how long its last PlantState may take [s]
 /// (lockstep re-sends it every 50 ms).
 constexpr double kPlantStopGraceS = 0.5;
-/// How long the stop command may take to be acknowledged by the services [s].
-constexpr double kStopAckS = 2.0;
+/// How long the stop command may take to be acknowledged by the services [s]. A healthy
+/// service acknowledges within a writer heartbeat (0.1 s); a dead one never does, and the whole
+/// wait then delays the results: 1 s keeps every process of a run with a killed service gone
+/// within 2 s of the kill (measured 1.7 s: failsafe at ~0.5 s, this wait, the summary).
+constexpr double kStopAckS = 1.0;
 /// Rows that can wait for the writer thread [-]: 8 s at 1 kHz, 1.6 s of a 5 000 steps/s lockstep
 /// run, against the writer's kFlushPeriodS (3.4 MB, preallocated).
 constexpr std::size_t kRowRing = 8192;

@@ -28,7 +28,9 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   if (spec.extra_options) spec.extra_options(app);
   app.footer(
       "Exit codes: 0 clean stop (mode=stop or SIGINT/SIGTERM); 1 bad input (the message names "
-      "the option or file field); 2 DDS or run-time failure; 3 failsafe or criteria missed.");
+      "the option or file field); 2 DDS or run-time failure; 3 failsafe or criteria missed;\n"
+      "4 results could not be written; 5 the supervisor's heartbeat was lost (stopped on our "
+      "own).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -235,6 +235,7 @@ class SinglePointFaults : public ::testing::Test {
   /// keeps the recording and an aborted summary, and the launch exits 3.
   void expect_supervisor_failsafe(const std::string& service, double gone_s) const {
     EXPECT_GE(gone_s, 0.0) << "a process of the run outlived the launch's safety timeout";
+    EXPECT_LE(gone_s, kStopBound) << logs();
     EXPECT_EQ(launch_code_, kExitFailsafe) << logs();
     EXPECT_EQ(service_code("supervisor"), kExitFailsafe) << logs();
     EXPECT_TRUE(line_with_both(slurp(out_ / "supervisor.log"), "FAILSAFE", service)) << logs();
