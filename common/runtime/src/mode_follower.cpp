@@ -58,8 +58,7 @@ bool ModeFollower::supervisor_lost() noexcept {
   // A liveliness loss counts once no heartbeat came for a lease either: on a starved 2-core
   // machine a lockstep run once saw the lease lapse although heartbeats still arrived, and a
   // real loss meets both within the same 0.5 s.
-  if (supervisor_->liveliness_not_alive() > supervisor_not_alive_ &&
-      silent_s > kSupervisorLeaseS) {
+  if (supervisor_->liveliness_not_alive() > supervisor_not_alive_ && silent_s > kSupervisorLeaseS) {
     lost_reason_ = "supervisor heartbeat liveliness lost (0.5 s lease)";
   } else if (silent_s > kSupervisorSilenceS) {
     lost_reason_ = "no supervisor heartbeat for 1 s";
