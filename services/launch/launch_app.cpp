@@ -8,11 +8,13 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -34,6 +36,13 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr int kSignalExitBase = 128;  // shell convention: killed by signal N -> 128 + N
 // The supervisor last: its code is the run's verdict, checked first at the end.
 constexpr const char* kServices[] = {"plant", "sensors", "controller", "supervisor"};
+/// How often the /dev/shm files each service holds are noted [s]: its Fast DDS segments, port
+/// files and data-sharing pools all exist within the first second of a run.
+constexpr double kShmNotePeriodS = 1.0;
+constexpr const char* kShmDir = "/dev/shm/";
+/// Fast DDS SHM port files: fastrtps_port<N>, with fastrtps_port<N>_el / _sl and the semaphore
+/// sem.fastrtps_port<N>_mutex.
+constexpr const char* kPortFilePrefix = "fastrtps_port";
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
@@ -53,7 +62,65 @@ struct Child {
   bool running{false};
   int exit_code{0};
   std::string log_file;  ///< its stdout and stderr
+  std::set<std::string> shm_files{};  ///< /dev/shm names it had mapped or open
 };
+
+/// Adds the /dev/shm names process `pid` has mapped or open to `into`.
+void note_shm_files(pid_t pid, std::set<std::string>& into) {
+  const std::filesystem::path proc = "/proc/" + std::to_string(pid);
+  std::ifstream maps(proc / "maps");
+  for (std::string line; std::getline(maps, line);) {
+    const auto at = line.find(kShmDir);
+    if (at != std::string::npos) into.insert(line.substr(at + std::string(kShmDir).size()));
+  }
+  std::error_code ec;
+  for (const auto& fd : std::filesystem::directory_iterator(proc / "fd", ec)) {
+    std::error_code link_ec;
+    const std::string target = std::filesystem::read_symlink(fd.path(), link_ec).string();
+    if (!link_ec && target.rfind(kShmDir, 0) == 0) into.insert(target.substr(std::strlen(kShmDir)));
+  }
+}
+
+/// The /dev/shm names some live process has mapped or open.
+std::set<std::string> held_shm_files() {
+  std::set<std::string> held;
+  std::error_code ec;
+  for (const auto& proc : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = proc.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    note_shm_files(static_cast<pid_t>(std::stol(name)), held);
+  }
+  return held;
+}
+
+/// A service killed by a signal, or one that stopped after a lost Fast DDS thread (it must not
+/// delete its entities, dds/thread_fault.hpp), leaves its Fast DDS files behind (segments, port
+/// files, their semaphores, data-sharing pools: notes/fastdds-2.9.md pitfall 6); so does a
+/// clean peer whose port a killed one still referenced. Once every service has ended, the files
+/// any of them held and no live process holds are removed: by name, so that nothing of another
+/// run on this machine is touched (a file another process maps is held).
+void remove_left_files(const std::vector<Child>& children, spdlog::logger& log) {
+  std::set<std::string> candidates;
+  for (const Child& c : children) {
+    for (const std::string& f : c.shm_files) {
+      candidates.insert(f);
+      // A port's semaphore is opened only while the port is used, so it is never seen held;
+      // the port is of this run's domain, whose processes have all ended by now.
+      const std::size_t prefix = std::strlen(kPortFilePrefix);
+      if (f.rfind(kPortFilePrefix, 0) == 0 && f.find('_', prefix) == std::string::npos) {
+        candidates.insert("sem." + f + "_mutex");
+      }
+    }
+  }
+  if (candidates.empty()) return;
+  const std::set<std::string> held = held_shm_files();
+  std::size_t removed = 0;
+  for (const std::string& f : candidates) {
+    std::error_code ec;
+    if (held.count(f) == 0U && std::filesystem::remove(kShmDir + f, ec)) ++removed;
+  }
+  if (removed > 0) log.info("removed {} /dev/shm file(s) the services left behind", removed);
+}
 
 std::string default_bin_dir() {
   std::error_code ec;
@@ -205,7 +272,14 @@ int run_launch(const LaunchOptions& o) {
   Child& supervisor = children.back();
   bool forwarded = false;
   std::optional<Clock::time_point> linger_start, term_sent;
+  Clock::time_point shm_noted{};
   while (true) {
+    if (Clock::now() - shm_noted > std::chrono::duration<double>(kShmNotePeriodS)) {
+      for (Child& c : children) {
+        if (c.running) note_shm_files(c.pid, c.shm_files);
+      }
+      shm_noted = Clock::now();
+    }
     bool all_done = true;
     for (Child& c : children) all_done = reap(c, *log) && all_done;
     if (all_done) break;
@@ -229,6 +303,7 @@ int run_launch(const LaunchOptions& o) {
     }
     std::this_thread::sleep_for(kPollPeriod);
   }
+  remove_left_files(children, *log);
   int code = supervisor.exit_code;
   for (const Child& c : children) {
     if (code == 0 && c.exit_code != 0) code = c.exit_code;

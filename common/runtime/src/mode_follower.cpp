@@ -32,8 +32,43 @@ void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb) noexcept 
 
 ModeFollower::ModeFollower(dds::Participant& p, dds::WaitSet& ws, std::uint32_t run_id)
     : reader_(std::make_unique<ModeReader>(p, dds::kTopicModeCommand, dds::kQosLatched)),
+      supervisor_(std::make_unique<HeartbeatReader>(p, heartbeat_topic(dds::ServiceId::kSupervisor),
+                                                    dds::kQosHeartbeat)),
       run_id_(run_id) {
+  // Not attached to the wait-set: each service's loop wakes at least every heartbeat period
+  // (0.1 s) and polls the watch then, far inside the 0.5 s lease.
   ws.attach(*reader_);
+}
+
+bool ModeFollower::supervisor_lost() noexcept {
+  if (*lost_reason_ != '\0') return true;
+  const std::int64_t now_ns = dds::steady_now_ns();
+  while (supervisor_->take_next(heartbeat_scratch_)) {
+    if (!dds::validate(heartbeat_scratch_).ok() ||
+        heartbeat_scratch_.service() != static_cast<std::uint8_t>(dds::ServiceId::kSupervisor)) {
+      continue;
+    }
+    if (!supervisor_seen_) supervisor_not_alive_ = supervisor_->liveliness_not_alive();
+    supervisor_seen_ = true;
+    supervisor_last_ns_ = now_ns;
+  }
+  // Armed by the first heartbeat: the services start before the supervisor.
+  if (!supervisor_seen_) return false;
+  const double silent_s = static_cast<double>(now_ns - supervisor_last_ns_) * 1e-9;
+  // A liveliness loss counts once no heartbeat came for a lease either: on a starved 2-core
+  // machine a lockstep run once saw the lease lapse although heartbeats still arrived, and a
+  // real loss meets both within the same 0.5 s.
+  if (supervisor_->liveliness_not_alive() > supervisor_not_alive_ && silent_s > kSupervisorLeaseS) {
+    lost_reason_ = "supervisor heartbeat liveliness lost (0.5 s lease)";
+  } else if (silent_s > kSupervisorSilenceS) {
+    lost_reason_ = "no supervisor heartbeat for 1 s";
+  }
+  return *lost_reason_ != '\0';
+}
+
+int ModeFollower::exit_code(int rc) const noexcept {
+  if (rc != kExitOk) return rc;
+  return *lost_reason_ != '\0' ? kExitSupervisorLost : kExitOk;
 }
 
 bool ModeFollower::poll() noexcept {
@@ -64,10 +99,19 @@ bool ModeFollower::keep_running(const dds::WaitSet& ws, spdlog::logger& log, con
     log.info("{}: stop signal received", who);
     return false;
   }
-  if (!poll()) return true;
-  if (changed != nullptr) *changed = true;
-  log.info("{}: mode {} (clock {})", who, to_string(mode_), to_string(clock_));
-  return mode_ != dds::Mode::kStop;
+  // The mode first: a stop the supervisor sent is the reason to stop, even if its heartbeat
+  // seems lost since (this process frozen and resumed finds both at once).
+  if (poll()) {
+    if (changed != nullptr) *changed = true;
+    log.info("{}: mode {} (clock {})", who, to_string(mode_), to_string(clock_));
+    if (mode_ == dds::Mode::kStop) return false;
+  }
+  if (supervisor_lost()) {
+    log.error("{}: FAILSAFE {}: stopping on our own (exit {})", who, lost_reason_,
+              kExitSupervisorLost);
+    return false;
+  }
+  return true;
 }
 
 }  // namespace heli::runtime
