@@ -245,7 +245,8 @@ void ControllerApp::check_failsafe(std::int64_t now_ns) noexcept {
 bool ControllerApp::lifecycle() noexcept {
   bool changed = false;
   if (!mode_.keep_running(ws_, *log_, "controller", &changed)) return false;
-  runtime::acknowledge_arm(mode_, heartbeat_);
+  runtime::acknowledge_arm(mode_, heartbeat_,
+                           sample_reader_.matched() >= 1 && reference_reader_.matched() >= 1);
   if (changed && mode_.mode() == dds::Mode::kRun && !running_) {
     running_ = true;
     last_valid_sample_ns_ = dds::steady_now_ns();  // the failsafe clock starts with the run

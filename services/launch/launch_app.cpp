@@ -61,7 +61,7 @@ struct Child {
   pid_t pid{-1};
   bool running{false};
   int exit_code{0};
-  std::string log_file;  ///< its stdout and stderr
+  std::string log_file;               ///< its stdout and stderr
   std::set<std::string> shm_files{};  ///< /dev/shm names it had mapped or open
 };
 
@@ -190,6 +190,110 @@ std::string plant_executable(const std::string& plant, const std::string& bin_di
   return exe.string();
 }
 
+namespace {
+
+/// True when the supervisor gave up before mode = run (exit 2: a service never armed or a
+/// topic never matched; not a second writer, which a new start would meet again) and nobody
+/// asked the run to stop: nothing has flown yet.
+bool failed_before_flying(const std::vector<Child>& children, const std::filesystem::path& out) {
+  const Child& supervisor = children.back();
+  if (g_stop_signal != 0 || supervisor.pid < 0 || supervisor.exit_code != runtime::kExitRuntime) {
+    return false;
+  }
+  std::ifstream in(out / "supervisor.log");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("mode -> run") == std::string::npos &&
+         text.find("second writer") == std::string::npos;
+}
+
+/// Starts the four services with `common` and waits until every one has ended (lingering ones
+/// get SIGTERM, then SIGKILL). Returns them with their exit codes; a service that could not be
+/// started leaves the rest stopped and its own pid -1.
+std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::string>& common,
+                            const std::string& plant_exe, const std::string& bin,
+                            spdlog::logger& log) {
+  const std::filesystem::path out(o.common.out_dir);
+  std::vector<Child> children;
+  for (const char* s : kServices) children.push_back(Child{s, -1, false, 0, ""});
+  for (Child& c : children) {
+    const std::string exe =
+        c.name == "plant" ? plant_exe : (std::filesystem::path(bin) / ("heli-" + c.name)).string();
+    std::vector<std::string> args = common;
+    // Every service's loop probe (latency channels, CPU, RSS, allocations) next to its log.
+    args.insert(args.end(), {"--stats", (out / (c.name + ".stats.json")).string()});
+    if (c.name == "supervisor") {
+      args.insert(args.end(), {"--out", out.string(), "--startup-timeout",
+                               std::to_string(o.startup_timeout_s)});
+      if (o.no_plots) args.emplace_back("--no-plots");
+    }
+    // The supervisor writes OUT/supervisor.log itself; two writers on one file garble it, so
+    // its console (the same lines, plus anything printed before its log exists) goes aside.
+    c.log_file =
+        (out / (c.name == "supervisor" ? "supervisor.console.log" : c.name + ".log")).string();
+    args.insert(args.begin(), exe);
+    c.pid = runtime::spawn_logged(args, c.log_file);
+    if (c.pid < 0) {
+      log.error("could not start {}", exe);
+      signal_all(children, SIGTERM);
+      for (Child& r : children) {
+        if (r.running) waitpid(r.pid, nullptr, 0);
+      }
+      return children;
+    }
+    c.running = true;
+    log.info("started {} (pid {}, {}), log {}", c.name, c.pid, exe, c.log_file);
+    // One participant joins at a time: the others authenticate it before the next appears, so
+    // no participant handles two handshakes at once (the Fast DDS 2.9.1 race, see run_launch).
+    if (&c != &children.back()) std::this_thread::sleep_for(kStartStagger);
+  }
+  Child& supervisor = children.back();
+  bool forwarded = false;
+  std::optional<Clock::time_point> linger_start, term_sent;
+  Clock::time_point shm_noted{};
+  while (true) {
+    if (Clock::now() - shm_noted > std::chrono::duration<double>(kShmNotePeriodS)) {
+      for (Child& c : children) {
+        if (c.running) note_shm_files(c.pid, c.shm_files);
+      }
+      shm_noted = Clock::now();
+    }
+    bool all_done = true;
+    for (Child& c : children) all_done = reap(c, log) && all_done;
+    if (all_done) break;
+    if (g_stop_signal != 0 && !forwarded) {
+      log.warn("signal {} received: stopping every service", static_cast<int>(g_stop_signal));
+      signal_all(children, SIGTERM);
+      forwarded = true;
+    }
+    if (!supervisor.running && !linger_start) {
+      linger_start = Clock::now();
+      // A run that never started: a service that missed the stop (its pair with the
+      // supervisor never formed) need not linger before the next attempt.
+      if (failed_before_flying(children, out)) {
+        signal_all(children, SIGTERM);
+        term_sent = linger_start;
+      }
+    }
+    const auto now = Clock::now();
+    if (linger_start && !term_sent &&
+        now - *linger_start > std::chrono::duration<double>(kLingerS)) {
+      log.warn("services still running {:.0f} s after the supervisor: SIGTERM", kLingerS);
+      signal_all(children, SIGTERM);
+      term_sent = now;
+    }
+    if (term_sent && now - *term_sent > std::chrono::duration<double>(kTermGraceS)) {
+      log.error("services still running {:.0f} s after SIGTERM: SIGKILL", kTermGraceS);
+      signal_all(children, SIGKILL);
+      term_sent = now + std::chrono::hours(1);  // once
+    }
+    std::this_thread::sleep_for(kPollPeriod);
+  }
+  remove_left_files(children, log);
+  return children;
+}
+
+}  // namespace
+
 int run_launch(const LaunchOptions& o) {
   const std::filesystem::path out(o.common.out_dir);
   std::shared_ptr<spdlog::logger> log;
@@ -238,78 +342,32 @@ int run_launch(const LaunchOptions& o) {
     log->error("{}", e.what());
     return runtime::kExitConfig;
   }
-  const std::vector<std::string> common = runtime::common_args(o.common);
+  runtime::ServiceOptions attempt = o.common;
   std::vector<Child> children;
-  for (const char* s : kServices) children.push_back(Child{s, -1, false, 0, ""});
-  for (Child& c : children) {
-    const std::string exe =
-        c.name == "plant" ? plant_exe : (std::filesystem::path(bin) / ("heli-" + c.name)).string();
-    std::vector<std::string> args = common;
-    // Every service's loop probe (latency channels, CPU, RSS, allocations) next to its log.
-    args.insert(args.end(), {"--stats", (out / (c.name + ".stats.json")).string()});
-    if (c.name == "supervisor") {
-      args.insert(args.end(), {"--out", out.string(), "--startup-timeout",
-                               std::to_string(o.startup_timeout_s)});
-      if (o.no_plots) args.emplace_back("--no-plots");
-    }
-    // The supervisor writes OUT/supervisor.log itself; two writers on one file garble it, so
-    // its console (the same lines, plus anything printed before its log exists) goes aside.
-    c.log_file =
-        (out / (c.name == "supervisor" ? "supervisor.console.log" : c.name + ".log")).string();
-    args.insert(args.begin(), exe);
-    c.pid = runtime::spawn_logged(args, c.log_file);
-    if (c.pid < 0) {
-      log->error("could not start {}", exe);
-      signal_all(children, SIGTERM);
-      for (Child& r : children) {
-        if (r.running) waitpid(r.pid, nullptr, 0);
-      }
-      return runtime::kExitRuntime;
-    }
-    c.running = true;
-    log->info("started {} (pid {}, {}), log {}", c.name, c.pid, exe, c.log_file);
+  for (int n = 1; n <= kStartAttempts; ++n) {
+    children = fly_once(o, runtime::common_args(attempt), plant_exe, bin, *log);
+    if (children.back().pid < 0) return runtime::kExitRuntime;
+    if (n == kStartAttempts || !failed_before_flying(children, out)) break;
+    // Fast DDS 2.9.1 can lose one participant pair's security handshake or discovery when
+    // several participants authenticate at once (a data race in its SecurityManager, fixed in
+    // 2.9.2: "Replaced SecurityManager temporary ProxyDatas with ProxyPools"); the supervisor
+    // then names the service that never armed. Fresh participants do not inherit the loss.
+    if (!o.common.run_id_given) attempt.run_id = runtime::random_run_id();
+    log->warn(
+        "the run did not start (supervisor exit 2, before mode = run: see supervisor.log); "
+        "starting all four services again (attempt {} of {}, run id {})",
+        n + 1, kStartAttempts, attempt.run_id);
   }
-  Child& supervisor = children.back();
-  bool forwarded = false;
-  std::optional<Clock::time_point> linger_start, term_sent;
-  Clock::time_point shm_noted{};
-  while (true) {
-    if (Clock::now() - shm_noted > std::chrono::duration<double>(kShmNotePeriodS)) {
-      for (Child& c : children) {
-        if (c.running) note_shm_files(c.pid, c.shm_files);
-      }
-      shm_noted = Clock::now();
-    }
-    bool all_done = true;
-    for (Child& c : children) all_done = reap(c, *log) && all_done;
-    if (all_done) break;
-    if (g_stop_signal != 0 && !forwarded) {
-      log->warn("signal {} received: stopping every service", static_cast<int>(g_stop_signal));
-      signal_all(children, SIGTERM);
-      forwarded = true;
-    }
-    if (!supervisor.running && !linger_start) linger_start = Clock::now();
-    const auto now = Clock::now();
-    if (linger_start && !term_sent &&
-        now - *linger_start > std::chrono::duration<double>(kLingerS)) {
-      log->warn("services still running {:.0f} s after the supervisor: SIGTERM", kLingerS);
-      signal_all(children, SIGTERM);
-      term_sent = now;
-    }
-    if (term_sent && now - *term_sent > std::chrono::duration<double>(kTermGraceS)) {
-      log->error("services still running {:.0f} s after SIGTERM: SIGKILL", kTermGraceS);
-      signal_all(children, SIGKILL);
-      term_sent = now + std::chrono::hours(1);  // once
-    }
-    std::this_thread::sleep_for(kPollPeriod);
-  }
-  remove_left_files(children, *log);
-  int code = supervisor.exit_code;
+  int code = children.back().exit_code;  // the supervisor's: the run's verdict
   for (const Child& c : children) {
     if (code == 0 && c.exit_code != 0) code = c.exit_code;
   }
   // Only what is there: a run that failed before recording has no summary.json to point to.
-  const std::string results = report::existing_files(out.string(), report::run_result_files());
+  // A run that never reached mode = run has only the empty files the supervisor opened at start.
+  const std::string results =
+      failed_before_flying(children, out)
+          ? std::string()
+          : report::existing_files(out.string(), report::run_result_files());
   if (results.empty()) {
     log->warn(
         "no results in {}/ (no summary.json, no timeseries.csv); the services' logs are "

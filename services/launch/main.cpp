@@ -15,8 +15,10 @@ int main(int argc, char** argv) {
   heli::launch::LaunchOptions o;
   heli::runtime::add_common_options(app, o.common, /*with_out=*/true);
   app.add_option("--bin-dir", o.bin_dir, "folder of the heli-* binaries (default: heli-launch's)");
-  app.add_option("--startup-timeout", o.startup_timeout_s,
-                 "[s] the supervisor's wait for the services' heartbeats (default 30)");
+  app.add_option(
+      "--startup-timeout", o.startup_timeout_s,
+      "[s] the supervisor's wait for the services' heartbeats (default 10; a run that did not "
+      "start is started once more)");
   app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
   app.add_option("--plant", o.plant,
                  "the plant process: heli-plant (default), heli-plant-linear (independent linear\n"

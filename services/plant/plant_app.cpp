@@ -165,7 +165,7 @@ void PlantApp::heartbeat() noexcept {
 
 bool PlantApp::service_lifecycle() noexcept {
   if (!mode_.keep_running(ws_, *log_, "plant")) return false;
-  runtime::acknowledge_arm(mode_, heartbeat_);
+  runtime::acknowledge_arm(mode_, heartbeat_, command_reader_.matched() >= 1);
   return true;
 }
 

@@ -116,7 +116,7 @@ void LinearPlantApp::heartbeat() noexcept {
 
 bool LinearPlantApp::lifecycle() noexcept {
   if (!mode_.keep_running(ws_, *log_, "plant-linear")) return false;
-  runtime::acknowledge_arm(mode_, heartbeat_);
+  runtime::acknowledge_arm(mode_, heartbeat_, command_reader_.matched() >= 1);
   return true;
 }
 

@@ -75,7 +75,7 @@ void SensorsApp::on_state(const msg::PlantState& m) noexcept {
 bool SensorsApp::lifecycle() noexcept {
   bool changed = false;
   if (!mode_.keep_running(ws_, *log_, "sensors", &changed)) return false;
-  runtime::acknowledge_arm(mode_, heartbeat_);
+  runtime::acknowledge_arm(mode_, heartbeat_, state_reader_.matched() >= 1);
   if (changed && mode_.mode() == dds::Mode::kRun && !running_) {
     running_ = true;
     probe_.start_run(dds::steady_now_ns());

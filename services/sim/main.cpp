@@ -126,6 +126,9 @@ int main(int argc, char** argv) {
     loop.configure(inputs);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
+    // Nothing flew: the recording's file (opened before, so the loop holds no rows) goes too.
+    std::error_code ec;
+    std::filesystem::remove(out / "timeseries.csv", ec);
     return kExitConfig;
   }
   const auto& trim = loop.plant_trim();

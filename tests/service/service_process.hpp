@@ -33,14 +33,16 @@ inline std::string service_binary(const std::string& name) {
 
 /// The test's own participant, in the supervisor's role: the services' default security (auth
 /// on shm, the build's material) with the supervisor's identity, in the partition of run id 1
-/// (the id of a service started without --run-id).
-inline dds::ParticipantOptions test_participant(int domain) {
+/// (the id of a service started without --run-id). `secure` false: plain DDS, for a test that
+/// also plays a role no identity combines with the supervisor's (its service then runs with
+/// --security off).
+inline dds::ParticipantOptions test_participant(int domain, bool secure = true) {
   dds::ParticipantOptions o;
   o.profiles_file = kProfilesFile;
   o.profile = "shm";
   o.domain_id = domain;
   o.partition = std::string("heli.run.") + std::to_string(kServiceRunId);
-  o.security = {dds::SecurityLevel::kAuth, HELI_SECURITY_DIR, "supervisor"};
+  if (secure) o.security = {dds::SecurityLevel::kAuth, HELI_SECURITY_DIR, "supervisor"};
   return o;
 }
 

@@ -151,7 +151,7 @@ TEST(SupervisorSmoke, GivenOutUnderARegularFile_WhenStarted_ThenExits4NamingOutP
   // stopped before its DDS participant (whose creation it would log) and its log file
   EXPECT_EQ(code, kExitOutput);
   const std::string output = read_file(dir / "output.txt");
-  EXPECT_NE(output.find("--out " + out), std::string::npos) << output;
+  EXPECT_NE(output.find("--out: " + out), std::string::npos) << output;
   EXPECT_NE(output.find(std::make_error_code(std::errc::not_a_directory).message()),
             std::string::npos)
       << output;

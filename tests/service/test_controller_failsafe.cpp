@@ -41,7 +41,8 @@ TEST(ControllerFailsafe, GivenRealtimeController_WhenSamplesStopThenReturn_ThenH
   Seen corrupt, before_gap, during_gap, after_gap;
   {
     dds::WaitSet ws;
-    dds::Participant p(test_participant(kDomain));
+    // The test is sensors and supervisor at once, which no single identity may be: plain DDS.
+    dds::Participant p(test_participant(kDomain, /*secure=*/false));
     runtime::ModeWriter mode_writer(p, dds::kTopicModeCommand, dds::kQosLatched);
     dds::Writer<msg::SensorSample, msg::SensorSamplePubSubType> sample_writer(
         p, dds::kTopicSensorSample, dds::kQosLoopStream);
@@ -52,8 +53,9 @@ TEST(ControllerFailsafe, GivenRealtimeController_WhenSamplesStopThenReturn_ThenH
     runtime::HeartbeatReader hb(p, dds::kTopicHeartbeatController, dds::kQosHeartbeat);
     ws.attach(cmd_reader);
     ws.attach(hb);
-    const pid_t pid =
-        spawn_process(service_binary("heli-controller"), service_args(kDomain, "realtime"));
+    std::vector<std::string> args = service_args(kDomain, "realtime");
+    args.insert(args.end(), {"--security", "off"});
+    const pid_t pid = spawn_process(service_binary("heli-controller"), args);
     ASSERT_GT(pid, 0);
     const auto until = [&](auto pred) {
       const auto end = std::chrono::steady_clock::now() + kTimeout;

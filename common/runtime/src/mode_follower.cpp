@@ -22,8 +22,9 @@ const char* to_string(dds::Mode m) noexcept {
   return "?";
 }
 
-void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb) noexcept {
-  if (hb.state() == dds::ServiceState::kReady && mode.received() &&
+void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb,
+                     bool inputs_matched) noexcept {
+  if (inputs_matched && hb.state() == dds::ServiceState::kReady && mode.received() &&
       mode.mode() == dds::Mode::kArm) {
     hb.set_state(dds::ServiceState::kArmed);
     hb.publish_now();

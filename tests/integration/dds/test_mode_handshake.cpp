@@ -56,12 +56,12 @@ struct Handshake : ::testing::Test {
 
   /// Polls the follower until it has taken `n` commands of any run (valid or not), then
   /// acknowledges as a service's lifecycle() does.
-  void deliver(std::uint64_t commands) {
+  void deliver(std::uint64_t commands, bool inputs_matched = true) {
     ASSERT_TRUE(wait_until([&] {
       mode.poll();
       return mode.reader().taken() >= commands;
     }));
-    acknowledge_arm(mode, hb);
+    acknowledge_arm(mode, hb, inputs_matched);
   }
 
   /// The newest heartbeat state the supervisor side has received, or -1 when none.
@@ -120,9 +120,23 @@ TEST_F(Handshake, GivenArmedService_WhenAcknowledgedAgain_ThenPublishesOnlyOnce)
   deliver(1);
   ASSERT_EQ(hb.state(), dds::ServiceState::kArmed);
   // WHEN its lifecycle acknowledges on every further pass
-  for (int i = 0; i < 5; ++i) acknowledge_arm(mode, hb);
+  for (int i = 0; i < 5; ++i) acknowledge_arm(mode, hb, true);
   // THEN the state change was published once, not per pass
   EXPECT_EQ(hb.published(), 1u);
+}
+
+TEST_F(Handshake, GivenReadyServiceWhoseInputsAreNotMatched_WhenArmArrives_ThenStaysReady) {
+  // GIVEN a ready service whose loop inputs have no writer yet
+  hb.set_state(dds::ServiceState::kReady);
+  // WHEN arm of its run arrives
+  send(dds::Mode::kArm, kRunId);
+  deliver(1, /*inputs_matched=*/false);
+  // THEN it does not report armed: the supervisor would otherwise run a loop it cannot close
+  EXPECT_EQ(hb.state(), dds::ServiceState::kReady);
+  EXPECT_EQ(hb.published(), 0u);
+  // AND once the inputs match, the next pass arms it
+  acknowledge_arm(mode, hb, true);
+  EXPECT_EQ(hb.state(), dds::ServiceState::kArmed);
 }
 
 }  // namespace

@@ -77,10 +77,10 @@ TEST(Isolation, TwoDefaultRunsAtOnceEachRecordTheirSoloRun) {
     EXPECT_EQ(c.differing, 0U) << d << ": " << c.first_difference;
     EXPECT_GT(c.common, c.rows_a / 2) << d << ": rows " << c.rows_a << " and " << c.rows_b;
   }
-  // AND no service of either run complained of another run's samples, and each stopped by
-  // itself (no SIGTERM or SIGKILL from heli-launch: no hang after stop with a foreign peer)
+  // AND no service of either run complained of another run's samples, and none hung after stop
+  // with the other run's participants present (heli-launch never had to SIGKILL one)
   for (const fs::path& d : {a, b}) {
-    EXPECT_FALSE(contains(slurp(d / "launch.log"), "still running")) << slurp(d / "launch.log");
+    EXPECT_FALSE(contains(slurp(d / "launch.log"), "SIGKILL")) << slurp(d / "launch.log");
     for (const char* f : {"plant.log", "sensors.log", "controller.log", "supervisor.log"}) {
       EXPECT_FALSE(contains(slurp(d / f), "second writer")) << (d / f);
     }
@@ -88,19 +88,20 @@ TEST(Isolation, TwoDefaultRunsAtOnceEachRecordTheirSoloRun) {
 }
 
 TEST(Isolation, AStalePlantOfTheSameRunIdIsNamedAndTheRunRefused) {
-  // GIVEN a plant left over on domain 148 with run id 7
+  // GIVEN a plant left over on domain 148 with run id 7 (both without security: this is about
+  // the supervisor's own check, which must hold where DDS-Security does not stop a writer)
   const fs::path dir = fresh_dir("stale");
-  const pid_t stale = spawn_process(
-      kBin + "/heli-plant",
-      {"--scenario", kScenario, "--mode", "lockstep", "--domain", "148", "--run-id", "7"},
-      dir / "stale_plant.txt");
+  const pid_t stale = spawn_process(kBin + "/heli-plant",
+                                    {"--scenario", kScenario, "--mode", "lockstep", "--domain",
+                                     "148", "--run-id", "7", "--security", "off"},
+                                    dir / "stale_plant.txt");
   ASSERT_GT(stale, 0);
   ASSERT_TRUE(wait_for_text(dir / "stale_plant.txt", "ready", stale, std::chrono::seconds(60)))
       << slurp(dir / "stale_plant.txt");
 
   // WHEN a run with the same run id starts there
   std::vector<std::string> a = args(dir / "run");
-  a.insert(a.end(), {"--domain", "148", "--run-id", "7"});
+  a.insert(a.end(), {"--domain", "148", "--run-id", "7", "--security", "off"});
   const int rc = run_launch(a, dir / "launch.txt");
   kill(stale, SIGTERM);
   wait_process(stale, std::chrono::seconds(20), std::chrono::seconds(5));

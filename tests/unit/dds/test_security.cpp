@@ -57,7 +57,13 @@ TEST(SecurityLevel, AnUnknownNameIsRefusedNamingOptionValueAndAccepted) {
 }
 
 TEST(ApplySecurity, OffAddsNoProperty) {
-  EXPECT_TRUE(properties_of(SecurityOptions{}).empty());
+  const eprosima::fastdds::dds::DomainParticipantQos plain;
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  apply_security(SecurityOptions{}, qos);
+  EXPECT_EQ(qos.properties().properties().size(), plain.properties().properties().size());
+  for (const auto& p : qos.properties().properties()) {
+    EXPECT_EQ(p.name().rfind("dds.sec.", 0), std::string::npos) << p.name();
+  }
 }
 
 TEST(ApplySecurity, EachLevelNamesTheThreePluginsAndItsOwnGovernance) {

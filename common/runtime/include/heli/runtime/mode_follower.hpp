@@ -85,6 +85,10 @@ const char* to_string(dds::Mode m) noexcept;
 /// run command written while the writer knew the reader but not yet the other way round was
 /// held back seconds (until a reliable repair); an armed service has provably received a
 /// command of that writer, so its run command arrives at once.
-void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb) noexcept;
+/// `inputs_matched`: every loop topic the service reads has matched its writer. An armed service
+/// that could not hear its inputs would hold a lockstep run at step 0 forever; this way the
+/// supervisor's arm wait names it (exit 2) instead.
+void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb,
+                     bool inputs_matched) noexcept;
 
 }  // namespace heli::runtime
