@@ -160,7 +160,9 @@ $(tail -20 "$dir/compose.log"))"
 # DDS discovery by multicast inside the bridge network (the compose file's default)...
 HELI_PROFILE=compose_bridge compose_run bridge
 # ... and through the Discovery Server container, the four services its clients.
-HELI_PROFILE=compose_bridge_ds compose_run discovery_server --profile discovery-server
+# The Discovery Server container runs without DDS-Security, so its clients must too (README,
+# Security); the bridge run above is the secure one (encrypt).
+HELI_SECURITY=off HELI_PROFILE=compose_bridge_ds compose_run discovery_server --profile discovery-server
 
 if [ -n "$ext_if" ]; then
   leaked="$(rtps_counted "$chain")"

@@ -203,7 +203,9 @@ sleep 1
 kill -0 "$ds_pid" 2>/dev/null || fail "Discovery Server did not start: $(cat "$work/discovery_server.log")"
 say "Discovery Server at ${address[ds]}:11811 (pid $ds_pid)"
 profiles_suffix=".ds"
-run ds "$paper" lockstep || exit 1
+# The Discovery Server (fast-discovery-server) runs without DDS-Security: secure clients cannot
+# use it (README, Security), so this run is the one without it.
+run ds "$paper" lockstep --security off || exit 1
 ds_code=$run_code
 stop_server || fail "Discovery Server did not stop on SIGINT within 5 s"
 rtps_leaked="$(rtps_counted "$chain")"
