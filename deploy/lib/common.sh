@@ -10,6 +10,8 @@ HELI_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev clang-format git
   # Fast DDS 2.9.1 (services); fastddsgen is a Java program whose package depends on no JRE.
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
+  # deploy/security/make_pki.sh: the DDS-Security certificates and signed documents
+  openssl
   python3 python3-matplotlib python3-numpy
   # deploy/compose/: validated by docker-compose (Debian's 1.29) in deploy.compose_config
   docker-compose
