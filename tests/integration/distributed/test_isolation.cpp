@@ -12,7 +12,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -37,10 +36,15 @@ std::vector<std::string> args(const fs::path& out) {
 }
 
 std::string run_id_of(const fs::path& launch_log) {
-  std::smatch m;
+  // heli-launch logs "run id N (DDS partition heli.run.N), ..."
   const std::string text = slurp(launch_log);
-  static const std::regex kRunId("run id ([0-9]+) \\(DDS partition");
-  return std::regex_search(text, m, kRunId) ? m[1].str() : std::string();
+  constexpr const char* kMark = "run id ";
+  const auto at = text.find(kMark);
+  if (at == std::string::npos) return std::string();
+  const auto begin = at + std::char_traits<char>::length(kMark);
+  const auto end = text.find(' ', begin);
+  const std::string id = text.substr(begin, end == std::string::npos ? end : end - begin);
+  return id.find_first_not_of("0123456789") == std::string::npos ? id : std::string();
 }
 
 TEST(Isolation, TwoDefaultRunsAtOnceEachRecordTheirSoloRun) {
