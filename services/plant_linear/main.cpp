@@ -1,4 +1,5 @@
 // heli-plant-linear: the independent second plant (see linear_plant_app.hpp).
+#include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <string>

@@ -1,5 +1,6 @@
 #include "heli/runtime/options.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>

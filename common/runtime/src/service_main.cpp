@@ -1,5 +1,6 @@
 #include "heli/runtime/service_main.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>

@@ -3,7 +3,6 @@
 // heli-supervisor, heli-launch): scenario, controller preset and duration overrides, clock mode,
 // DDS domain / profile / loop QoS / profiles file, run id, log level, the loop stats file and
 // (supervisor, launch) the output folder.
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,6 +11,12 @@
 #include "heli/dds/participant.hpp"
 #include "heli/dds/topics.hpp"
 #include "heli/sim/closed_loop.hpp"
+
+// CLI11 is only forward-declared: its header costs seconds per translation unit (much more
+// under the sanitizers), and only the parsers need it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace heli::runtime {
 
