@@ -9,6 +9,7 @@ add_library(heli_runtime STATIC
   src/loop_stats.cpp
   src/pacer.cpp
   src/mode_follower.cpp
+  src/single_writer.cpp
   src/service_main.cpp
   src/stats.cpp
   src/process.cpp

@@ -47,6 +47,8 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
       telemetry_writer_(p, dds::kTopicControllerTelemetry, opts.loop_qos) {
   ws_.attach(sample_reader_);
   ws_.attach(reference_reader_);
+  mode_.guard_single_writer({{dds::kTopicSensorSample, &sample_reader_.counters()},
+                             {dds::kTopicAttitudeReference, &reference_reader_.counters()}});
   const scenario::Scenario& sc = inputs.scenario;
   dt_s_ = 1.0 / sc.plant_rate_hz;
   controller_every_ = whole_ratio(sc.plant_rate_hz, sc.controller_rate_hz);

@@ -49,8 +49,8 @@ extern "C" void on_stop_signal(int sig) {
   g_stop_signal = sig;
 }
 
-/// Exit codes after which a service's log holds the reason (bad input, a service that did not
-/// start, results not written); 3 (failsafe, criteria) is the supervisor's own verdict.
+/// Exit codes after which a service's log must hold the reason (bad input, a service that did
+/// not start, results not written); after 3 or 5 it usually does (the FAILSAFE line).
 constexpr int kExplainedCodes[] = {runtime::kExitConfig, runtime::kExitRuntime,
                                    runtime::kExitOutput};
 /// [bytes] read from the end of a service's log to find its last error line.
@@ -100,24 +100,26 @@ std::set<std::string> held_shm_files() {
 /// any of them held and no live process holds are removed: by name, so that nothing of another
 /// run on this machine is touched (a file another process maps is held).
 void remove_left_files(const std::vector<Child>& children, spdlog::logger& log) {
-  std::set<std::string> candidates;
-  for (const Child& c : children) {
-    for (const std::string& f : c.shm_files) {
-      candidates.insert(f);
-      // A port's semaphore is opened only while the port is used, so it is never seen held;
-      // the port is of this run's domain, whose processes have all ended by now.
-      const std::size_t prefix = std::strlen(kPortFilePrefix);
-      if (f.rfind(kPortFilePrefix, 0) == 0 && f.find('_', prefix) == std::string::npos) {
-        candidates.insert("sem." + f + "_mutex");
-      }
-    }
-  }
-  if (candidates.empty()) return;
+  std::set<std::string> files;
+  for (const Child& c : children) files.insert(c.shm_files.begin(), c.shm_files.end());
+  if (files.empty()) return;
   const std::set<std::string> held = held_shm_files();
   std::size_t removed = 0;
-  for (const std::string& f : candidates) {
+  const auto remove = [&removed](const std::string& f) {
     std::error_code ec;
-    if (held.count(f) == 0U && std::filesystem::remove(kShmDir + f, ec)) ++removed;
+    if (std::filesystem::remove(kShmDir + f, ec)) ++removed;
+  };
+  for (const std::string& f : files) {
+    // Still mapped by a live process (another run on the domain, a tool): its own to close.
+    if (held.count(f) != 0U) continue;
+    remove(f);
+    // A port's semaphore is opened only while the port is used, so it is never seen held: it
+    // goes with its port, once no process maps the port. Removed while another process still
+    // maps the port, it would keep that process from removing the port when it closes.
+    const std::size_t prefix = std::strlen(kPortFilePrefix);
+    if (f.rfind(kPortFilePrefix, 0) == 0 && f.find('_', prefix) == std::string::npos) {
+      remove("sem." + f + "_mutex");
+    }
   }
   if (removed > 0) log.info("removed {} /dev/shm file(s) the services left behind", removed);
 }
@@ -138,12 +140,15 @@ bool reap(Child& c, spdlog::logger& log) {
   c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : kSignalExitBase + WTERMSIG(status);
   if (c.exit_code == 0) {
     log.info("{} exited with code 0", c.name);
+  } else if (const std::string why =
+                 c.exit_code < kSignalExitBase ? last_error_line(c.log_file) : std::string();
+             !why.empty()) {
+    // The reason (file, field, value; the failsafe and its cause) is in the service's log only:
+    // bring it to the terminal.
+    log.error("{} exited with code {}: {}", c.name, c.exit_code, why);
   } else if (std::find(std::begin(kExplainedCodes), std::end(kExplainedCodes), c.exit_code) !=
              std::end(kExplainedCodes)) {
-    // The reason (file, field, value) is in the service's log only: bring it to the terminal.
-    const std::string why = last_error_line(c.log_file);
-    log.error("{} exited with code {}: {}", c.name, c.exit_code,
-              why.empty() ? "(nothing in " + c.log_file + ")" : why);
+    log.error("{} exited with code {}: (nothing in {})", c.name, c.exit_code, c.log_file);
   } else {
     log.warn("{} exited with code {}", c.name, c.exit_code);
   }
@@ -193,12 +198,17 @@ std::string plant_executable(const std::string& plant, const std::string& bin_di
 namespace {
 
 /// True when the supervisor gave up before mode = run (exit 2: a service never armed or a
-/// topic never matched; not a second writer, which a new start would meet again) and nobody
-/// asked the run to stop: nothing has flown yet.
+/// topic never matched; not a second writer, which a new start would meet again), no service
+/// failed safe, and nobody asked the run to stop: nothing has flown yet.
 bool failed_before_flying(const std::vector<Child>& children, const std::filesystem::path& out) {
   const Child& supervisor = children.back();
   if (g_stop_signal != 0 || supervisor.pid < 0 || supervisor.exit_code != runtime::kExitRuntime) {
     return false;
+  }
+  // A service that stopped on a failsafe of its own (a second writer of its input) would meet
+  // the same cause again.
+  for (const Child& c : children) {
+    if (&c != &supervisor && c.exit_code == runtime::kExitFailsafe) return false;
   }
   std::ifstream in(out / "supervisor.log");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -37,6 +37,7 @@ PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Service
       command_reader_(p, dds::kTopicActuatorCommand, opts.loop_qos) {
   const scenario::Scenario& sc = inputs_.scenario;
   ws_.attach(command_reader_);
+  mode_.guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
   dt_s_ = 1.0 / sc.plant_rate_hz;
   plant_.configure(inputs_.plant);
   trim_ = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);

@@ -30,6 +30,7 @@ LinearPlantApp::LinearPlantApp(dds::Participant& p, dds::WaitSet& ws,
       command_reader_(p, dds::kTopicActuatorCommand, opts.loop_qos) {
   const scenario::Scenario& sc = inputs.scenario;
   ws_.attach(command_reader_);
+  mode_.guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
   rate_hz_ = sc.plant_rate_hz;
   dt_s_ = 1.0 / rate_hz_;
   plant_.configure(model);

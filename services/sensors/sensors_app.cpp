@@ -24,6 +24,7 @@ SensorsApp::SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Ser
       sample_writer_(p, dds::kTopicSensorSample, opts.loop_qos,
                      dds::deadline_for_rate(inputs.scenario.plant_rate_hz)) {
   ws_.attach(state_reader_);
+  mode_.guard_single_writer({{dds::kTopicPlantState, &state_reader_.counters()}});
   const scenario::Scenario& sc = inputs.scenario;
   suite_.configure(sim::scale_noise(inputs.sensors, sc.sensor_noise_scale), sc.plant_rate_hz);
   suite_.reset();

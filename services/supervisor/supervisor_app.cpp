@@ -39,6 +39,7 @@
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/pacer.hpp"
 #include "heli/runtime/service_main.hpp"
+#include "heli/runtime/single_writer.hpp"
 #include "heli/runtime/stats.hpp"
 #include "heli/scenario/reference.hpp"
 #include "heli/sim/summary.hpp"
@@ -224,6 +225,7 @@ class Supervisor {
   std::unique_ptr<SensorReader> sensor_reader_;
   std::unique_ptr<CommandReader> command_reader_;
   std::unique_ptr<TelemetryReader> telemetry_reader_;
+  std::vector<runtime::SingleWriterTopic> single_writer_;  // the loop topics recorded
   std::array<Watch, 3> watches_{};
   // plant state, sensor samples, commands: the loop topics with a deadline (see setup())
   std::array<DeadlineLog, 3> deadline_logs_{};
@@ -352,6 +354,10 @@ void Supervisor::setup() {
                                                     kQosRecord, dl(sc.controller_rate_hz));
   telemetry_reader_ =
       std::make_unique<TelemetryReader>(*participant_, dds::kTopicControllerTelemetry, kQosRecord);
+  single_writer_ = {{dds::kTopicPlantState, &plant_reader_->counters()},
+                    {dds::kTopicSensorSample, &sensor_reader_->counters()},
+                    {dds::kTopicActuatorCommand, &command_reader_->counters()},
+                    {dds::kTopicControllerTelemetry, &telemetry_reader_->counters()}};
   // Only the plant state wakes the loop (it publishes the next reference); the other three
   // are drained at each wake-up from their kRecordDepth-deep histories, which saves three
   // thread wake-ups per step at 1 kHz (issue 4: CPU per service).
@@ -618,26 +624,15 @@ void Supervisor::drain_loop_topics() {
   }
 }
 
+std::string Supervisor::second_writers() const {
+  if (!runtime::has_second_writer(single_writer_)) return std::string();
+  return runtime::describe_second_writers(single_writer_);
+}
+
 // Every watched service that failed, not only the first: a dead controller stalls the
 // sensors' writes to its readers (a data-sharing lock the dead reader held times out after 1 s
 // per write, WriterCore::write), so both heartbeats can lapse in the same poll and the first in
 // kWatched order need not be the cause.
-std::string Supervisor::second_writers() const {
-  const std::pair<const char*, const dds::ReaderCounters*> loop[] = {
-      {dds::kTopicPlantState, &plant_reader_->counters()},
-      {dds::kTopicSensorSample, &sensor_reader_->counters()},
-      {dds::kTopicActuatorCommand, &command_reader_->counters()},
-      {dds::kTopicControllerTelemetry, &telemetry_reader_->counters()}};
-  std::string all;
-  for (const auto& [topic, c] : loop) {
-    const std::int32_t n = c->matched.load();
-    if (n <= 1) continue;
-    all += (all.empty() ? "" : "; ") + std::string(topic) + ": " + std::to_string(n) +
-           " writers (" + c->matched_writers() + ")";
-  }
-  return all;
-}
-
 std::optional<std::string> Supervisor::watch_failure() {
   std::string reasons = second_writers();
   if (!reasons.empty()) reasons = "second writer on a loop topic: " + reasons;

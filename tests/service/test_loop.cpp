@@ -13,6 +13,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "actuator_commandPubSubTypes.h"
 #include "attitude_referencePubSubTypes.h"
@@ -84,10 +85,31 @@ struct LoopRun {
   bool finished{false};
 };
 
+// heli-launch's start-up policy, for the same reason: Fast DDS 2.9.1 can lose for good the
+// security handshake of one pair of participants that discover each other at the same moment
+// (README, Security), so the services start 250 ms apart, and a loop that never matched is
+// stopped and started once more with fresh participants.
+constexpr auto kStartStagger = std::chrono::milliseconds(250);
+constexpr int kStartAttempts = 2;
+
+LoopRun run_loop_once(const sim::ClosedLoop& loop, const std::string& scenario, int domain,
+                      const std::string& clock_name, dds::ClockMode clock);
+
 // Starts the three services with `mode`, plays the supervisor until PlantState(total) and stops
 // them with mode=stop.
 LoopRun run_loop(const sim::ClosedLoop& loop, const std::string& scenario, int domain,
                  const std::string& clock_name, dds::ClockMode clock) {
+  LoopRun run;
+  for (int attempt = 1; attempt <= kStartAttempts; ++attempt) {
+    run = run_loop_once(loop, scenario, domain, clock_name, clock);
+    if (run.matched) break;
+    std::fprintf(stderr, "service.loop: attempt %d of %d never matched\n", attempt, kStartAttempts);
+  }
+  return run;
+}
+
+LoopRun run_loop_once(const sim::ClosedLoop& loop, const std::string& scenario, int domain,
+                      const std::string& clock_name, dds::ClockMode clock) {
   const std::uint64_t total = loop.total_steps();
   const double dt = 1.0 / loop.inputs().scenario.plant_rate_hz;
   LoopRun run;
@@ -122,6 +144,7 @@ LoopRun run_loop(const sim::ClosedLoop& loop, const std::string& scenario, int d
     args[1] = scenario;
     std::vector<pid_t> pids;
     for (const char* name : {"heli-plant", "heli-sensors", "heli-controller"}) {
+      if (!pids.empty()) std::this_thread::sleep_for(kStartStagger);
       pids.push_back(spawn_process(service_binary(name), args));
       if (pids.back() <= 0) return run;
     }
@@ -133,6 +156,11 @@ LoopRun run_loop(const sim::ClosedLoop& loop, const std::string& scenario, int d
              tel_reader.matched() >= 1 && hb_plant.matched() >= 1 && hb_sensors.matched() >= 1 &&
              hb_controller.matched() >= 1;
     });
+    if (!run.matched) {
+      for (const pid_t pid : pids) kill(pid, SIGTERM);
+      for (const pid_t pid : pids) exit_codes.push_back(wait_process(pid, kExitTimeout));
+      return run;
+    }
     msg::ModeCommand mode;
     mode.mode(static_cast<std::uint8_t>(dds::Mode::kRun));
     mode.clock(static_cast<std::uint8_t>(clock));

@@ -131,6 +131,23 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     throw std::invalid_argument("DDS domain id: got " + std::to_string(*domain) +
                                 ", accepted: [0, " + std::to_string(kMaxDomainId) + "]");
   }
+  // A secure Discovery Server came with Fast DDS 2.10.0 ("Feature: secure discovery server",
+  // eProsima/Fast-DDS #3283); a 2.9.1 client with security never discovers anyone through one.
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  const DiscoveryProtocol_t discovery =
+      qos.wire_protocol().builtin.discovery_config.discoveryProtocol;
+  if (options_.security.level != SecurityLevel::kOff &&
+      (discovery == DiscoveryProtocol_t::CLIENT || discovery == DiscoveryProtocol_t::SUPER_CLIENT ||
+       discovery == DiscoveryProtocol_t::SERVER || discovery == DiscoveryProtocol_t::BACKUP)) {
+    throw std::invalid_argument(
+        "DDS participant profile '" + options_.profile + "' of '" + options_.profiles_file +
+        "': discovers through a Discovery Server, which Fast DDS 2.9.1 cannot secure; got "
+        "security '" +
+        to_string(options_.security.level) +
+        "', accepted with this profile: off (--security off or HELI_SECURITY=off; unencrypted), "
+        "or a profile with peer or multicast discovery (compose_bridge, lan without "
+        "--discovery-server), which is encrypted");
+  }
   // The qos is the profile's (transports, discovery) plus the security properties; it is passed
   // whole, so the XML default profile plays no part (pitfall 4).
   apply_security(options_.security, qos);

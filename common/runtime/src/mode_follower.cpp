@@ -39,6 +39,12 @@ ModeFollower::ModeFollower(dds::Participant& p, dds::WaitSet& ws, std::uint32_t 
   // Not attached to the wait-set: each service's loop wakes at least every heartbeat period
   // (0.1 s) and polls the watch then, far inside the 0.5 s lease.
   ws.attach(*reader_);
+  single_writer_ = {{dds::kTopicModeCommand, &reader_->counters()},
+                    {heartbeat_topic(dds::ServiceId::kSupervisor), &supervisor_->counters()}};
+}
+
+void ModeFollower::guard_single_writer(const std::vector<SingleWriterTopic>& topics) {
+  single_writer_.insert(single_writer_.end(), topics.begin(), topics.end());
 }
 
 bool ModeFollower::supervisor_lost() noexcept {
@@ -69,6 +75,7 @@ bool ModeFollower::supervisor_lost() noexcept {
 
 int ModeFollower::exit_code(int rc) const noexcept {
   if (rc != kExitOk) return rc;
+  if (second_writer_) return kExitFailsafe;
   return *lost_reason_ != '\0' ? kExitSupervisorLost : kExitOk;
 }
 
@@ -98,6 +105,21 @@ bool ModeFollower::keep_running(const dds::WaitSet& ws, spdlog::logger& log, con
   if (changed != nullptr) *changed = false;
   if (ws.stop_requested()) {
     log.info("{}: stop signal received", who);
+    return false;
+  }
+  // Before the mode: the supervisor, which sees some of the same writers, may already have sent
+  // stop, and this process's own finding is what its log must say.
+  if (second_writer_ || has_second_writer(single_writer_)) {
+    if (!second_writer_) {
+      second_writer_ = true;
+      try {
+        log.error("{}: FAILSAFE second writer in run {}: {}: stopping (exit {})", who, run_id_,
+                  describe_second_writers(single_writer_), kExitFailsafe);
+      } catch (...) {
+        log.error("{}: FAILSAFE second writer in run {}: stopping (exit {})", who, run_id_,
+                  kExitFailsafe);
+      }
+    }
     return false;
   }
   // The mode first: a stop the supervisor sent is the reason to stop, even if its heartbeat

@@ -24,12 +24,7 @@ const std::string kPaper = kDeploy + "/scenarios/paper.yaml";
 /// A fresh, empty folder for the running test: TMP/<prefix><test name>_<pid>.
 inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      (prefix + std::string(info->name()) + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return fresh_dir(prefix + std::string(info->name()) + "_" + std::to_string(getpid()));
 }
 
 /// Everything a fault test's run in `dir` (launch.txt, out/) wrote, for failure messages.

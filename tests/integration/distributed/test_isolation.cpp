@@ -5,8 +5,9 @@
 // (lockstep: byte-identical timeseries.csv), complete, and leave no service behind.
 // A stale service of the same run id is another matter: the supervisor must refuse or stop the
 // run naming the second writer.
+// Each service guards its own inputs the same way, with no supervisor needed to notice.
 // Uses the default domain 42 (no other test does), 147 for the solo reference, 148 for the
-// stale plant.
+// stale plant, 149 for the services' own guard.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -23,13 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kScenario = kDeploy + "/scenarios/paper.yaml";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("heli_isolation_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::vector<std::string> args(const fs::path& out) {
   return {"--scenario", kScenario, "--mode", "lockstep", "--out", out.string(), "--no-plots"};
@@ -50,14 +44,14 @@ std::string run_id_of(const fs::path& launch_log) {
 TEST(Isolation, TwoDefaultRunsAtOnceEachRecordTheirSoloRun) {
   // GIVEN the run alone (its own domain)
   unsetenv("HELI_DOMAIN_ID");
-  const fs::path solo = fresh_dir("solo");
+  const fs::path solo = fresh_dir("heli_isolation_solo");
   std::vector<std::string> solo_args = args(solo);
   solo_args.insert(solo_args.end(), {"--domain", "147"});
   ASSERT_EQ(run_launch(solo_args, solo / "launch.txt"), 0) << run_logs(solo / "launch.txt", solo);
 
   // WHEN two runs with the default settings start at the same time
-  const fs::path a = fresh_dir("a");
-  const fs::path b = fresh_dir("b");
+  const fs::path a = fresh_dir("heli_isolation_a");
+  const fs::path b = fresh_dir("heli_isolation_b");
   const pid_t pa = spawn_launch(args(a), a / "launch.txt");
   const pid_t pb = spawn_launch(args(b), b / "launch.txt");
   ASSERT_GT(pa, 0);
@@ -94,7 +88,7 @@ TEST(Isolation, TwoDefaultRunsAtOnceEachRecordTheirSoloRun) {
 TEST(Isolation, AStalePlantOfTheSameRunIdIsNamedAndTheRunRefused) {
   // GIVEN a plant left over on domain 148 with run id 7 (both without security: this is about
   // the supervisor's own check, which must hold where DDS-Security does not stop a writer)
-  const fs::path dir = fresh_dir("stale");
+  const fs::path dir = fresh_dir("heli_isolation_stale");
   const pid_t stale = spawn_process(kBin + "/heli-plant",
                                     {"--scenario", kScenario, "--mode", "lockstep", "--domain",
                                      "148", "--run-id", "7", "--security", "off"},
@@ -110,10 +104,44 @@ TEST(Isolation, AStalePlantOfTheSameRunIdIsNamedAndTheRunRefused) {
   kill(stale, SIGTERM);
   wait_process(stale, std::chrono::seconds(20), std::chrono::seconds(5));
 
-  // THEN the supervisor does not fly it through to the end and names the second writer
+  // THEN the run is refused, not started again, and the second writer is named by the reader
+  // that saw it first: the sensors (whose input it is; they stop on their own) or the
+  // supervisor (which records it)
   EXPECT_NE(rc, 0) << run_logs(dir / "launch.txt", dir / "run");
-  const std::string log = slurp(dir / "run" / "supervisor.log");
-  EXPECT_TRUE(contains(log, "second writer on a loop topic")) << log;
+  const std::string launch = slurp(dir / "launch.txt");
+  EXPECT_FALSE(contains(launch, "attempt 2")) << launch;
+  const std::string logs =
+      slurp(dir / "run" / "sensors.log") + slurp(dir / "run" / "supervisor.log");
+  EXPECT_TRUE(contains(logs, "second writer")) << logs;
+  EXPECT_TRUE(contains(logs, "heli/plant_state: 2 writers")) << logs;
+}
+
+TEST(Isolation, AServiceThatSeesTwoWritersOfItsInputStopsOnItsOwn) {
+  // GIVEN two plants of run 9 on domain 149, no supervisor (without security: the guard must
+  // hold where DDS-Security does not stop a writer)
+  const fs::path dir = fresh_dir("heli_isolation_guard");
+  const std::vector<std::string> common = {"--scenario", kScenario, "--mode",   "lockstep",
+                                           "--domain",   "149",     "--run-id", "9",
+                                           "--security", "off"};
+  std::vector<pid_t> plants;
+  for (const char* name : {"plant_a.txt", "plant_b.txt"}) {
+    plants.push_back(spawn_process(kBin + "/heli-plant", common, dir / name));
+    ASSERT_GT(plants.back(), 0);
+  }
+
+  // WHEN the sensors service of the same run starts
+  const pid_t sensors = spawn_process(kBin + "/heli-sensors", common, dir / "sensors.txt");
+  ASSERT_GT(sensors, 0);
+  const int rc = wait_process(sensors, std::chrono::seconds(60), std::chrono::seconds(5));
+  for (const pid_t p : plants) {
+    kill(p, SIGTERM);
+    wait_process(p, std::chrono::seconds(20), std::chrono::seconds(5));
+  }
+
+  // THEN it stops before flying, as a failsafe (exit 3), naming the topic and both writers
+  const std::string log = slurp(dir / "sensors.txt");
+  EXPECT_EQ(rc, 3) << log;
+  EXPECT_TRUE(contains(log, "FAILSAFE second writer in run 9")) << log;
   EXPECT_TRUE(contains(log, "heli/plant_state: 2 writers")) << log;
 }
 

@@ -91,8 +91,10 @@ int main(int argc, char** argv) {
       commands_tried = true;
       try_writer(commands, p, hdds::kTopicActuatorCommand, hdds::kQosLoopStream, refused);
     }
+    // Created only once the run id is known and stop is sent at once: an idle second writer on
+    // the mode topic would give the intruder away to the services' single-writer guard.
     std::optional<ModeWriter> mode_writer;
-    try_writer(mode_writer, p, hdds::kTopicModeCommand, hdds::kQosLatched, refused);
+    bool mode_tried = false;
 
     std::uint64_t n_states = 0, n_modes = 0, n_status = 0, n_cmd = 0, n_stop = 0;
     std::int32_t max_cmd_matched = 0, max_mode_matched = 0;
@@ -128,6 +130,10 @@ int main(int argc, char** argv) {
         clock = m.clock();
       }
       while (statuses.take_next(r)) ++n_status;
+      if (stop_attack && run_id && !mode_tried) {
+        mode_tried = true;
+        try_writer(mode_writer, p, hdds::kTopicModeCommand, hdds::kQosLatched, refused);
+      }
       if (stop_attack && mode_writer && run_id && n_stop == 0) {
         heli::msg::ModeCommand stop{};
         stop.seq(1);

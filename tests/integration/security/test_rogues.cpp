@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,13 +40,6 @@ struct Rogue {
   std::vector<std::string> args;
   pid_t pid{-1};
 };
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("heli_security_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::vector<std::string> launch_args(const fs::path& out, const std::string& domain,
                                      const std::string& security) {
@@ -93,18 +87,24 @@ struct Attack {
 /// Starts the rogues, flies one lockstep run with `security` on `domain` into dir/run, stops them.
 std::vector<nlohmann::json> fly_with(std::vector<Rogue>& rogues, const std::string& domain,
                                      const std::string& security, const fs::path& dir, int* rc) {
+  const std::set<std::string> shm_before = dds_shm_files();
   for (Rogue& r : rogues) start(r, domain, dir);
   *rc = run_launch(launch_args(dir / "run", domain, security), dir / "launch.txt");
   std::ofstream(dir / "stop").put('\n');
   std::vector<nlohmann::json> reports;
   for (Rogue& r : rogues) reports.push_back(finish(r, dir));
+  // Attacked or not, the run and the intruders leave nothing in /dev/shm.
+  const std::vector<std::string> left = new_files(shm_before, dds_shm_files());
+  std::string names;
+  for (const std::string& f : left) names += " " + f;
+  EXPECT_TRUE(left.empty()) << left.size() << " Fast DDS files left in /dev/shm:" << names;
   return reports;
 }
 
 /// One rogue without a certificate against a run with --security off.
 Attack insecure_attack(const std::string& name, std::vector<std::string> rogue_args,
                        const std::string& domain) {
-  const fs::path dir = fresh_dir(name);
+  const fs::path dir = fresh_dir("heli_security_" + std::string(name));
   rogue_args.insert(rogue_args.begin(), {"--security", "off"});
   std::vector<Rogue> rogues{{"no_certificate", rogue_args}};
   Attack a;
@@ -118,9 +118,9 @@ class Rogues : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // The run's material is the build's (heli_security_material); the other CA is made here.
-    other_ca_ = fresh_dir("other_ca") / "pki";
+    other_ca_ = fresh_dir("heli_security_other_ca") / "pki";
     ASSERT_EQ(std::system((kMakePki + " " + other_ca_.string() + " 2>/dev/null").c_str()), 0);
-    solo_ = fresh_dir("solo");
+    solo_ = fresh_dir("heli_security_solo");
     ASSERT_EQ(run_launch(launch_args(solo_, "170", "auto"), solo_ / "launch.txt"), 0)
         << run_logs(solo_ / "launch.txt", solo_);
   }
@@ -130,7 +130,7 @@ class Rogues : public ::testing::Test {
 
 TEST_F(Rogues, NoneOfThreeIntrudersReachesASecureRun) {
   // GIVEN a secure run (default security) and three intruders started before it
-  const fs::path dir = fresh_dir("attacked");
+  const fs::path dir = fresh_dir("heli_security_attacked");
   std::vector<Rogue> rogues{
       {"no_certificate", {"--security", "off"}},
       {"other_ca",
@@ -183,18 +183,21 @@ TEST_F(Rogues, TheSameIntruderReadsAndCommandsARunWithoutSecurity) {
   EXPECT_GT(count(a.seen, "plant_states_read"), 2000U);
   EXPECT_GT(count(a.seen, "commands_written"), 0U);
   EXPECT_GT(count(a.seen, "command_readers_matched_max"), 0U);
-  // AND the run did not complete as the run without it: the supervisor saw the second writer on
-  // heli/actuator_command (its last line of defence without security) and stopped the run
+  // AND the run did not complete as the run without it: the plant (whose input it is) or the
+  // supervisor (which records it) saw the second writer on heli/actuator_command, the last line
+  // of defence without security, and the run stopped
   EXPECT_NE(a.rc, 0);
-  const fs::path log =
-      fs::temp_directory_path() / "heli_security_insecure_commands" / "run" / "supervisor.log";
-  EXPECT_TRUE(contains(slurp(log), "heli/actuator_command: 2 writers")) << slurp(log);
+  const fs::path run = fs::temp_directory_path() / "heli_security_insecure_commands" / "run";
+  const std::string logs = slurp(run / "plant.log") + slurp(run / "supervisor.log");
+  EXPECT_TRUE(contains(logs, "heli/actuator_command: 2 writers")) << logs;
 }
 
 TEST_F(Rogues, TheSameIntruderStopsARunWithoutSecurity) {
-  // GIVEN a run with --security off and the intruder without a certificate
+  // GIVEN a run with --security off and the intruder without a certificate, which this time
+  // writes no command (its command writer would end the run at arm: the plant's and the
+  // supervisor's single-writer guards)
   // WHEN the run starts
-  const Attack a = insecure_attack("insecure_stop", {}, "173");
+  const Attack a = insecure_attack("insecure_stop", {"--write-after", "1000000000"}, "173");
 
   // THEN the intruder learnt the run id, its mode = stop reached the services and the run did
   // not complete

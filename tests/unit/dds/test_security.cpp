@@ -138,5 +138,48 @@ TEST(SecureParticipant, AKeyThatDoesNotMatchItsCertificateIsRefusedByFastDds) {
   fs::remove_all(dir);
 }
 
+TEST(SecureParticipant, ADiscoveryServerClientIsRefusedWithSecurityAndCreatedWithout) {
+  // GIVEN a loopback-only profile that discovers through a Discovery Server at 127.0.0.1:11811
+  const fs::path xml = fs::temp_directory_path() / "heli_unit_security_ds_client.xml";
+  std::ofstream(xml) << R"(<?xml version="1.0" encoding="UTF-8"?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <transport_descriptors><transport_descriptor>
+    <transport_id>heli_unit_loopback</transport_id><type>UDPv4</type>
+    <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+  </transport_descriptor></transport_descriptors>
+  <participant profile_name="heli_unit_ds_client"><rtps>
+    <userTransports><transport_id>heli_unit_loopback</transport_id></userTransports>
+    <useBuiltinTransports>false</useBuiltinTransports>
+    <builtin><discovery_config><discoveryProtocol>CLIENT</discoveryProtocol>
+      <discoveryServersList><RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+        <metatrafficUnicastLocatorList><locator><udpv4><address>127.0.0.1</address>
+          <port>11811</port></udpv4></locator></metatrafficUnicastLocatorList>
+      </RemoteServer></discoveryServersList>
+    </discovery_config></builtin>
+  </rtps></participant>
+</profiles>
+)";
+  ParticipantOptions o;
+  o.profiles_file = xml.string();
+  o.profile = "heli_unit_ds_client";
+  o.domain_id = 103;
+  o.security = build_material(SecurityLevel::kEncrypt, "supervisor");
+  // WHEN it is created with security THEN it is refused before Fast DDS sees it, saying why and
+  // what is accepted
+  try {
+    const Participant p(o);
+    FAIL() << "a secure Discovery Server client was created";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("Discovery Server"), std::string::npos) << m;
+    EXPECT_NE(m.find("encrypt"), std::string::npos) << m;
+    EXPECT_NE(m.find("accepted with this profile: off"), std::string::npos) << m;
+  }
+  // AND without security the same profile makes a participant
+  o.security = SecurityOptions{};
+  EXPECT_NO_THROW(const Participant p(o));
+  fs::remove(xml);
+}
+
 }  // namespace
 }  // namespace heli::dds

@@ -5,5 +5,6 @@ heli_add_test(unit.runtime.pacer SOURCES test_pacer.cpp LIBS heli_runtime)
 heli_add_test(unit.runtime.logging SOURCES test_logging.cpp LIBS heli_runtime)
 heli_add_test(unit.runtime.options SOURCES test_options.cpp LIBS heli_runtime)
 heli_add_test(unit.runtime.stats SOURCES test_stats.cpp LIBS heli_runtime)
+heli_add_test(unit.runtime.single_writer SOURCES test_single_writer.cpp LIBS heli_runtime)
 
 heli_dds_sanitizer_env()

@@ -5,16 +5,21 @@
 // seen, its loss (liveliness lost on the 0.5 s lease, or silent for kSupervisorSilenceS: the
 // steady-clock backstop of notes/fastdds-2.9.md pitfall 5) stops the service as mode=stop would,
 // and the service exits kExitSupervisorLost. No service flies on without its supervisor.
+// It also guards the run's single writers (heli/runtime/single_writer.hpp): a second writer on
+// the mode topic, the supervisor's heartbeat or a loop topic the service reads stops the service
+// (a failsafe: exit kExitFailsafe), naming the writers.
 #include <spdlog/logger.h>
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "heli/dds/codes.hpp"
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
 #include "heli/runtime/heartbeat.hpp"
+#include "heli/runtime/single_writer.hpp"
 #include "mode_command.h"
 #include "mode_commandPubSubTypes.h"
 
@@ -35,12 +40,16 @@ class ModeFollower {
   /// and attaches it to `ws`.
   ModeFollower(dds::Participant& p, dds::WaitSet& ws, std::uint32_t run_id);
 
+  /// Adds loop topics the service reads to the single-writer guard (set-up, not the loop).
+  void guard_single_writer(const std::vector<SingleWriterTopic>& topics);
+
   /// Takes every pending command. Returns true when the accepted mode changed.
   bool poll() noexcept;
 
   /// The lifecycle check each service makes once per loop pass: false on a stop signal of `ws`,
-  /// mode=stop or the supervisor lost (each logged as `who`), else true; polls and logs mode
-  /// changes. `changed`, if given, says whether the mode changed in this call.
+  /// a second writer on a guarded topic, mode=stop or the supervisor lost (each logged as
+  /// `who`), else true; polls and logs mode changes. `changed`, if given, says whether the mode
+  /// changed in this call.
   bool keep_running(const dds::WaitSet& ws, spdlog::logger& log, const char* who,
                     bool* changed = nullptr) noexcept;
 
@@ -48,7 +57,10 @@ class ModeFollower {
   bool supervisor_lost() noexcept;
   /// Why the supervisor counts as lost ("" while it does not).
   const char* supervisor_lost_reason() const noexcept { return lost_reason_; }
-  /// The service's exit code: `rc` when not 0, else kExitSupervisorLost after a loss, else 0.
+  /// True once a second writer stopped the service (stays true).
+  bool second_writer_seen() const noexcept { return second_writer_; }
+  /// The service's exit code: `rc` when not 0, else kExitFailsafe after a second writer,
+  /// kExitSupervisorLost after a loss of the supervisor, else 0.
   int exit_code(int rc) const noexcept;
 
   dds::Mode mode() const noexcept { return mode_; }
@@ -67,6 +79,8 @@ class ModeFollower {
   std::int64_t supervisor_last_ns_{0};
   std::uint64_t supervisor_not_alive_{0};  // liveliness losses before the first heartbeat
   const char* lost_reason_{""};
+  std::vector<SingleWriterTopic> single_writer_;
+  bool second_writer_{false};
   std::uint32_t run_id_;
   msg::ModeCommand scratch_{};
   dds::Mode mode_{dds::Mode::kIdle};
