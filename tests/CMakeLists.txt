@@ -9,8 +9,13 @@ include(GoogleTest)
 # that one check off for its own tests only.
 # Under ThreadSanitizer the same folders get tests/tsan.supp (reports inside the uninstrumented
 # libfastrtps, see that file).
+# heli_dds_sanitizer_env([TEST ...]): the folder's tests, or only the tests named.
 function(heli_dds_sanitizer_env)
-  get_property(dir_tests DIRECTORY PROPERTY TESTS)
+  if(ARGN)
+    set(dir_tests ${ARGN})
+  else()
+    get_property(dir_tests DIRECTORY PROPERTY TESTS)
+  endif()
   if(NOT dir_tests)
     return()
   endif()

@@ -14,4 +14,5 @@ if(HELI_BUILD_SERVICES)
   heli_add_test(integration.tools.outputs SOURCES test_tool_outputs.cpp)
   add_dependencies(test_integration_tools_outputs heli-sim heli-launch heli-supervisor heli-study
                    heli-bench heli-plant heli-sensors heli-controller heli-plant-linear)
+  heli_dds_sanitizer_env(integration.tools.outputs)  # it starts DDS services
 endif()
