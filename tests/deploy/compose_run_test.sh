@@ -128,15 +128,26 @@ compose_run() {
   shift
   local dir="$work/$name"
   mkdir -p "$dir/report"
-  say "$name: docker-compose $* up -d (paper scenario, lockstep, profile $HELI_PROFILE)"
-  compose "$@" up -d --no-build >"$dir/up.log" 2>&1 ||
-    fail "$name: docker-compose up failed: $(tail -10 "$dir/up.log")"
-  local supervisor="${project}_supervisor_1" code
-  code="$(timeout "$supervisor_timeout_s" podman wait "$supervisor")" ||
-    { compose "$@" logs --no-color >"$dir/compose.log" 2>&1
-      fail "$name: supervisor container did not finish within $supervisor_timeout_s s ($dir/compose.log)"; }
-  compose "$@" logs --no-color >"$dir/compose.log" 2>&1
-  say "$name: supervisor container exited with $code"
+  local supervisor="${project}_supervisor_1" code attempt
+  # Fast DDS 2.9.1 can lose for good the security handshake of one pair of participants that
+  # discover each other at once (README, Security); as heli-launch does, a run whose supervisor
+  # gave up before mode = run (exit 2) is started once more.
+  for attempt in 1 2; do
+    say "$name: docker-compose $* up -d (paper scenario, lockstep, profile $HELI_PROFILE)"
+    compose "$@" up -d --no-build >"$dir/up.log" 2>&1 ||
+      fail "$name: docker-compose up failed: $(tail -10 "$dir/up.log")"
+    code="$(timeout "$supervisor_timeout_s" podman wait "$supervisor")" ||
+      { compose "$@" logs --no-color >"$dir/compose.log" 2>&1
+        fail "$name: supervisor container did not finish within $supervisor_timeout_s s ($dir/compose.log)"; }
+    compose "$@" logs --no-color >"$dir/compose.log" 2>&1
+    say "$name: supervisor container exited with $code"
+    if [ "$attempt" = 2 ] || [ "$code" != "2" ] || grep -q "mode -> run" "$dir/compose.log"; then
+      break
+    fi
+    say "$name: the run did not start (attempt 1): down -v and up again"
+    compose "$@" down -v >"$dir/down.log" 2>&1 ||
+      fail "$name: docker-compose down -v failed: $(tail -5 "$dir/down.log")"
+  done
   # --- 5. the report --------------------------------------------------------------------------
   local volume
   volume="$(podman volume inspect "${project}_heli-out" --format '{{.Mountpoint}}')" ||

@@ -126,7 +126,22 @@ rtps_counter_on "$chain" "$not_lo" || fail "cannot install the iptables RTPS cou
 
 # run NAME SCENARIO MODE [OPTION...]: the four services, each in its namespace, with the
 # options for all of them; sets run_code (the supervisor's exit code)
+# Fast DDS 2.9.1 can lose for good the security handshake of one pair of participants that
+# discover each other at the same moment (README, Security), so, as heli-launch does, the
+# services start 0.25 s apart and a run whose supervisor gave up before mode = run (exit 2) is
+# started once more.
 run() {
+  local attempt
+  for attempt in 1 2; do
+    run_once "$@" || return 1
+    if [ "$run_code" -ne 2 ] || grep -q "mode -> run" "$work/$1/supervisor.log"; then
+      return 0
+    fi
+    say "$1: attempt $attempt did not start (supervisor exit 2 before mode = run)"
+  done
+}
+
+run_once() {
   local name="$1" scenario="$2" mode="$3" out="$work/$1"
   shift 3
   local common=("$@")
@@ -136,6 +151,7 @@ run() {
   for s in "${services[@]}"; do
     local extra=()
     [ "$s" = supervisor ] && extra=(--out "$out" --no-plots)
+    [ ${#pids[@]} -gt 0 ] && sleep 0.25
     ip netns exec "${prefix}_$s" "$bin/heli-$s" --scenario "$scenario" --mode "$mode" \
       --domain "$domain" --profile lan --profiles "$work/$s${profiles_suffix}.profiles.xml" \
       "${common[@]}" "${extra[@]}" \
@@ -153,6 +169,10 @@ run() {
   wait "$sup"
   run_code=$?
   local i
+  if [ "$run_code" -eq 2 ] && ! grep -q "mode -> run" "$out/supervisor.log"; then
+    # A service that never paired with the supervisor did not hear its stop either.
+    for i in 0 1 2; do kill -TERM "${pids[$i]}" 2>/dev/null || true; done
+  fi
   for i in 0 1 2; do  # the services stop on the supervisor's mode=stop
     for _ in $(seq 1 100); do kill -0 "${pids[$i]}" 2>/dev/null || break; sleep 0.1; done
     kill -0 "${pids[$i]}" 2>/dev/null && { kill -9 "${pids[$i]}"; echo "FAIL $name: ${services[$i]} did not stop"; return 1; }
