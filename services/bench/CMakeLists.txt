@@ -1,4 +1,4 @@
-# heli-microbench: Google Benchmark timings of the compute parts (targets in issue 2:
+# heli-microbench: Google Benchmark timings of the compute parts (targets:
 # ADRC three-channel step <= 200 ns, plant RK4 step <= 5 us, paper scenario >= 200x real time).
 find_package(benchmark REQUIRED)
 add_executable(heli-microbench micro_compute.cpp)

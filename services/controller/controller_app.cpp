@@ -210,7 +210,7 @@ void ControllerApp::on_reference(bool lockstep) noexcept {
     if (have_answer_ && references_wake_) {
       // The look-ahead gives each step's reference a loop round early: from the first answer
       // on, only sensor samples wake the loop (references are taken first at each wake-up),
-      // one thread wake-up per step less (issue 4: CPU per service).
+      // one thread wake-up per step less.
       ws_.set_wakes(reference_reader_, false);
       references_wake_ = false;
     }

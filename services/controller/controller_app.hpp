@@ -44,7 +44,7 @@
 
 namespace heli::services {
 
-/// Deadlines without a valid sample before the realtime failsafe holds trim (issue 3).
+/// Deadlines without a valid sample before the realtime failsafe holds trim.
 constexpr double kFailsafeDeadlines = 5.0;
 
 struct ControllerCounters {

@@ -1,4 +1,4 @@
-# heli-bench: the latency benchmarks (issue 4): the raw baselines (plain UDP and Fast DDS
+# heli-bench: the latency benchmarks: the raw baselines (plain UDP and Fast DDS
 # ping-pong between two processes of this host, per transport and rate) and the distributed
 # system itself (heli-launch per transport, rate and clock mode, each service's loop probe),
 # compared in one run; plots with plot_bench.py.

@@ -33,7 +33,7 @@ std::string plant_executable(const std::string& plant, const std::string& bin_di
 /// heli-launch repeats on its own terminal.
 std::string last_error_line(const std::string& log_file);
 
-/// [s] the other services may take to exit after the supervisor (issue 3).
+/// [s] the other services may take to exit after the supervisor.
 constexpr double kLingerS = 10.0;
 /// Attempts at starting a run whose services never all armed (see launch_app.cpp).
 constexpr int kStartAttempts = 2;

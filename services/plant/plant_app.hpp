@@ -37,7 +37,7 @@
 namespace heli::services {
 
 /// Lockstep: PlantState(k) is sent again when no command for step k came within this [s]
-/// (the loop topics are best effort: a lost sample must not stall the run; issue 3 protocol).
+/// (the loop topics are best effort: a lost sample must not stall the run).
 constexpr double kRetransmitTimeoutS = 0.050;
 
 /// Realtime: command deadlines (max(2 periods, 5 ms) of the controller rate, as the command

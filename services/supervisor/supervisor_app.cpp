@@ -68,7 +68,7 @@ using RunStatusWriter = dds::Writer<msg::RunStatus, msg::RunStatusPubSubType>;
 /// of kRecordDepth. With depth 1 a SensorSample(k) not yet taken could be replaced by
 /// SensorSample(k+1) (the controller -> plant -> sensors chain does not wait for the
 /// supervisor). Data-sharing AUTOMATIC: a reader served by the SHM transport instead costs each
-/// loop writer 3 heap allocations per write in Fast DDS 2.9 (issue 4); the loop_stream writer
+/// loop writer 3 heap allocations per write in Fast DDS 2.9; the loop_stream writer
 /// keeps 64 samples, the pool this reader points into. deploy/dds/profiles.xml defines the same
 /// profile, which takes precedence over this built-in one.
 constexpr const char* kQosRecord = "heli_supervisor_record";
@@ -360,7 +360,7 @@ void Supervisor::setup() {
                     {dds::kTopicControllerTelemetry, &telemetry_reader_->counters()}};
   // Only the plant state wakes the loop (it publishes the next reference); the other three
   // are drained at each wake-up from their kRecordDepth-deep histories, which saves three
-  // thread wake-ups per step at 1 kHz (issue 4: CPU per service).
+  // thread wake-ups per step at 1 kHz.
   ws_->attach(*plant_reader_);
   deadline_logs_ = {
       DeadlineLog(LoopTopic::kPlantState, dds::kTopicPlantState, plant_reader_->counters()),
@@ -565,7 +565,7 @@ void Supervisor::on_plant_state(const msg::PlantState& m) {
   if (k > total_steps_) return;
   // Idempotent: a retransmitted PlantState(k) gets the cached reference of step k again. The
   // message also carries step k + 1's reference (look-ahead), so the controller has it a loop
-  // round early and the supervisor is not on the loop's critical path (issue 4); ref(k) itself
+  // round early and the supervisor is not on the loop's critical path; ref(k) itself
   // is then only needed when the previous message was lost.
   if (!last_reference_step_ || *last_reference_step_ != k) {
     const double t = runtime::step_time_s(k, dt_s_);

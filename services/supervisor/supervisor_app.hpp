@@ -1,5 +1,5 @@
 #pragma once
-// heli-supervisor: starts, watches and records one distributed run (issue 3, lifecycle step 6).
+// heli-supervisor: starts, watches and records one distributed run.
 // Waits for the plant, sensors and controller heartbeats (start-up timeout), arms, waits for the
 // loop topics to match, runs, publishes the attitude reference of every plant step, records the
 // five loop topics into sim::Row's, stops the run and writes timeseries.csv, summary.json (with a
@@ -23,7 +23,7 @@ struct SupervisorOptions {
   bool no_plots{false};            ///< skip the PNG plots
 };
 
-/// Steady-clock backstop of the heartbeat watch [s]: 10 heartbeat periods (issue 3).
+/// Steady-clock backstop of the heartbeat watch [s]: 10 heartbeat periods.
 constexpr double kHeartbeatSilenceS = 1.0;
 
 /// Validates the supervisor-only fields; throws std::invalid_argument naming the option.

@@ -49,7 +49,7 @@ TEST(ServiceOptions, GivenDefaults_WhenResolved_ThenLockstepDomain42AndProfilesF
   o.scenario_file = kScenario;
   // WHEN resolved
   resolve(o);
-  // THEN the defaults of issue 3 apply, and the scenario's own controller preset stays
+  // THEN the documented defaults apply, and the scenario's own controller preset stays
   EXPECT_EQ(o.clock, dds::ClockMode::kLockstep);
   EXPECT_EQ(o.domain_id, kDefaultDomainId);
   EXPECT_EQ(o.profile, "shm");

@@ -1,5 +1,5 @@
 #pragma once
-// What a service loop measures about itself, for the latency benchmarks (issue 4):
+// What a service loop measures about itself, for the latency benchmarks:
 //  - channels: one sample per message or tick, a latency or period [ns] on the steady clock,
 //    kept in buffers preallocated before the run, so record() is O(1), noexcept and allocates
 //    nothing (a full channel counts the sample as dropped instead of growing);

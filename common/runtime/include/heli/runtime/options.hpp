@@ -29,7 +29,7 @@ constexpr int kExitOutput = 4;    ///< results could not be written
 /// A service lost the supervisor's heartbeat (liveliness or silence) and stopped on its own.
 constexpr int kExitSupervisorLost = 5;
 
-/// Domain id used when neither --domain nor HELI_DOMAIN_ID is given (issue 3).
+/// Domain id used when neither --domain nor HELI_DOMAIN_ID is given.
 constexpr int kDefaultDomainId = 42;
 /// Run id of a service started on its own without --run-id (heli-launch draws a random one).
 constexpr std::uint32_t kDefaultRunId = 1;
