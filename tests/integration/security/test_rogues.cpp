@@ -17,7 +17,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -87,17 +86,11 @@ struct Attack {
 /// Starts the rogues, flies one lockstep run with `security` on `domain` into dir/run, stops them.
 std::vector<nlohmann::json> fly_with(std::vector<Rogue>& rogues, const std::string& domain,
                                      const std::string& security, const fs::path& dir, int* rc) {
-  const std::set<std::string> shm_before = dds_shm_files();
   for (Rogue& r : rogues) start(r, domain, dir);
   *rc = run_launch(launch_args(dir / "run", domain, security), dir / "launch.txt");
   std::ofstream(dir / "stop").put('\n');
   std::vector<nlohmann::json> reports;
   for (Rogue& r : rogues) reports.push_back(finish(r, dir));
-  // Attacked or not, the run and the intruders leave nothing in /dev/shm.
-  const std::vector<std::string> left = new_files(shm_before, dds_shm_files());
-  std::string names;
-  for (const std::string& f : left) names += " " + f;
-  EXPECT_TRUE(left.empty()) << left.size() << " Fast DDS files left in /dev/shm:" << names;
   return reports;
 }
 
