@@ -122,8 +122,8 @@ bool ModeFollower::keep_running(const dds::WaitSet& ws, spdlog::logger& log, con
     }
     return false;
   }
-  // The mode first: a stop the supervisor sent is the reason to stop, even if its heartbeat
-  // seems lost since (this process frozen and resumed finds both at once).
+  // The mode before the watch: a stop the supervisor sent is the reason to stop, even if its
+  // heartbeat seems lost since (this process frozen and resumed finds both at once).
   if (poll()) {
     if (changed != nullptr) *changed = true;
     log.info("{}: mode {} (clock {})", who, to_string(mode_), to_string(clock_));
