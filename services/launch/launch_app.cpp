@@ -254,7 +254,7 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
     log.info("started {} (pid {}, {}), log {}", c.name, c.pid, exe, c.log_file);
     // One participant joins at a time: the others authenticate it before the next appears, so
     // no participant handles two handshakes at once (the Fast DDS 2.9.1 race, see run_launch).
-    if (&c != &children.back()) std::this_thread::sleep_for(kStartStagger);
+    if (&c != &children.back()) std::this_thread::sleep_for(runtime::kStartStagger);
   }
   Child& supervisor = children.back();
   bool forwarded = false;
@@ -354,10 +354,10 @@ int run_launch(const LaunchOptions& o) {
   }
   runtime::ServiceOptions attempt = o.common;
   std::vector<Child> children;
-  for (int n = 1; n <= kStartAttempts; ++n) {
+  for (int n = 1; n <= runtime::kStartAttempts; ++n) {
     children = fly_once(o, runtime::common_args(attempt), plant_exe, bin, *log);
     if (children.back().pid < 0) return runtime::kExitRuntime;
-    if (n == kStartAttempts || !failed_before_flying(children, out)) break;
+    if (n == runtime::kStartAttempts || !failed_before_flying(children, out)) break;
     // Fast DDS 2.9.1 can lose one participant pair's security handshake or discovery when
     // several participants authenticate at once (a data race in its SecurityManager, fixed in
     // 2.9.2: "Replaced SecurityManager temporary ProxyDatas with ProxyPools"); the supervisor
@@ -366,7 +366,7 @@ int run_launch(const LaunchOptions& o) {
     log->warn(
         "the run did not start (supervisor exit 2, before mode = run: see supervisor.log); "
         "starting all four services again (attempt {} of {}, run id {})",
-        n + 1, kStartAttempts, attempt.run_id);
+        n + 1, runtime::kStartAttempts, attempt.run_id);
   }
   int code = children.back().exit_code;  // the supervisor's: the run's verdict
   for (const Child& c : children) {

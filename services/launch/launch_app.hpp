@@ -3,7 +3,6 @@
 // common arguments and its stdout/stderr in OUT/<service>.log (the supervisor writes that file
 // itself; its console goes to OUT/supervisor.console.log); waits for the supervisor, then up
 // to kLingerS for the others, then SIGTERM, then SIGKILL.
-#include <chrono>
 #include <string>
 
 #include "heli/runtime/options.hpp"
@@ -14,8 +13,8 @@ struct LaunchOptions {
   runtime::ServiceOptions common;  ///< the shared command line (resolved)
   std::string bin_dir;             ///< folder of the heli-* binaries; "" = this binary's folder
   /// [s] passed to heli-supervisor --startup-timeout. Shorter than the supervisor's own 30 s: a
-  /// start that failed is tried again (kStartAttempts), and every service is up within a few
-  /// seconds even on a loaded 2-core machine.
+  /// start that failed is tried again (runtime::kStartAttempts), and every service is up within a
+  /// few seconds even on a loaded 2-core machine.
   double startup_timeout_s{10.0};
   bool no_plots{false};  ///< passed to heli-supervisor
   /// The plant process: a program name in bin_dir (heli-plant, heli-plant-linear) or a path to
@@ -35,11 +34,6 @@ std::string last_error_line(const std::string& log_file);
 
 /// [s] the other services may take to exit after the supervisor.
 constexpr double kLingerS = 10.0;
-/// Attempts at starting a run whose services never all armed (see launch_app.cpp).
-constexpr int kStartAttempts = 2;
-/// Between two service starts: longer than a DDS-Security handshake on one host (35-100 ms
-/// measured, notes on Fast DDS 2.9.1), so that participants authenticate one at a time.
-constexpr std::chrono::milliseconds kStartStagger{250};
 /// [s] between SIGTERM and SIGKILL.
 constexpr double kTermGraceS = 3.0;
 

@@ -24,6 +24,7 @@
 #include "heli/dds/wait_set.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/mode_follower.hpp"
+#include "heli/runtime/process.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "plant_statePubSubTypes.h"
 #include "service_process.hpp"
@@ -85,12 +86,11 @@ struct LoopRun {
   bool finished{false};
 };
 
-// heli-launch's start-up policy, for the same reason: Fast DDS 2.9.1 can lose for good the
-// security handshake of one pair of participants that discover each other at the same moment
-// (README, Security), so the services start 250 ms apart, and a loop that never matched is
-// stopped and started once more with fresh participants.
-constexpr auto kStartStagger = std::chrono::milliseconds(250);
-constexpr int kStartAttempts = 2;
+// heli-launch's start-up policy (heli/runtime/process.hpp): the services start
+// runtime::kStartStagger apart, and a loop that never matched is stopped and started again with
+// fresh participants.
+using runtime::kStartAttempts;
+using runtime::kStartStagger;
 
 LoopRun run_loop_once(const sim::ClosedLoop& loop, const std::string& scenario, int domain,
                       const std::string& clock_name, dds::ClockMode clock);

@@ -109,16 +109,15 @@ bool ModeFollower::keep_running(const dds::WaitSet& ws, spdlog::logger& log, con
   }
   // Before the mode: the supervisor, which sees some of the same writers, may already have sent
   // stop, and this process's own finding is what its log must say.
-  if (second_writer_ || has_second_writer(single_writer_)) {
-    if (!second_writer_) {
-      second_writer_ = true;
-      try {
-        log.error("{}: FAILSAFE second writer in run {}: {}: stopping (exit {})", who, run_id_,
-                  describe_second_writers(single_writer_), kExitFailsafe);
-      } catch (...) {
-        log.error("{}: FAILSAFE second writer in run {}: stopping (exit {})", who, run_id_,
-                  kExitFailsafe);
-      }
+  if (second_writer_) return false;
+  if (has_second_writer(single_writer_)) {
+    second_writer_ = true;
+    try {
+      log.error("{}: FAILSAFE second writer in run {}: {}: stopping (exit {})", who, run_id_,
+                describe_second_writers(single_writer_), kExitFailsafe);
+    } catch (...) {  // the description allocates; the stop must not depend on it
+      log.error("{}: FAILSAFE second writer in run {}: stopping (exit {})", who, run_id_,
+                kExitFailsafe);
     }
     return false;
   }

@@ -17,10 +17,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <system_error>
 #include <vector>
 
-#include "../distributed/launch_process.hpp"
+#include "../distributed/fault_helpers.hpp"
 
 namespace heli::test {
 namespace {
@@ -86,11 +88,19 @@ struct Attack {
 /// Starts the rogues, flies one lockstep run with `security` on `domain` into dir/run, stops them.
 std::vector<nlohmann::json> fly_with(std::vector<Rogue>& rogues, const std::string& domain,
                                      const std::string& security, const fs::path& dir, int* rc) {
+  const std::set<std::string> shm_before = dds_shm_files();
   for (Rogue& r : rogues) start(r, domain, dir);
   *rc = run_launch(launch_args(dir / "run", domain, security), dir / "launch.txt");
   std::ofstream(dir / "stop").put('\n');
   std::vector<nlohmann::json> reports;
   for (Rogue& r : rogues) reports.push_back(finish(r, dir));
+  // An intruder that keeps writing to a port whose owner left can make Fast DDS mark the port
+  // unhealthy, and 2.9.1 never unlinks such a port (Port::~Port): nobody is left to remove it
+  // but this test, which does, so that no later test on this machine meets it.
+  for (const std::string& f : left_behind(shm_before, std::stol(domain), std::stol(domain))) {
+    std::error_code ec;
+    if (port_file_domain(f)) fs::remove(fs::path("/dev/shm") / f, ec);
+  }
   return reports;
 }
 

@@ -57,8 +57,6 @@ class ModeFollower {
   bool supervisor_lost() noexcept;
   /// Why the supervisor counts as lost ("" while it does not).
   const char* supervisor_lost_reason() const noexcept { return lost_reason_; }
-  /// True once a second writer stopped the service (stays true).
-  bool second_writer_seen() const noexcept { return second_writer_; }
   /// The service's exit code: `rc` when not 0, else kExitFailsafe after a second writer,
   /// kExitSupervisorLost after a loss of the supervisor, else 0.
   int exit_code(int rc) const noexcept;

@@ -3,6 +3,7 @@
 // stdout and stderr in one log file, and the child tied to the launcher's life.
 #include <sys/types.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,14 @@ namespace heli::runtime {
 /// SIGTERM, so that a service stops as on a stop request (deletes its DDS entities, leaves no
 /// /dev/shm files, the supervisor writes what it recorded).
 constexpr int kParentDeathSignal = 15;  // SIGTERM
+
+/// How a launcher starts the participants of one run under Fast DDS 2.9.1, which can lose for
+/// good the security handshake of a pair that discover each other at the same moment (README,
+/// Security): services kStartStagger apart, longer than a handshake on one host (35-100 ms
+/// measured, notes on Fast DDS 2.9.1), so that they authenticate one at a time; and a run that
+/// never started is started again with fresh participants, kStartAttempts in all.
+constexpr std::chrono::milliseconds kStartStagger{250};
+constexpr int kStartAttempts = 2;
 
 /// Starts argv[0] (a path) with argv, stdout and stderr appended to nothing but `log_file`
 /// (created or truncated). The child gets kParentDeathSignal as soon as the launcher dies
