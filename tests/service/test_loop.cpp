@@ -1,5 +1,5 @@
 // service.loop: heli-plant, heli-sensors and heli-controller as three processes in
-// lockstep, this test playing the supervisor's part of the protocol (mode=run, one
+// lockstep, this test playing the supervisor's part of the protocol (mode=arm, mode=run, one
 // AttitudeReference per PlantState(k), mode=stop). Every ActuatorCommand(k), ControllerTelemetry(k)
 // and PlantState(k) the test receives must equal heli-sim's (sim::ClosedLoop) row k EXACTLY: the
 // services call the same library functions in the same order. DDS domain 133. Asserts equality
@@ -38,6 +38,7 @@ constexpr int kRealtimeDomain = 134;  // realtime
 constexpr const char* kShortDuration = "duration_s: 1.5";
 // Safety nets only: a broken loop fails instead of hanging.
 constexpr auto kStartTimeout = std::chrono::seconds(30);
+constexpr auto kArmTimeout = std::chrono::seconds(10);
 constexpr auto kRunTimeout = std::chrono::seconds(120);
 constexpr auto kExitTimeout = std::chrono::seconds(30);
 constexpr double kWaitSliceS = 0.05;
@@ -156,16 +157,36 @@ LoopRun run_loop_once(const sim::ClosedLoop& loop, const std::string& scenario, 
              tel_reader.matched() >= 1 && hb_plant.matched() >= 1 && hb_sensors.matched() >= 1 &&
              hb_controller.matched() >= 1;
     });
+    msg::ModeCommand mode;
+    mode.clock(static_cast<std::uint8_t>(clock));
+    mode.run_id(1);
+    // ... mode=arm, and mode=run once every service says armed: a service arms only when its
+    // own inputs are matched, which the test's matches alone do not prove (a handshake between
+    // two services can be lost too, as heli-launch's second start covers)
+    if (run.matched) {
+      mode.mode(static_cast<std::uint8_t>(dds::Mode::kArm));
+      dds::stamp(mode, 1);
+      mode_writer.write(mode);
+      bool armed[3] = {false, false, false};
+      runtime::HeartbeatReader* heartbeats[3] = {&hb_plant, &hb_sensors, &hb_controller};
+      msg::Heartbeat hb;  // heartbeats are polled (10 Hz and on each state change)
+      run.matched = wait_for(ws, kArmTimeout, [&] {
+        for (int i = 0; i < 3; ++i) {
+          while (heartbeats[i]->take_next(hb)) {
+            armed[i] =
+                armed[i] || hb.state() == static_cast<std::uint8_t>(dds::ServiceState::kArmed);
+          }
+        }
+        return armed[0] && armed[1] && armed[2];
+      });
+    }
     if (!run.matched) {
       for (const pid_t pid : pids) kill(pid, SIGTERM);
       for (const pid_t pid : pids) exit_codes.push_back(wait_process(pid, kExitTimeout));
       return run;
     }
-    msg::ModeCommand mode;
     mode.mode(static_cast<std::uint8_t>(dds::Mode::kRun));
-    mode.clock(static_cast<std::uint8_t>(clock));
-    mode.run_id(1);
-    dds::stamp(mode, 1);
+    dds::stamp(mode, 2);
     mode_writer.write(mode);
 
     // ... and answers every PlantState(k) with AttitudeReference(k) until PlantState(total)
@@ -193,7 +214,7 @@ LoopRun run_loop_once(const sim::ClosedLoop& loop, const std::string& scenario, 
       return states[total].has_value();
     });
     mode.mode(static_cast<std::uint8_t>(dds::Mode::kStop));
-    dds::stamp(mode, 2);
+    dds::stamp(mode, 3);
     mode_writer.write(mode);
     for (const pid_t pid : pids) {
       exit_codes.push_back(wait_process(pid, kExitTimeout));

@@ -78,7 +78,8 @@ inline std::optional<pid_t> service_pid(const std::filesystem::path& launch_log,
   const std::string text = slurp(launch_log);
   // Plain string search: <regex> trips GCC 12's -Wmaybe-uninitialized under the sanitizers.
   const std::string key = "started " + service + " (pid ";
-  const auto at = text.find(key);
+  // The last start: heli-launch starts a run once more when its first start never got under way.
+  const auto at = text.rfind(key);
   if (at == std::string::npos) return std::nullopt;
   const std::size_t begin = at + key.size();
   const std::size_t end = text.find_first_not_of("0123456789", begin);
