@@ -7,7 +7,8 @@ add_subdirectory(sensors)    # heli_sensors: IMU / AHRS emulation with noise
 add_subdirectory(metrics)    # heli_metrics: step metrics, RMS, percentiles
 add_subdirectory(scenario)   # heli_scenario: scenario schema, reference signals
 add_subdirectory(config)     # heli_config: YAML loaders for all of the above (yaml-cpp)
-add_subdirectory(sim)        # heli_sim: the closed-loop stepper shared by heli-sim and services
+add_subdirectory(run)        # heli_run: a run's timing and its four roles (plant, sensors, controller, reference)
+add_subdirectory(sim)        # heli_sim: the four roles in one process, and a run's summary
 add_subdirectory(report)     # heli_report: CSV, summary.json and plots of a run
 add_subdirectory(study)      # heli_study: controllers x scenarios x seeds, aggregated into a report
 add_subdirectory(probe)      # heli_probe: loop latency channels, CPU / RSS / allocation cost

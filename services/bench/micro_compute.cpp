@@ -14,11 +14,11 @@ namespace {
 using heli::bench::paper_inputs;
 
 void BM_AdrcThreeChannelStep(benchmark::State& state) {
-  const heli::sim::RunInputs in = paper_inputs();
+  const heli::run::RunInputs in = paper_inputs();
   const heli::control::NominalModel nominal =
-      heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch);
+      heli::run::make_nominal_model(in.nominal, in.scenario.mismatch);
   heli::control::ThreeChannelAdrc adrc;
-  adrc.configure(in.controller.adrc, nominal, heli::sim::input_limits(in.nominal));
+  adrc.configure(in.controller.adrc, nominal, heli::run::input_limits(in.nominal));
   adrc.reset(heli::math::Euler{});
   // Measurements from a precomputed table (a slow oscillation that keeps fhan and the ESO in
   // their nonlinear ranges), so the loop times the controller, not std::sin.
@@ -41,7 +41,7 @@ void BM_AdrcThreeChannelStep(benchmark::State& state) {
 BENCHMARK(BM_AdrcThreeChannelStep);
 
 void BM_PlantRk4Step(benchmark::State& state) {
-  const heli::sim::RunInputs in = paper_inputs();
+  const heli::run::RunInputs in = paper_inputs();
   const heli::model::TrimResult trim = heli::model::trim_hover(in.plant);
   heli::model::Plant plant;
   plant.configure(in.plant);
@@ -57,7 +57,7 @@ void BM_PlantRk4Step(benchmark::State& state) {
 BENCHMARK(BM_PlantRk4Step);
 
 void BM_PlantDerivative(benchmark::State& state) {
-  const heli::sim::RunInputs in = paper_inputs();
+  const heli::run::RunInputs in = paper_inputs();
   const heli::model::TrimResult trim = heli::model::trim_hover(in.plant);
   const heli::model::Environment env{};
   for (auto _ : state) {
@@ -67,7 +67,7 @@ void BM_PlantDerivative(benchmark::State& state) {
 BENCHMARK(BM_PlantDerivative);
 
 void BM_SensorSuiteStep(benchmark::State& state) {
-  const heli::sim::RunInputs in = paper_inputs();
+  const heli::run::RunInputs in = paper_inputs();
   heli::sensors::SensorSuite suite;
   suite.configure(in.sensors, in.scenario.plant_rate_hz);
   suite.reset();
@@ -81,7 +81,7 @@ BENCHMARK(BM_SensorSuiteStep);
 
 // The whole paper scenario in-process; reports the real-time factor (target >= 200x).
 void BM_PaperScenario(benchmark::State& state) {
-  const heli::sim::RunInputs in = paper_inputs();
+  const heli::run::RunInputs in = paper_inputs();
   heli::sim::ClosedLoop loop;
   double sim_s = 0.0;
   for (auto _ : state) {

@@ -8,7 +8,7 @@
 
 namespace heli::bench {
 
-inline sim::RunInputs paper_inputs() {
+inline run::RunInputs paper_inputs() {
   return config::load_run_inputs(std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml");
 }
 

@@ -38,7 +38,7 @@ using LoopSamples = std::tuple<msg::PlantState, msg::SensorSample, msg::Actuator
 // heli::dds conversions), so that every field holds a value like those the services publish:
 // CDR copies fixed-size fields whatever they hold, but zeros would hide a field left unset.
 LoopSamples make_loop_samples() {
-  const heli::sim::RunInputs in = heli::bench::paper_inputs();
+  const heli::run::RunInputs in = heli::bench::paper_inputs();
   const heli::model::TrimResult trim = heli::model::trim_hover(in.plant);
   heli::model::Plant plant;
   plant.configure(in.plant);
@@ -48,8 +48,8 @@ LoopSamples make_loop_samples() {
   suite.reset();
   heli::control::ThreeChannelAdrc adrc;
   adrc.configure(in.controller.adrc,
-                 heli::sim::make_nominal_model(in.nominal, in.scenario.mismatch),
-                 heli::sim::input_limits(in.nominal));
+                 heli::run::make_nominal_model(in.nominal, in.scenario.mismatch),
+                 heli::run::input_limits(in.nominal));
   adrc.reset(trim.attitude);
 
   LoopSamples s;

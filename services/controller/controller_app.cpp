@@ -15,22 +15,10 @@ namespace {
 
 constexpr double kMinWaitS = 1e-4;  // WaitSet::wait needs a timeout > 0 [s]
 
-// The controller's decimation of the plant rate, as ClosedLoop::configure computes it.
-std::uint64_t whole_ratio(double base_hz, double rate_hz) {
-  const double r = base_hz / rate_hz;
-  const double rounded = std::round(r);
-  if (rounded < 1.0 || std::abs(r - rounded) > 1e-9 * r) {
-    throw std::invalid_argument("rates.controller_hz: got " + std::to_string(rate_hz) +
-                                ", accepted: a whole divisor of rates.plant_hz (" +
-                                std::to_string(base_hz) + ")");
-  }
-  return static_cast<std::uint64_t>(rounded);
-}
-
 }  // namespace
 
 ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
-                             const runtime::ServiceOptions& opts, const sim::RunInputs& inputs,
+                             const runtime::ServiceOptions& opts, const run::RunInputs& inputs,
                              std::shared_ptr<spdlog::logger> log)
     : ws_(ws),
       opts_(opts),
@@ -50,35 +38,10 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   mode_.guard_single_writer({{dds::kTopicSensorSample, &sample_reader_.counters()},
                              {dds::kTopicAttitudeReference, &reference_reader_.counters()}});
   const scenario::Scenario& sc = inputs.scenario;
-  dt_s_ = 1.0 / sc.plant_rate_hz;
-  controller_every_ = whole_ratio(sc.plant_rate_hz, sc.controller_rate_hz);
-  const double h = 1.0 / sc.controller_rate_hz;
-  if (std::abs(inputs.controller.h_s() - h) > 1e-9 * h) {
-    throw std::invalid_argument("controller preset '" + inputs.controller.preset_name() +
-                                "': h_s: got " + std::to_string(inputs.controller.h_s()) +
-                                ", accepted: 1 / rates.controller_hz = " + std::to_string(h));
-  }
-  if (!inputs.sensors.attitude.enabled) {
-    throw std::invalid_argument(sc.sensors_file +
-                                ": attitude.enabled: got false, accepted: true (the ADRC "
-                                "measures the attitude through the AHRS)");
-  }
-  // As sim::ClosedLoop: a controller that flies on body rates needs the gyro.
-  if (inputs.controller.uses_body_rates() && !inputs.sensors.gyro.enabled) {
-    throw std::invalid_argument(sc.sensors_file + ": gyro.enabled: got false, accepted: true (" +
-                                "preset '" + inputs.controller.preset_name() +
-                                "' flies on measured body rates)");
-  }
-  // The controller's own belief only (nominal file + mismatch): never the plant's parameters.
-  nominal_ = sim::make_nominal_model(inputs.nominal, sc.mismatch);
-  controller_ =
-      control::make_controller(inputs.controller, nominal_, sim::input_limits(inputs.nominal));
-  trim_output_.u_rad = nominal_.trim_input_rad;
-  trim_output_.collective_rad = nominal_.trim_collective_rad;
-  trim_output_.input_valid = true;
-  output_ = trim_output_;
+  const run::RunTiming timing = run::make_timing(sc);
+  controller_.configure(inputs, timing);
   deadline_s_ = dds::deadline_for_rate(sc.plant_rate_hz);
-  last_step_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
+  last_step_ = timing.total_steps;
   const std::size_t cap = runtime::channel_capacity(last_step_);
   sample_hop_ = &probe_.add_channel("sensors_to_controller",
                                     "SensorSample stamp_ns -> taken by the controller [ns]", cap);
@@ -89,36 +52,31 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
   log_->info(
       "controller: {} preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
       control::to_string(inputs.controller.type), inputs.controller.preset_name(),
-      controller_every_, h, kFailsafeDeadlines * deadline_s_ * 1e3);
+      timing.controller_every, timing.controller_dt_s, kFailsafeDeadlines * deadline_s_ * 1e3);
 }
 
 void ControllerApp::answer(std::uint64_t k) noexcept {
-  if (k % controller_every_ == 0 && have_reference_) {
+  if (have_reference_) {
     const sensors::SensorSample s = dds::from_msg(sample_);
-    if (!controller_started_) {
-      // The controller cannot know the true trim: it starts from its first valid measurement.
-      controller_->reset(s.attitude);
-      controller_started_ = true;
-      log_->info("controller: reset to the first measured attitude at step {}", k);
-    }
-    control::ControllerInput in;
     const math::Euler* by_step = reference_for(k);
-    in.reference = by_step != nullptr ? *by_step : dds::from_msg(reference_);
-    in.measured = s.attitude;
-    in.measured_rates_radps = s.gyro_radps;
-    in.dt_s = dt_s_ * static_cast<double>(controller_every_);  // as sim::ClosedLoop::step
+    const bool first = !controller_.started();
     const std::int64_t t0 = dds::steady_now_ns();
-    output_ = controller_->update(in);
+    const bool updated =
+        controller_.step(k, by_step != nullptr ? *by_step : dds::from_msg(reference_), s);
     const std::int64_t t1 = dds::steady_now_ns();
-    compute_->record(t1, t1 - t0);
-    ++counters_.updates;
+    if (updated) {
+      compute_->record(t1, t1 - t0);
+      ++counters_.updates;
+      if (first) log_->info("controller: reset to the first measured attitude at step {}", k);
+    }
   }
-  dds::to_msg(output_, k, command_msg_);
+  const control::ControllerOutput& output = controller_.output();
+  dds::to_msg(output, k, command_msg_);
   command_msg_.sim_time_s(sample_.sim_time_s());
   command_msg_.sensor_stamp_ns(sample_.stamp_ns());  // the plant's sensor -> actuator latency
   dds::stamp(command_msg_, ++command_seq_);
   command_writer_.write(command_msg_);
-  dds::to_msg(output_, sample_.sim_time_s(), telemetry_msg_);
+  dds::to_msg(output, sample_.sim_time_s(), telemetry_msg_);
   telemetry_msg_.step(k);
   dds::stamp(telemetry_msg_, ++telemetry_seq_);
   telemetry_writer_.write(telemetry_msg_);
@@ -138,11 +96,7 @@ void ControllerApp::republish() noexcept {
 }
 
 void ControllerApp::publish_hold() noexcept {
-  model::ActuatorCommand trim;
-  trim.collective_rad = nominal_.trim_collective_rad;
-  trim.pedal_rad = nominal_.trim_input_rad[0];
-  trim.lon_cyclic_rad = nominal_.trim_input_rad[1];
-  trim.lat_cyclic_rad = nominal_.trim_input_rad[2];
+  const model::ActuatorCommand trim = run::to_command(controller_.trim_output());
   msg::ActuatorCommand m;
   dds::to_msg(trim, answered_step_, dds::kCommandFlagFailsafeHold, m);
   m.sim_time_s(have_sample_ ? sample_.sim_time_s() : 0.0);
@@ -300,7 +254,7 @@ int ControllerApp::run() {
     // supervisor's start-up timeout to report.
     if (running_ && !lockstep && have_sample_) check_failsafe(dds::steady_now_ns());
     heartbeat_.counters().rejected_inputs =
-        counters_.rejected_samples + counters_.rejected_references + controller_->rejected_inputs();
+        counters_.rejected_samples + counters_.rejected_references + controller_.rejected_inputs();
     heartbeat_.counters().deadline_missed = command_writer_.offered_deadline_missed();
     heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
   }
@@ -321,7 +275,7 @@ int ControllerApp::run() {
       "before run {}, "
       "seq gaps {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
       answered_step_, counters_.updates, counters_.commands, counters_.republished,
-      counters_.rejected_samples, counters_.rejected_references, controller_->rejected_inputs(),
+      counters_.rejected_samples, counters_.rejected_references, controller_.rejected_inputs(),
       counters_.failsafe_entries, counters_.failsafe_commands, counters_.before_run,
       heartbeat_.counters().seq_gaps, s.p50_us, s.p99_us, s.max_us);
   probe_.set_counter("controller_updates", counters_.updates);
@@ -329,7 +283,7 @@ int ControllerApp::run() {
   probe_.set_counter("republished", counters_.republished);
   probe_.set_counter("rejected_samples", counters_.rejected_samples);
   probe_.set_counter("rejected_references", counters_.rejected_references);
-  probe_.set_counter("rejected_by_controller", controller_->rejected_inputs());
+  probe_.set_counter("rejected_by_controller", controller_.rejected_inputs());
   probe_.set_counter("failsafe_entries", counters_.failsafe_entries);
   probe_.set_counter("sample_seq_gaps", heartbeat_.counters().seq_gaps);
   probe_.set_counter("command_offered_deadline_missed", command_writer_.offered_deadline_missed());

@@ -1,23 +1,17 @@
 #pragma once
-// heli-controller: the attitude controller (control::AttitudeController: the three-channel ADRC,
-// or a baseline its preset names) as a DDS service.
+// heli-controller: the controller role (run::ControllerStage: the three-channel ADRC, or a
+// baseline its preset names) as a DDS service.
 //   lockstep: when it holds SensorSample(k) and AttitudeReference(k) of the same step k, it
 //             answers with ActuatorCommand(k) and ControllerTelemetry(k) (once per k: a repeated
-//             k re-publishes the cached answer, the ADRC does not run twice).
+//             k re-publishes the cached answer, the controller does not run twice).
 //   realtime: on each new SensorSample, with the newest reference.
-// The ADRC runs on steps k % (plant_rate / controller_rate) == 0 and holds its output between.
-//
-// Configured like sim::ClosedLoop::configure, from the controller's own knowledge only: the
-// nominal helicopter file with the scenario's mismatch, its input limits and the preset. It
-// never reads the plant's true parameters, so it cannot know the true trim attitude: the ADRC is
-// reset to its FIRST VALID MEASURED attitude before its first update (ClosedLoop does the same
-// at step 0, so a lockstep run equals heli-sim). Before the first update it commands the
-// nominal trim.
+// The stage knows only the controller's own belief (nominal file, mismatch, preset); before its
+// first update, and in the failsafe hold, the command is the nominal trim.
 //
 // Failsafe (realtime, armed by the first valid sample): no valid SensorSample for more than
-// kFailsafeDeadlines deadlines ->
-// the nominal trim command with kCommandFlagFailsafeHold, heartbeat state holding, until
-// valid data returns. Invalid samples are counted and never flown.
+// kFailsafeDeadlines deadlines -> the nominal trim command with kCommandFlagFailsafeHold,
+// heartbeat state holding, until valid data returns. Invalid samples are counted and never
+// flown.
 #include <spdlog/logger.h>
 
 #include <array>
@@ -29,16 +23,15 @@
 #include "attitude_referencePubSubTypes.h"
 #include "controller_telemetry.h"
 #include "controller_telemetryPubSubTypes.h"
-#include "heli/control/controller.hpp"
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
 #include "heli/probe/loop_probe.hpp"
+#include "heli/run/controller_stage.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/loop_stats.hpp"
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
-#include "heli/sim/closed_loop.hpp"
 #include "sensor_sample.h"
 #include "sensor_samplePubSubTypes.h"
 
@@ -60,10 +53,10 @@ struct ControllerCounters {
 
 class ControllerApp {
  public:
-  /// Throws std::invalid_argument when the preset's h or the controller rate do not fit the
-  /// scenario (the same checks as ClosedLoop::configure), or a component refuses its parameters.
+  /// Configures the controller role from `inputs` (throws std::invalid_argument when the preset
+  /// does not fit the scenario or a component refuses its parameters).
   ControllerApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
-                const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
+                const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
 
   /// Runs until mode=stop or a stop signal; returns the exit code.
   int run();
@@ -97,12 +90,7 @@ class ControllerApp {
   probe::Channel* reference_hop_{nullptr};  // supervisor_to_controller [ns]
   probe::Channel* compute_{nullptr};        // controller_update [ns]
 
-  std::unique_ptr<control::AttitudeController> controller_;
-  control::NominalModel nominal_;
-  control::ControllerOutput trim_output_{};
-  control::ControllerOutput output_{};
-  double dt_s_{0.001};  // plant step [s]
-  std::uint64_t controller_every_{1};
+  run::ControllerStage controller_;
   double deadline_s_{0.005};  // of the sensor stream [s]
 
   msg::SensorSample scratch_sample_{};
@@ -123,7 +111,6 @@ class ControllerApp {
   bool have_reference_{false};
   bool have_answer_{false};
   bool references_wake_{true};  // the reference reader wakes the loop (until look-ahead serves)
-  bool controller_started_{false};
   bool running_{false};
   bool holding_{false};
   std::uint64_t answered_step_{0};

@@ -25,33 +25,22 @@ double seconds_since(std::int64_t then_ns, std::int64_t now_ns) {
 }  // namespace
 
 PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
-                   const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log)
+                   const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log)
     : ws_(ws),
       opts_(opts),
-      inputs_(inputs),
       log_(std::move(log)),
       heartbeat_(p, dds::ServiceId::kPlant),
       mode_(p, ws, opts.run_id),
       state_writer_(p, dds::kTopicPlantState, opts.loop_qos,
                     dds::deadline_for_rate(inputs.scenario.plant_rate_hz)),
       command_reader_(p, dds::kTopicActuatorCommand, opts.loop_qos) {
-  const scenario::Scenario& sc = inputs_.scenario;
   ws_.attach(command_reader_);
   mode_.guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
-  dt_s_ = 1.0 / sc.plant_rate_hz;
-  plant_.configure(inputs_.plant);
-  trim_ = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);
-  if (!trim_.converged) {
-    throw std::runtime_error("plant: hover trim did not converge (residual " +
-                             std::to_string(trim_.max_residual) + ")");
-  }
-  plant_.reset(trim_.state);
-  disturbances_ = sim::make_disturbances(sc.disturbances);
-  disturbances_.reset();
-  command_ = trim_.command;  // held until the first valid command arrives
-  total_steps_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
-  env_ = disturbances_.at(runtime::step_time_s(0, dt_s_), dt_s_);
-  const std::size_t cap = runtime::channel_capacity(total_steps_);
+  timing_ = run::make_timing(inputs.scenario);
+  plant_.configure(inputs, timing_);
+  controller_rate_hz_ = inputs.scenario.controller_rate_hz;
+  command_ = plant_.trim().command;  // held until the first valid command arrives
+  const std::size_t cap = runtime::channel_capacity(timing_.total_steps);
   hop_ = &probe_.add_channel("controller_to_plant",
                              "ActuatorCommand stamp_ns -> taken by the plant [ns]", cap);
   e2e_ = &probe_.add_channel("sensor_to_actuator",
@@ -64,52 +53,43 @@ PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Service
                                     "wake-up after the pacer's planned tick time [ns]", cap);
   }
   log_->info("plant: {} steps of {:.6f} s ({:.1f} s), hover trim collective {:.3f} deg",
-             total_steps_, dt_s_, sc.duration_s, math::rad_to_deg(trim_.command.collective_rad));
+             timing_.total_steps, timing_.dt_s, inputs.scenario.duration_s,
+             math::rad_to_deg(plant_.trim().command.collective_rad));
 }
 
 void PlantApp::publish_state() noexcept {
-  const model::StateVector& x = plant_.state();
+  const std::uint64_t k = plant_.k();
   dds::PlantExtras e;
-  e.sim_time_s = runtime::step_time_s(k_, dt_s_);
-  e.step = k_;
-  e.specific_force_body_mps2 = model::specific_force_body(inputs_.plant, x, env_);
-  e.disturbance_torque_body_nm = env_.torque_body_nm;
-  dds::to_msg(x, e, state_msg_);
+  e.sim_time_s = plant_.time_s();
+  e.step = k;
+  e.specific_force_body_mps2 = plant_.specific_force_body_mps2();
+  e.disturbance_torque_body_nm = plant_.environment().torque_body_nm;
+  dds::to_msg(plant_.state(), e, state_msg_);
   dds::stamp(state_msg_, ++seq_);
-  published_ns_[k_ % kPublishRing] = state_msg_.stamp_ns();
-  published_step_[k_ % kPublishRing] = k_;
+  published_ns_[k % kPublishRing] = state_msg_.stamp_ns();
+  published_step_[k % kPublishRing] = k;
   state_writer_.write(state_msg_);
   heartbeat_.counters().sim_time_s = e.sim_time_s;
 }
 
 void PlantApp::advance(const model::ActuatorCommand& u) noexcept {
-  plant_.step(u, env_, dt_s_);
-  ++k_;
+  const char* reason = plant_.step(u);
   ++counters_.steps;
-  const model::StateVector& x = plant_.state();
-  const char* reason = nullptr;
-  if (!plant_.finite()) {
-    reason = "plant state is not finite";
-  } else {
-    reason = sim::divergence_reason(model::attitude_euler(x), model::rates(x));
-  }
   if (reason != nullptr) {
-    log_->error("plant diverged at step {} (t = {:.3f} s): {}", k_, runtime::step_time_s(k_, dt_s_),
+    log_->error("plant diverged at step {} (t = {:.3f} s): {}", plant_.k(), plant_.time_s(),
                 reason);
     done_ = true;
     heartbeat_.set_state(dds::ServiceState::kStopping);
     heartbeat_.publish_now(&periods_);
     return;
   }
-  env_ = disturbances_.at(runtime::step_time_s(k_, dt_s_), dt_s_);
   finish_if_done();
 }
 
 void PlantApp::finish_if_done() noexcept {
-  if (k_ < total_steps_ || done_) return;
+  if (plant_.k() < timing_.total_steps || done_) return;
   done_ = true;
-  log_->info("plant: run complete, {} steps ({:.3f} s simulated)", k_,
-             runtime::step_time_s(k_, dt_s_));
+  log_->info("plant: run complete, {} steps ({:.3f} s simulated)", plant_.k(), plant_.time_s());
   heartbeat_.set_state(dds::ServiceState::kStopping);
   heartbeat_.publish_now(&periods_);
 }
@@ -122,7 +102,8 @@ void PlantApp::record_command(std::int64_t arrival_ns, bool lockstep) noexcept {
   }
   const std::uint64_t s = command_msg_.step();
   // Only the first answer of a step closes its round (lockstep republishes answer it again).
-  if (published_step_[s % kPublishRing] == s && s + kPublishRing > k_ && (!lockstep || s == k_)) {
+  const std::uint64_t k = plant_.k();
+  if (published_step_[s % kPublishRing] == s && s + kPublishRing > k && (!lockstep || s == k)) {
     round_->record(arrival_ns, arrival_ns - published_ns_[s % kPublishRing]);
   }
 }
@@ -140,7 +121,7 @@ bool PlantApp::take_commands(bool lockstep, model::ActuatorCommand& out) noexcep
       heartbeat_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
     }
     last_command_seq_ = command_msg_.seq();
-    if (lockstep && command_msg_.step() != k_) {
+    if (lockstep && command_msg_.step() != plant_.k()) {
       ++counters_.other_step;
       continue;
     }
@@ -238,7 +219,7 @@ bool PlantApp::wait_for_tick(const runtime::Pacer& pacer) noexcept {
 }
 
 int PlantApp::run_realtime() {
-  runtime::Pacer pacer(inputs_.scenario.plant_rate_hz);
+  runtime::Pacer pacer(timing_.plant_rate_hz);
   probe_.start_run(dds::steady_now_ns());
   publish_state();
   pacer.start();
@@ -270,8 +251,7 @@ int PlantApp::run_realtime() {
 
 void PlantApp::check_command_timeout(std::int64_t now_ns) noexcept {
   if (last_command_ns_ < 0 || done_) return;
-  const double timeout_s =
-      kCommandTimeoutDeadlines * dds::deadline_for_rate(inputs_.scenario.controller_rate_hz);
+  const double timeout_s = kCommandTimeoutDeadlines * dds::deadline_for_rate(controller_rate_hz_);
   const bool late = seconds_since(last_command_ns_, now_ns) > timeout_s;
   if (late && !command_failsafe_) {
     command_failsafe_ = true;
@@ -281,12 +261,12 @@ void PlantApp::check_command_timeout(std::int64_t now_ns) noexcept {
     log_->warn(
         "plant: FAILSAFE no valid command for {:.1f} ms ({} deadlines) at step {}: "
         "holding the last command",
-        timeout_s * 1e3, kCommandTimeoutDeadlines, k_);
+        timeout_s * 1e3, kCommandTimeoutDeadlines, plant_.k());
   } else if (!late && command_failsafe_) {
     command_failsafe_ = false;
     heartbeat_.set_state(dds::ServiceState::kRunning);
     heartbeat_.publish_now(&periods_);
-    log_->info("plant: commands back at step {}, failsafe released", k_);
+    log_->info("plant: commands back at step {}, failsafe released", plant_.k());
   }
 }
 
@@ -299,7 +279,7 @@ int PlantApp::stop() noexcept {
       "plant: stopping at step {}; steps {}, retransmits {}, commands applied {}, rejected {}, "
       "other step {}, seq gaps {}, offered deadline missed {}, period p50 {:.1f} us p99 {:.1f} us "
       "max {:.1f} us",
-      k_, counters_.steps, counters_.retransmits, counters_.commands_applied,
+      plant_.k(), counters_.steps, counters_.retransmits, counters_.commands_applied,
       counters_.rejected_commands, counters_.other_step, heartbeat_.counters().seq_gaps,
       state_writer_.offered_deadline_missed(), s.p50_us, s.p99_us, s.max_us);
   try {

@@ -1,8 +1,6 @@
 #pragma once
-// heli-plant: the "true" helicopter as a DDS service. Publishes PlantState(k) for the state x_k
-// (k = 0: the hover trim), applies ActuatorCommands and integrates one RK4 step per k under the
-// scenario's disturbances, in the order of sim::ClosedLoop::step (environment of step k computed
-// once, used for the specific force of PlantState(k) and for the step itself).
+// heli-plant: the plant role (run::PlantStage) as a DDS service. Publishes PlantState(k) for the
+// state x_k (k = 0: the hover trim), applies ActuatorCommands and steps the stage once per k.
 //   lockstep: steps k only once the ActuatorCommand with step == k arrived; re-publishes
 //             PlantState(k) when none came within kRetransmitTimeoutS.
 //   realtime: a Pacer at plant_rate_hz; between ticks the plant waits on the wait-set and takes
@@ -21,16 +19,14 @@
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
-#include "heli/model/disturbance.hpp"
-#include "heli/model/plant.hpp"
-#include "heli/model/trim.hpp"
 #include "heli/probe/loop_probe.hpp"
+#include "heli/run/plant_stage.hpp"
+#include "heli/run/timing.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/loop_stats.hpp"
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
 #include "heli/runtime/pacer.hpp"
-#include "heli/sim/closed_loop.hpp"
 #include "plant_state.h"
 #include "plant_statePubSubTypes.h"
 
@@ -58,10 +54,9 @@ struct PlantCounters {
 
 class PlantApp {
  public:
-  /// Configures the plant exactly as sim::ClosedLoop::configure does (trim at the scenario's
-  /// initial yaw, disturbances reset). Throws on bad inputs.
+  /// Configures the plant role from `inputs`. Throws on bad inputs.
   PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
-           const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
+           const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
 
   /// Runs until mode=stop or a stop signal; returns the exit code.
   int run();
@@ -88,7 +83,6 @@ class PlantApp {
 
   dds::WaitSet& ws_;
   runtime::ServiceOptions opts_;
-  sim::RunInputs inputs_;
   std::shared_ptr<spdlog::logger> log_;
   runtime::HeartbeatPublisher heartbeat_;
   runtime::ModeFollower mode_;
@@ -108,16 +102,12 @@ class PlantApp {
   std::int64_t last_period_ns_{-1};
   std::uint64_t pacer_missed_{0};
 
-  model::Plant plant_;
-  model::TrimResult trim_;
-  model::DisturbanceSet disturbances_;
-  model::Environment env_{};  // of step k_, computed once per step
+  run::RunTiming timing_;
+  run::PlantStage plant_;
   model::ActuatorCommand command_{};
   msg::PlantState state_msg_{};
   msg::ActuatorCommand command_msg_{};
-  double dt_s_{0.001};
-  std::uint64_t k_{0};
-  std::uint64_t total_steps_{0};
+  double controller_rate_hz_{0.0};
   std::uint64_t seq_{0};
   std::uint64_t last_command_seq_{0};
   std::int64_t last_command_ns_{-1};  // steady time the last valid command was taken [ns]

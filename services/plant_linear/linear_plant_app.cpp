@@ -17,7 +17,7 @@ constexpr double kMinWaitS = 1e-4;
 }  // namespace
 
 LinearPlantApp::LinearPlantApp(dds::Participant& p, dds::WaitSet& ws,
-                               const runtime::ServiceOptions& opts, const sim::RunInputs& inputs,
+                               const runtime::ServiceOptions& opts, const run::RunInputs& inputs,
                                const linear_hover::Params& model,
                                std::shared_ptr<spdlog::logger> log)
     : ws_(ws),
@@ -31,12 +31,10 @@ LinearPlantApp::LinearPlantApp(dds::Participant& p, dds::WaitSet& ws,
   const scenario::Scenario& sc = inputs.scenario;
   ws_.attach(command_reader_);
   mode_.guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
-  rate_hz_ = sc.plant_rate_hz;
-  dt_s_ = 1.0 / rate_hz_;
+  timing_ = run::make_timing(sc);
   plant_.configure(model);
   plant_.reset(linear_hover::trim_state(model, sc.initial_yaw_rad));
   command_ = model.trim_command;
-  total_steps_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * rate_hz_));
   if (!sc.disturbances.empty()) {
     log_->warn("plant-linear: the scenario's {} disturbance(s) are not applied by this plant",
                sc.disturbances.size());
@@ -44,7 +42,7 @@ LinearPlantApp::LinearPlantApp(dds::Participant& p, dds::WaitSet& ws,
   log_->info(
       "plant-linear: linear hover model, {} steps of {:.6f} s ({:.1f} s), trim roll {:.2f} deg, "
       "collective {:.3f} deg",
-      total_steps_, dt_s_, sc.duration_s, math::rad_to_deg(model.roll_trim_rad),
+      timing_.total_steps, timing_.dt_s, sc.duration_s, math::rad_to_deg(model.roll_trim_rad),
       math::rad_to_deg(model.trim_command(linear_hover::kCollective)));
 }
 
@@ -54,7 +52,7 @@ void LinearPlantApp::publish_state() noexcept {
   const math::Euler e = linear_hover::attitude(x);
   const math::Quat q = math::quat_from_euler(e);
   const math::Vec3 f = linear_hover::specific_force_body(plant_.params(), x);
-  state_msg_.sim_time_s(runtime::step_time_s(k_, dt_s_));
+  state_msg_.sim_time_s(timing_.time_s(k_));
   state_msg_.step(k_);
   state_msg_.position_ned_m({0.0, 0.0, 0.0});  // translation is not modelled (contract: zeros)
   state_msg_.velocity_body_mps({0.0, 0.0, 0.0});
@@ -91,16 +89,16 @@ void LinearPlantApp::take_commands() noexcept {
 }
 
 void LinearPlantApp::advance() noexcept {
-  plant_.step(command_, dt_s_);
+  plant_.step(command_, timing_.dt_s);
   ++k_;
   const char* reason = plant_.finite()
-                           ? sim::divergence_reason(linear_hover::attitude(plant_.state()),
+                           ? run::divergence_reason(linear_hover::attitude(plant_.state()),
                                                     linear_hover::rates(plant_.state()))
                            : "plant state is not finite";
   if (reason != nullptr) {
-    log_->error("plant-linear diverged at step {} (t = {:.3f} s): {}", k_,
-                runtime::step_time_s(k_, dt_s_), reason);
-  } else if (k_ >= total_steps_) {
+    log_->error("plant-linear diverged at step {} (t = {:.3f} s): {}", k_, timing_.time_s(k_),
+                reason);
+  } else if (k_ >= timing_.total_steps) {
     log_->info("plant-linear: run complete, {} steps", k_);
   } else {
     return;
@@ -143,7 +141,7 @@ int LinearPlantApp::run() {
   }
   heartbeat_.set_state(dds::ServiceState::kRunning);
   heartbeat_.publish_now();
-  runtime::Pacer pacer(rate_hz_);
+  runtime::Pacer pacer(timing_.plant_rate_hz);
   publish_state();
   pacer.start();
   for (;;) {

@@ -16,11 +16,12 @@
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
 #include "heli/linear_hover/linear_hover.hpp"
+#include "heli/run/plant_stage.hpp"
+#include "heli/run/timing.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/loop_stats.hpp"
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
-#include "heli/sim/closed_loop.hpp"
 #include "plant_state.h"
 #include "plant_statePubSubTypes.h"
 
@@ -30,7 +31,7 @@ class LinearPlantApp {
  public:
   /// `model` comes validated from the linear hover file; the scenario gives rate and duration.
   LinearPlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
-                 const sim::RunInputs& inputs, const linear_hover::Params& model,
+                 const run::RunInputs& inputs, const linear_hover::Params& model,
                  std::shared_ptr<spdlog::logger> log);
 
   /// Runs until mode=stop or a stop signal; returns the exit code (kExitConfig if the
@@ -58,10 +59,8 @@ class LinearPlantApp {
   linear_hover::Command command_{linear_hover::Command::Zero()};
   msg::PlantState state_msg_{};
   msg::ActuatorCommand command_msg_{};
-  double rate_hz_{1000.0};
-  double dt_s_{0.001};
+  run::RunTiming timing_;
   std::uint64_t k_{0};
-  std::uint64_t total_steps_{0};
   std::uint64_t seq_{0};
   std::uint64_t last_command_seq_{0};
   std::uint64_t commands_applied_{0};

@@ -14,7 +14,7 @@ constexpr double kMinWaitS = 1e-4;  // WaitSet::wait needs a timeout > 0 [s]
 }  // namespace
 
 SensorsApp::SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
-                       const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log)
+                       const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log)
     : ws_(ws),
       opts_(opts),
       log_(std::move(log)),
@@ -26,13 +26,12 @@ SensorsApp::SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Ser
   ws_.attach(state_reader_);
   mode_.guard_single_writer({{dds::kTopicPlantState, &state_reader_.counters()}});
   const scenario::Scenario& sc = inputs.scenario;
-  suite_.configure(sim::scale_noise(inputs.sensors, sc.sensor_noise_scale), sc.plant_rate_hz);
-  suite_.reset();
-  const std::size_t cap = runtime::channel_capacity(
-      static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz)));
+  const run::RunTiming timing = run::make_timing(sc);
+  sensors_.configure(inputs, timing);
+  const std::size_t cap = runtime::channel_capacity(timing.total_steps);
   hop_ = &probe_.add_channel("plant_to_sensors",
                              "PlantState stamp_ns -> taken by the sensors service [ns]", cap);
-  compute_ = &probe_.add_channel("sensor_update", "one SensorSuite::update() [ns]", cap);
+  compute_ = &probe_.add_channel("sensor_update", "one SensorStage::sample() [ns]", cap);
   log_->info("sensors: base rate {:.0f} Hz, noise scale {}, seed {}", sc.plant_rate_hz,
              sc.sensor_noise_scale, inputs.sensors.seed);
 }
@@ -59,7 +58,7 @@ void SensorsApp::on_state(const msg::PlantState& m) noexcept {
     return;
   }
   const std::int64_t t0 = dds::steady_now_ns();
-  const sensors::SensorSample s = suite_.update(dds::truth_from_msg(m));
+  const sensors::SensorSample s = sensors_.sample(dds::truth_from_msg(m));
   const std::int64_t t1 = dds::steady_now_ns();
   compute_->record(t1, t1 - t0);
   dds::to_msg(s, sample_msg_);
@@ -119,7 +118,7 @@ int SensorsApp::run() {
       "sensors: stopping at step {}; samples {}, republished {}, rejected {}, stale {}, before "
       "run {}, seq gaps {}, sensor dropouts {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
       last_step_, counters_.samples, counters_.republished, counters_.rejected, counters_.stale,
-      counters_.before_run, heartbeat_.counters().seq_gaps, suite_.dropped_count(), s.p50_us,
+      counters_.before_run, heartbeat_.counters().seq_gaps, sensors_.dropped_count(), s.p50_us,
       s.p99_us, s.max_us);
   probe_.set_counter("samples", counters_.samples);
   probe_.set_counter("republished", counters_.republished);

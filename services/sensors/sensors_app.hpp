@@ -1,8 +1,8 @@
 #pragma once
-// heli-sensors: the IMU / AHRS emulation (sensors::SensorSuite) as a DDS service. On each
-// PlantState(k) it samples the truth once and publishes SensorSample(k); a PlantState(k) seen
-// again (the plant's lockstep retransmission) re-publishes the cached SensorSample(k) without
-// advancing the suite, so the noise RNG draws exactly once per step, as in sim::ClosedLoop.
+// heli-sensors: the sensors role (run::SensorStage, the IMU / AHRS emulation) as a DDS service.
+// On each PlantState(k) it samples the truth once and publishes SensorSample(k); a PlantState(k)
+// seen again (the plant's lockstep retransmission) re-publishes the cached SensorSample(k)
+// without stepping the stage, so the noise RNG draws exactly once per step.
 #include <spdlog/logger.h>
 
 #include <memory>
@@ -11,12 +11,11 @@
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
 #include "heli/probe/loop_probe.hpp"
+#include "heli/run/sensor_stage.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/loop_stats.hpp"
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
-#include "heli/sensors/sensor_suite.hpp"
-#include "heli/sim/closed_loop.hpp"
 #include "plant_state.h"
 #include "plant_statePubSubTypes.h"
 #include "sensor_sample.h"
@@ -34,10 +33,9 @@ struct SensorsCounters {
 
 class SensorsApp {
  public:
-  /// Configures the suite as sim::ClosedLoop::configure does (noise scaled by the scenario's
-  /// sensor_noise_scale, base rate = plant_rate_hz, reset). Throws on bad inputs.
+  /// Configures the sensors role from `inputs`. Throws on bad inputs.
   SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
-             const sim::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
+             const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);
 
   /// Runs until mode=stop or a stop signal; returns the exit code.
   int run();
@@ -57,7 +55,7 @@ class SensorsApp {
   probe::LoopProbe probe_{"sensors"};
   probe::Channel* hop_{nullptr};      // plant_to_sensors [ns]
   probe::Channel* compute_{nullptr};  // sensor_update [ns]
-  sensors::SensorSuite suite_;
+  run::SensorStage sensors_;
   msg::PlantState state_msg_{};
   msg::SensorSample sample_msg_{};
   std::uint64_t last_step_{0};

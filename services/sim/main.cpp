@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   writer.add(*rows);
   loop.set_row_sink(&streamed);
   try {
-    heli::sim::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
+    heli::run::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
     if (app.count("--sensor-seed") > 0)
       inputs.sensors.seed = static_cast<std::uint64_t>(sensor_seed);
     log->info("scenario '{}' ({}): {:.1f} s, plant {:.0f} Hz, controller {:.0f} Hz",

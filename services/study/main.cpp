@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   }
 
   heli::study::StudyPlan plan;
-  std::vector<std::vector<heli::sim::RunInputs>> prepared;
+  std::vector<std::vector<heli::run::RunInputs>> prepared;
   try {
     plan = heli::study::load_plan(study_file);
     if (runs > 0) plan.runs_per_cell = runs;

@@ -77,15 +77,14 @@ PeriodFigures period_figures(const TopicTiming& t) {
   return f;
 }
 
-Recorder::Recorder(std::uint64_t total_steps, std::uint64_t record_every,
-                   std::uint64_t controller_every, double dt_s, sim::RowSink& out)
-    : total_steps_(total_steps),
-      record_every_(std::max<std::uint64_t>(record_every, 1)),
-      controller_every_(std::max<std::uint64_t>(controller_every, 1)),
-      dt_s_(dt_s),
+Recorder::Recorder(const run::RunTiming& timing, sim::RowSink& out)
+    : total_steps_(timing.total_steps),
+      record_every_(std::max<std::uint64_t>(timing.record_every, 1)),
+      controller_every_(std::max<std::uint64_t>(timing.controller_every, 1)),
+      dt_s_(timing.dt_s),
       out_(out),
-      window_(std::max<std::uint64_t>(kMinWindowSteps,
-                                      static_cast<std::uint64_t>(std::llround(kWindowS / dt_s)))),
+      window_(std::max<std::uint64_t>(
+          kMinWindowSteps, static_cast<std::uint64_t>(std::llround(kWindowS / timing.dt_s)))),
       slots_(ring_size(window_)) {
   for (std::size_t i = 0; i < slots_.size(); ++i) slots_[i].step = i;
   for (TopicTiming& t : timing_) t.period_bins.assign(kPeriodBins, 0U);

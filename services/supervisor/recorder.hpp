@@ -17,6 +17,7 @@
 #include "attitude_reference.h"
 #include "controller_telemetry.h"
 #include "heli/math/rotation.hpp"
+#include "heli/run/timing.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "plant_state.h"
 #include "sensor_sample.h"
@@ -69,8 +70,7 @@ class Recorder {
   /// total_steps plant steps (rows 0 .. total_steps-1 exist, PlantState(total_steps) ends the
   /// run), a row every record_every steps, a controller step every controller_every, dt_s =
   /// 1 / plant_rate_hz [s]; complete rows go to `out` (not owned).
-  Recorder(std::uint64_t total_steps, std::uint64_t record_every, std::uint64_t controller_every,
-           double dt_s, sim::RowSink& out);
+  Recorder(const run::RunTiming& timing, sim::RowSink& out);
 
   /// Steps a row waits for its parts after the plant has passed it [-]: max(kMinWindowSteps,
   /// kWindowS of steps); and at least kReleaseAgeS of wall time after its first part came. Its

@@ -30,10 +30,11 @@
 #include "heli/dds/thread_fault.hpp"
 #include "heli/dds/topics.hpp"
 #include "heli/dds/wait_set.hpp"
-#include "heli/model/trim.hpp"
 #include "heli/report/out_dir.hpp"
 #include "heli/report/report.hpp"
 #include "heli/report/stream.hpp"
+#include "heli/run/reference_stage.hpp"
+#include "heli/run/timing.hpp"
 #include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/mode_follower.hpp"
@@ -41,7 +42,6 @@
 #include "heli/runtime/service_main.hpp"
 #include "heli/runtime/single_writer.hpp"
 #include "heli/runtime/stats.hpp"
-#include "heli/scenario/reference.hpp"
 #include "heli/sim/summary.hpp"
 #include "plant_statePubSubTypes.h"
 #include "recorder.hpp"
@@ -207,12 +207,9 @@ class Supervisor {
 
   SupervisorOptions o_;
   std::shared_ptr<spdlog::logger> log_;
-  sim::RunInputs inputs_;
-  scenario::ReferenceGenerator references_;
-  double dt_s_{0.001};
-  std::uint64_t total_steps_{0};
-  std::uint64_t controller_every_{1};
-  std::uint64_t record_every_{1};
+  run::RunInputs inputs_;
+  run::ReferenceStage references_;
+  run::RunTiming timing_;
 
   std::unique_ptr<dds::WaitSet> ws_;
   std::unique_ptr<dds::StopSignals> signals_;
@@ -268,16 +265,8 @@ void Supervisor::setup() {
                               (out / "supervisor.log").string());
   inputs_ = runtime::load_inputs(o_.common);
   const scenario::Scenario& sc = inputs_.scenario;
-  scenario::validate(sc);
-  dt_s_ = 1.0 / sc.plant_rate_hz;
-  total_steps_ = static_cast<std::uint64_t>(std::llround(sc.duration_s * sc.plant_rate_hz));
-  controller_every_ =
-      static_cast<std::uint64_t>(std::llround(sc.plant_rate_hz / sc.controller_rate_hz));
-  record_every_ = static_cast<std::uint64_t>(std::llround(sc.plant_rate_hz / sc.record_rate_hz));
-  // The references are relative to the hover trim attitude, as in sim::ClosedLoop::configure.
-  const model::TrimResult trim = model::trim_hover(inputs_.plant, sc.initial_yaw_rad);
-  if (!trim.converged) throw std::runtime_error("plant: hover trim did not converge");
-  references_ = scenario::ReferenceGenerator(sc.references, trim.attitude);
+  timing_ = run::make_timing(sc);
+  references_.configure(inputs_, timing_);
   // The recording is streamed to OUT while the run flies: the files exist before anything
   // flies (a folder that cannot take them stops the run before it starts, exit 4).
   try {
@@ -290,13 +279,12 @@ void Supervisor::setup() {
   ring_rows_.sink = timeseries_.get();
   writer_.add(*timeseries_);
   writer_.add(*heartbeat_log_);
-  recorder_ =
-      std::make_unique<Recorder>(total_steps_, record_every_, controller_every_, dt_s_, ring_rows_);
+  recorder_ = std::make_unique<Recorder>(timing_, ring_rows_);
   plant_hop_ = &probe_.add_channel("plant_to_supervisor",
                                    "PlantState stamp_ns -> taken by the supervisor [ns]",
-                                   runtime::channel_capacity(total_steps_));
+                                   runtime::channel_capacity(timing_.total_steps));
   log_->info("scenario '{}' ({}): {:.1f} s = {} plant steps at {:.0f} Hz, clock {}, run id {}",
-             sc.name, o_.common.scenario_file, sc.duration_s, total_steps_, sc.plant_rate_hz,
+             sc.name, o_.common.scenario_file, sc.duration_s, timing_.total_steps, sc.plant_rate_hz,
              runtime::to_string(o_.common.clock), o_.common.run_id);
   log_->info("controller preset '{}' ({}{})", inputs_.controller.preset_name(),
              inputs_.scenario.controller_file, o_.common.preset.empty() ? "" : ", from --preset");
@@ -427,14 +415,14 @@ void Supervisor::poll_heartbeats() {
 
 void Supervisor::heartbeat_tick() {
   runtime::HeartbeatCounters& c = heartbeat_->counters();
-  c.sim_time_s = static_cast<double>(recorder_->plant_step()) * dt_s_;
+  c.sim_time_s = timing_.time_s(recorder_->plant_step());
   c.loop_count += 1;
   heartbeat_->publish_if_due(dds::steady_now_ns());
 }
 
 void Supervisor::publish_mode(dds::Mode m) {
   msg::ModeCommand cmd;
-  cmd.sim_time_s(static_cast<double>(recorder_->plant_step()) * dt_s_);
+  cmd.sim_time_s(timing_.time_s(recorder_->plant_step()));
   cmd.mode(static_cast<std::uint8_t>(m));
   cmd.clock(static_cast<std::uint8_t>(o_.common.clock));
   cmd.run_id(o_.common.run_id);
@@ -446,7 +434,7 @@ void Supervisor::publish_mode(dds::Mode m) {
 
 void Supervisor::publish_status(dds::RunState s, dds::Failsafe f) {
   msg::RunStatus st;
-  st.sim_time_s(static_cast<double>(recorder_->plant_step()) * dt_s_);
+  st.sim_time_s(timing_.time_s(recorder_->plant_step()));
   st.state(static_cast<std::uint8_t>(s));
   st.failsafe(static_cast<std::uint8_t>(f));
   st.steps(recorder_->plant_step());
@@ -562,16 +550,15 @@ bool Supervisor::wait_for_matches() {
 void Supervisor::on_plant_state(const msg::PlantState& m) {
   const std::uint64_t k = m.step();
   const bool fresh = recorder_->on_plant_state(m);
-  if (k > total_steps_) return;
+  if (k > timing_.total_steps) return;
   // Idempotent: a retransmitted PlantState(k) gets the cached reference of step k again. The
   // message also carries step k + 1's reference (look-ahead), so the controller has it a loop
   // round early and the supervisor is not on the loop's critical path; ref(k) itself
   // is then only needed when the previous message was lost.
   if (!last_reference_step_ || *last_reference_step_ != k) {
-    const double t = runtime::step_time_s(k, dt_s_);
-    const math::Euler ref = references_.at(t);
-    dds::to_msg(ref, t, reference_msg_);
-    dds::set_next(references_.at(runtime::step_time_s(k + 1, dt_s_)), reference_msg_);
+    const math::Euler ref = references_.at_step(k);
+    dds::to_msg(ref, timing_.time_s(k), reference_msg_);
+    dds::set_next(references_.at_step(k + 1), reference_msg_);
     reference_msg_.step(k);
     recorder_->on_reference(k, ref);
     last_reference_step_ = k;
@@ -581,16 +568,16 @@ void Supervisor::on_plant_state(const msg::PlantState& m) {
   if (!fresh) return;
   const math::Vec3 w(m.rates_body_radps()[0], m.rates_body_radps()[1], m.rates_body_radps()[2]);
   const math::Euler e{m.euler_rad()[0], m.euler_rad()[1], m.euler_rad()[2]};
-  if (const char* why = sim::divergence_reason(e, w)) {
+  if (const char* why = run::divergence_reason(e, w)) {
     status_ = sim::RunStatus::kDiverged;
     divergence_reason_ = why;
   }
   if (status_ == sim::RunStatus::kDiverged) {
-    divergence_time_s_ = runtime::step_time_s(k, dt_s_);
+    divergence_time_s_ = timing_.time_s(k);
     end_step_ = k;
     finished_ = true;
     log_->error("run diverged at t = {:.3f} s: {}", divergence_time_s_, divergence_reason_);
-  } else if (k == total_steps_) {
+  } else if (k == timing_.total_steps) {
     end_step_ = k;
     finished_ = true;
   }
@@ -696,11 +683,11 @@ void Supervisor::run_loop() {
     }
     if (plant_stopping_seen_ && seconds_since(*plant_stopping_seen_) > kPlantStopGraceS) {
       log_->error("the plant stopped at step {} before the end ({})", recorder_->plant_step(),
-                  total_steps_);
+                  timing_.total_steps);
       status_ = sim::RunStatus::kDiverged;
       divergence_reason_ = "the plant service stopped before the end of the run";
       end_step_ = recorder_->plant_step();
-      divergence_time_s_ = runtime::step_time_s(end_step_, dt_s_);
+      divergence_time_s_ = timing_.time_s(end_step_);
       break;
     }
     if (output_failed()) {
@@ -809,7 +796,7 @@ int Supervisor::write_outputs() {
                          : interrupted_         ? "interrupted: " + stop_cause()
                                                 : divergence_reason_;
   oc.divergence_time_s = failsafe_ || interrupted_ || !output_error_.empty()
-                             ? runtime::step_time_s(end_step_, dt_s_)
+                             ? timing_.time_s(end_step_)
                              : divergence_time_s_;
   oc.steps = end_step_;
   oc.rejected_controller_inputs = recorder_->rejected_controller_inputs();

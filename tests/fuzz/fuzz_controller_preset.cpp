@@ -16,8 +16,8 @@ constexpr int kSteps = 5;
 // A small attitude error [rad], so the controller has something to do.
 constexpr double kRollErrorRad = 0.05;
 
-const heli::sim::RunInputs& shipped() {
-  static const heli::sim::RunInputs in =
+const heli::run::RunInputs& shipped() {
+  static const heli::run::RunInputs in =
       heli::config::load_run_inputs(std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml");
   return in;
 }
@@ -27,14 +27,14 @@ const heli::sim::RunInputs& shipped() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string file =
       heli::fuzz::Scratch::instance().write("input", "preset.yaml", data, size);
-  const heli::sim::RunInputs& in = shipped();
+  const heli::run::RunInputs& in = shipped();
   for (double h : kStepsS) {
     heli::fuzz::config_errors_only([&] {
       const heli::control::ControllerParams p = heli::config::load_controller_preset(file, h);
       std::unique_ptr<heli::control::AttitudeController> c;
       try {
-        c = heli::control::make_controller(p, heli::sim::make_nominal_model(in.nominal, {}),
-                                           heli::sim::input_limits(in.nominal));
+        c = heli::control::make_controller(p, heli::run::make_nominal_model(in.nominal, {}),
+                                           heli::run::input_limits(in.nominal));
       } catch (const std::invalid_argument& e) {
         // The loader ran validate(): a preset it accepts must configure.
         heli::fuzz::fail(

@@ -6,7 +6,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   heli::fuzz::fuzz_wire<heli::msg::ActuatorCommandPubSubType>(data, size, [](const auto& m) {
-    const heli::sim::RunInputs& in = heli::fuzz::shipped_inputs();
+    const heli::run::RunInputs& in = heli::fuzz::shipped_inputs();
     static const heli::model::TrimResult trim = heli::model::trim_hover(in.plant);
     static heli::model::Plant plant = [&] {
       heli::model::Plant p;

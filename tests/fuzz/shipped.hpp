@@ -13,8 +13,8 @@
 
 namespace heli::fuzz {
 
-inline const sim::RunInputs& shipped_inputs() {
-  static const sim::RunInputs in =
+inline const run::RunInputs& shipped_inputs() {
+  static const run::RunInputs in =
       config::load_run_inputs(std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.yaml");
   return in;
 }
@@ -22,10 +22,10 @@ inline const sim::RunInputs& shipped_inputs() {
 /// The shipped controller, as the controller service configures it.
 inline control::AttitudeController& shipped_controller() {
   static const std::unique_ptr<control::AttitudeController> c = [] {
-    const sim::RunInputs& in = shipped_inputs();
+    const run::RunInputs& in = shipped_inputs();
     return control::make_controller(in.controller,
-                                    sim::make_nominal_model(in.nominal, in.scenario.mismatch),
-                                    sim::input_limits(in.nominal));
+                                    run::make_nominal_model(in.nominal, in.scenario.mismatch),
+                                    run::input_limits(in.nominal));
   }();
   return *c;
 }

@@ -12,7 +12,7 @@ inline std::string scenario_path(const std::string& name) {
   return std::string(HELI_DEPLOY_DIR) + "/scenarios/" + name + ".yaml";
 }
 
-inline sim::RunSummary run_to_end(sim::ClosedLoop& loop, const sim::RunInputs& inputs) {
+inline sim::RunSummary run_to_end(sim::ClosedLoop& loop, const run::RunInputs& inputs) {
   loop.configure(inputs);
   while (loop.step()) {
   }

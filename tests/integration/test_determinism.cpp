@@ -14,7 +14,7 @@ bool identical(const std::vector<sim::Row>& a, const std::vector<sim::Row>& b) {
 
 TEST(Determinism, GivenSameInputs_WhenRunTwice_ThenRecordingsBitIdentical) {
   // GIVEN the paper scenario shortened to 5 s, noise on
-  sim::RunInputs in = config::load_run_inputs(testing_support::scenario_path("paper"));
+  run::RunInputs in = config::load_run_inputs(testing_support::scenario_path("paper"));
   in.scenario.duration_s = 5.0;
   // WHEN run twice in separate loops
   sim::ClosedLoop a, b;
@@ -26,7 +26,7 @@ TEST(Determinism, GivenSameInputs_WhenRunTwice_ThenRecordingsBitIdentical) {
 }
 
 TEST(Determinism, GivenOtherSensorSeed_WhenRun_ThenRecordingDiffers) {
-  sim::RunInputs in = config::load_run_inputs(testing_support::scenario_path("paper"));
+  run::RunInputs in = config::load_run_inputs(testing_support::scenario_path("paper"));
   in.scenario.duration_s = 2.0;
   sim::ClosedLoop a, b;
   testing_support::run_to_end(a, in);
@@ -37,7 +37,7 @@ TEST(Determinism, GivenOtherSensorSeed_WhenRun_ThenRecordingDiffers) {
 
 TEST(Determinism, GivenConfiguredLoop_WhenReconfigured_ThenSameAsFresh) {
   // GIVEN one loop run twice through configure(): reset must restore every state
-  sim::RunInputs in = config::load_run_inputs(testing_support::scenario_path("paper"));
+  run::RunInputs in = config::load_run_inputs(testing_support::scenario_path("paper"));
   in.scenario.duration_s = 2.0;
   sim::ClosedLoop loop;
   testing_support::run_to_end(loop, in);

@@ -32,9 +32,9 @@ std::string resolve_preset(const std::string& name_or_path) {
                     "accepted: a YAML file or one of: " + known);
 }
 
-sim::RunInputs load_run_inputs(const std::string& scenario_file,
+run::RunInputs load_run_inputs(const std::string& scenario_file,
                                const std::string& preset_override) {
-  sim::RunInputs in;
+  run::RunInputs in;
   in.scenario = load_scenario(scenario_file);
   if (!preset_override.empty()) in.scenario.controller_file = resolve_preset(preset_override);
   in.plant = load_helicopter_params(in.scenario.helicopter_file);

@@ -111,8 +111,8 @@ void add_stats_option(CLI::App& app, ServiceOptions& o) {
                  "<name>.samples.csv next to it (NAME.stats.json -> NAME.samples.csv)");
 }
 
-sim::RunInputs load_inputs(const ServiceOptions& o) {
-  sim::RunInputs in = config::load_run_inputs(o.scenario_file, o.preset_file);
+run::RunInputs load_inputs(const ServiceOptions& o) {
+  run::RunInputs in = config::load_run_inputs(o.scenario_file, o.preset_file);
   if (o.duration_s > 0.0) {
     in.scenario.duration_s = o.duration_s;
     try {

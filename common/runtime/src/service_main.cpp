@@ -56,7 +56,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBo
   if (opts.security_level == dds::SecurityLevel::kOff) {
     log->warn("{}: {}", spec.name, security_off_warning());
   }
-  sim::RunInputs inputs;
+  run::RunInputs inputs;
   try {
     inputs = load_inputs(opts);
   } catch (const std::exception& e) {

@@ -111,9 +111,9 @@ std::vector<RunSpec> expand(const StudyPlan& plan) {
   return specs;
 }
 
-sim::RunInputs prepare(const StudyPlan& plan, std::size_t controller, std::size_t cell) {
+run::RunInputs prepare(const StudyPlan& plan, std::size_t controller, std::size_t cell) {
   const Cell& c = plan.cells.at(cell);
-  sim::RunInputs in =
+  run::RunInputs in =
       config::load_run_inputs(c.scenario_file, plan.controllers.at(controller).preset_file);
   scenario::Scenario& sc = in.scenario;
   sc.name = c.name;
@@ -149,7 +149,7 @@ sim::RunInputs prepare(const StudyPlan& plan, std::size_t controller, std::size_
   return in;
 }
 
-bool is_random(const sim::RunInputs& in, const Cell& cell) {
+bool is_random(const run::RunInputs& in, const Cell& cell) {
   if (cell.change == Change::kRandomMismatch) return true;
   for (const auto& d : in.scenario.disturbances) {
     if (d.kind == scenario::DisturbanceKind::kDryden) return true;
@@ -171,9 +171,9 @@ bool is_random(const sim::RunInputs& in, const Cell& cell) {
   return false;
 }
 
-std::vector<std::vector<sim::RunInputs>> prepare_all(StudyPlan& plan) {
-  std::vector<std::vector<sim::RunInputs>> prepared(plan.controllers.size(),
-                                                    std::vector<sim::RunInputs>(plan.cells.size()));
+std::vector<std::vector<run::RunInputs>> prepare_all(StudyPlan& plan) {
+  std::vector<std::vector<run::RunInputs>> prepared(plan.controllers.size(),
+                                                    std::vector<run::RunInputs>(plan.cells.size()));
   for (std::size_t k = 0; k < plan.cells.size(); ++k) {
     Cell& cell = plan.cells[k];
     bool random = false;
@@ -198,9 +198,9 @@ std::vector<std::vector<sim::RunInputs>> prepare_all(StudyPlan& plan) {
   return prepared;
 }
 
-sim::RunInputs inputs_for_run(const sim::RunInputs& prepared, const Cell& cell,
+run::RunInputs inputs_for_run(const run::RunInputs& prepared, const Cell& cell,
                               std::uint64_t seed) {
-  sim::RunInputs in = prepared;
+  run::RunInputs in = prepared;
   in.sensors.seed = sensors::derive_seed(seed, kStreamSensors);
   std::uint64_t stream = 0;
   for (auto& d : in.scenario.disturbances) {
@@ -218,7 +218,7 @@ sim::RunInputs inputs_for_run(const sim::RunInputs& prepared, const Cell& cell,
 
 void add_effort(const sim::ClosedLoop& loop, RunRecord& record) {
   const auto& rows = loop.rows();
-  const control::InputLimits lim = sim::input_limits(loop.inputs().nominal);
+  const control::InputLimits lim = run::input_limits(loop.inputs().nominal);
   const math::Vec3 trim = loop.nominal_model().trim_input_rad;
   const double dt = rows.size() > 1 ? rows[1].t_s - rows[0].t_s : 0.0;
   for (std::size_t c = 0; c < 3; ++c) {
@@ -251,7 +251,7 @@ void add_final_error(const std::vector<sim::Row>& rows, RunRecord& record) {
   }
 }
 
-RunRecord run_one(const sim::RunInputs& inputs, const RunSpec& spec,
+RunRecord run_one(const run::RunInputs& inputs, const RunSpec& spec,
                   std::vector<sim::Row>* rows_out) {
   sim::ClosedLoop loop;
   loop.configure(inputs);
@@ -301,7 +301,7 @@ std::vector<bool> example_cells(const StudyPlan& plan) {
 }
 
 std::vector<RunRecord> run_all(const StudyPlan& plan,
-                               const std::vector<std::vector<sim::RunInputs>>& prepared,
+                               const std::vector<std::vector<run::RunInputs>>& prepared,
                                const std::vector<RunSpec>& specs, unsigned jobs,
                                std::vector<std::vector<std::vector<sim::Row>>>& examples,
                                const std::function<void(std::size_t, std::size_t)>& on_done) {
@@ -318,7 +318,7 @@ std::vector<RunRecord> run_all(const StudyPlan& plan,
       if (i >= specs.size()) return;
       const RunSpec& s = specs[i];
       try {
-        const sim::RunInputs in =
+        const run::RunInputs in =
             inputs_for_run(prepared[s.controller][s.cell], plan.cells[s.cell], s.seed);
         std::vector<sim::Row>* keep =
             s.run == 0 && keep_cell[s.cell] ? &examples[s.controller][s.cell] : nullptr;

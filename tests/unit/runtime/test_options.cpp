@@ -280,8 +280,8 @@ TEST(ServiceOptions, GivenDurationOverride_WhenInputsLoaded_ThenItReplacesTheSce
   ServiceOptions shortened = plain;
   shortened.duration_s = 1.25;
   // WHEN the run inputs are loaded
-  const sim::RunInputs scenario_own = load_inputs(plain);
-  const sim::RunInputs overridden = load_inputs(shortened);
+  const run::RunInputs scenario_own = load_inputs(plain);
+  const run::RunInputs overridden = load_inputs(shortened);
   // THEN without it the scenario's duration stands, with it the duration is 1.25 s
   EXPECT_GT(scenario_own.scenario.duration_s, 0.0);
   EXPECT_NE(scenario_own.scenario.duration_s, 1.25);

@@ -91,7 +91,7 @@ TEST(Expand, GivenTwoControllersAndPartlyFlownCells_WhenExpanded_ThenOrderedAndS
 
 TEST(Prepare, GivenEachChange_WhenPrepared_ThenOnlyThatInputMoves) {
   StudyPlan plan = two_controller_plan();
-  const sim::RunInputs base = prepare(plan, 0, 1);  // noise 0: a plain copy otherwise
+  const run::RunInputs base = prepare(plan, 0, 1);  // noise 0: a plain copy otherwise
   auto with = [&](Change c, double v) {
     plan.cells[0].change = c;
     plan.cells[0].value = v;
@@ -102,19 +102,19 @@ TEST(Prepare, GivenEachChange_WhenPrepared_ThenOnlyThatInputMoves) {
   EXPECT_DOUBLE_EQ(with(Change::kNoiseScale, 3.0).scenario.sensor_noise_scale, 3.0);
   EXPECT_DOUBLE_EQ(base.scenario.sensor_noise_scale, 0.0);
   // delay: added to gyro and AHRS, not to the accelerometer
-  const sim::RunInputs d = with(Change::kSensorDelayMs, 20.0);
+  const run::RunInputs d = with(Change::kSensorDelayMs, 20.0);
   EXPECT_NEAR(d.sensors.gyro.delay_s, base.sensors.gyro.delay_s + 0.020, 1e-15);
   EXPECT_NEAR(d.sensors.attitude.delay_s, base.sensors.attitude.delay_s + 0.020, 1e-15);
   EXPECT_DOUBLE_EQ(d.sensors.accel.delay_s, base.sensors.accel.delay_s);
   // inertia and mass: the true helicopter's, the controller's model untouched
-  const sim::RunInputs i = with(Change::kInertiaScale, 1.3);
+  const run::RunInputs i = with(Change::kInertiaScale, 1.3);
   EXPECT_NEAR(i.plant.inertia_kgm2(1), 1.3 * base.plant.inertia_kgm2(1), 1e-15);
   EXPECT_DOUBLE_EQ(i.nominal.inertia_kgm2(1), base.nominal.inertia_kgm2(1));
-  const sim::RunInputs m = with(Change::kMassScale, 0.8);
+  const run::RunInputs m = with(Change::kMassScale, 0.8);
   EXPECT_NEAR(m.plant.mass_kg, 0.8 * base.plant.mass_kg, 1e-12);
   EXPECT_DOUBLE_EQ(m.nominal.mass_kg, base.nominal.mass_kg);
   // cyclic travel: lon and lat halved about mid-travel on plant and model, pedal kept
-  const sim::RunInputs t = with(Change::kCyclicTravel, 0.5);
+  const run::RunInputs t = with(Change::kCyclicTravel, 0.5);
   for (const model::HelicopterParams* p : {&t.plant, &t.nominal}) {
     EXPECT_NEAR(p->limits.lat_cyclic.max_rad - p->limits.lat_cyclic.min_rad,
                 0.5 * (base.plant.limits.lat_cyclic.max_rad - base.plant.limits.lat_cyclic.min_rad),
@@ -127,18 +127,18 @@ TEST(Prepare, GivenEachChange_WhenPrepared_ThenOnlyThatInputMoves) {
 
 TEST(IsRandom, GivenNoiseTurbulenceOrDraws_WhenAsked_ThenRandomOnlyWithOne) {
   StudyPlan plan = two_controller_plan();
-  const sim::RunInputs noisy = prepare(plan, 0, 0);
-  const sim::RunInputs quiet = prepare(plan, 1, 1);
+  const run::RunInputs noisy = prepare(plan, 0, 0);
+  const run::RunInputs quiet = prepare(plan, 1, 1);
   EXPECT_TRUE(is_random(noisy, plan.cells[0]));
   EXPECT_FALSE(is_random(quiet, plan.cells[1]));
   // a Dryden disturbance makes even a noise-free run random
-  sim::RunInputs windy = quiet;
+  run::RunInputs windy = quiet;
   scenario::DisturbanceSpec dryden;
   dryden.kind = scenario::DisturbanceKind::kDryden;
   windy.scenario.disturbances.push_back(dryden);
   EXPECT_TRUE(is_random(windy, plan.cells[1]));
   // and so do sensor dropouts, whatever the noise scale
-  sim::RunInputs lossy = quiet;
+  run::RunInputs lossy = quiet;
   lossy.sensors.attitude.dropout_probability = 0.01;
   EXPECT_TRUE(is_random(lossy, plan.cells[1]));
   // and so does a random mismatch draw
@@ -152,11 +152,11 @@ TEST(InputsForRun, GivenRandomMismatch_WhenDrawn_ThenWithinSpreadReproducibleAnd
   Cell cell = plan.cells[0];
   cell.change = Change::kRandomMismatch;
   cell.value = 0.3;
-  const sim::RunInputs base = prepare(plan, 0, 0);
+  const run::RunInputs base = prepare(plan, 0, 0);
   // WHEN 200 seeds are drawn
   double lo = 10.0, hi = 0.0, mlo = 10.0, mhi = 0.0;
   for (std::uint64_t s = 0; s < 200; ++s) {
-    const sim::RunInputs in = inputs_for_run(base, cell, s);
+    const run::RunInputs in = inputs_for_run(base, cell, s);
     for (int a = 0; a < 3; ++a) {
       const double r = in.plant.inertia_kgm2(a) / base.plant.inertia_kgm2(a);
       lo = std::min(lo, r);
@@ -176,9 +176,9 @@ TEST(InputsForRun, GivenRandomMismatch_WhenDrawn_ThenWithinSpreadReproducibleAnd
   EXPECT_LE(mhi, 1.2);
   EXPECT_LT(mlo, 0.85);
   // the same seed draws the same helicopter and sensor seed; another seed does not
-  const sim::RunInputs a = inputs_for_run(base, cell, 5);
-  const sim::RunInputs b = inputs_for_run(base, cell, 5);
-  const sim::RunInputs c = inputs_for_run(base, cell, 6);
+  const run::RunInputs a = inputs_for_run(base, cell, 5);
+  const run::RunInputs b = inputs_for_run(base, cell, 5);
+  const run::RunInputs c = inputs_for_run(base, cell, 6);
   EXPECT_EQ(a.plant.inertia_kgm2, b.plant.inertia_kgm2);
   EXPECT_EQ(a.sensors.seed, b.sensors.seed);
   EXPECT_NE(a.plant.inertia_kgm2, c.plant.inertia_kgm2);
@@ -188,7 +188,7 @@ TEST(InputsForRun, GivenRandomMismatch_WhenDrawn_ThenWithinSpreadReproducibleAnd
 TEST(RunOne, GivenShortStepRun_WhenRun_ThenStepAndEffortFiguresExistDisturbanceOnesDoNot) {
   // GIVEN the sweep scenario cut to 2.5 s: the roll step only, no torque yet
   StudyPlan plan = two_controller_plan();
-  sim::RunInputs in = prepare(plan, 1, 0);
+  run::RunInputs in = prepare(plan, 1, 0);
   in.scenario.duration_s = 2.5;
   // WHEN run
   const RunRecord r = run_one(in, RunSpec{1, 0, 0, 1});
@@ -230,9 +230,9 @@ TEST(RunOne, GivenQuarterCyclicTravel_WhenStepped_ThenSaturationTimeCounted) {
   StudyPlan plan = two_controller_plan();
   plan.cells[0].change = Change::kCyclicTravel;
   plan.cells[0].value = 0.25;
-  sim::RunInputs narrow = prepare(plan, 1, 0);
+  run::RunInputs narrow = prepare(plan, 1, 0);
   narrow.scenario.duration_s = 2.5;
-  sim::RunInputs wide = narrow;
+  run::RunInputs wide = narrow;
   wide.plant = prepare(plan, 1, 1).plant;
   wide.nominal = prepare(plan, 1, 1).nominal;
   // WHEN the roll step is flown with both
@@ -263,7 +263,7 @@ TEST(PrepareAll, GivenCellWithoutHoverTrim_WhenPrepared_ThenRefusedNamingTheCell
 TEST(RunAll, GivenARunThatCannotStart_WhenRun_ThenThrowsNamingPairAndRun) {
   // GIVEN prepared inputs of which one pair has a controller preset for another rate
   StudyPlan plan = two_controller_plan();
-  std::vector<std::vector<sim::RunInputs>> prepared = prepare_all(plan);
+  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
   for (auto& per_controller : prepared) {
     for (auto& in : per_controller) in.scenario.duration_s = 0.5;
   }
@@ -281,7 +281,7 @@ TEST(RunAll, GivenARunThatCannotStart_WhenRun_ThenThrowsNamingPairAndRun) {
 TEST(RunAll, GivenTwoThreads_WhenRun_ThenEachRecordEqualsItsSerialRun) {
   // GIVEN the plan cut short (2.5 s runs)
   StudyPlan plan = two_controller_plan();
-  std::vector<std::vector<sim::RunInputs>> prepared = prepare_all(plan);
+  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
   for (auto& per_controller : prepared) {
     for (auto& in : per_controller) in.scenario.duration_s = 2.5;
   }

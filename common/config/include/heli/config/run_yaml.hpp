@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include "heli/sim/closed_loop.hpp"
+#include "heli/run/run_inputs.hpp"
 
 namespace heli::config {
 
@@ -9,7 +9,7 @@ namespace heli::config {
 /// controller preset). `preset_override`, if not empty, replaces the scenario's controller:
 /// a preset name from deploy/config/controller/ (e.g. "paper", "tuned") or a file path.
 /// Throws ConfigError naming the file and the field at the first problem.
-sim::RunInputs load_run_inputs(const std::string& scenario_file,
+run::RunInputs load_run_inputs(const std::string& scenario_file,
                                const std::string& preset_override = "");
 
 /// The file of a controller preset given by name or path.

@@ -10,7 +10,7 @@
 #include "heli/dds/codes.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/topics.hpp"
-#include "heli/sim/closed_loop.hpp"
+#include "heli/run/run_inputs.hpp"
 
 // CLI11 is only forward-declared: its header costs seconds per translation unit (much more
 // under the sanitizers), and only the parsers need it.
@@ -71,7 +71,7 @@ void add_stats_option(CLI::App& app, ServiceOptions& o);
 
 /// The run inputs of `o` (config::load_run_inputs of its scenario and preset) with --duration
 /// applied. Throws config::ConfigError naming the file and field.
-sim::RunInputs load_inputs(const ServiceOptions& o);
+run::RunInputs load_inputs(const ServiceOptions& o);
 
 /// Resolves the defaults (domain: --domain, else HELI_DOMAIN_ID, else kDefaultDomainId;
 /// profiles file: --profiles, else $HELI_DEPLOY_DIR/dds/profiles.xml, else the source tree's
@@ -101,12 +101,5 @@ std::string security_off_warning();
 std::vector<std::string> common_args(const ServiceOptions& o);
 
 const char* to_string(dds::ClockMode c) noexcept;
-
-/// Simulation time of plant step k [s]: k * dt_s, the same expression as sim::ClosedLoop
-/// (static_cast<double>(step) * dt_s with dt_s = 1 / plant_rate_hz), so that a lockstep run is
-/// bit-identical to heli-sim (k / rate differs from k * (1 / rate) in the last bit).
-inline double step_time_s(std::uint64_t k, double dt_s) noexcept {
-  return static_cast<double>(k) * dt_s;
-}
 
 }  // namespace heli::runtime

@@ -12,8 +12,8 @@
 
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
+#include "heli/run/run_inputs.hpp"
 #include "heli/runtime/options.hpp"
-#include "heli/sim/closed_loop.hpp"
 
 namespace heli::runtime {
 
@@ -23,7 +23,7 @@ struct ServiceContext {
   dds::WaitSet& wait_set;
   const dds::StopSignals& signals;
   const ServiceOptions& options;
-  const sim::RunInputs& inputs;
+  const run::RunInputs& inputs;
   std::shared_ptr<spdlog::logger> log;
 };
 using ServiceBody = std::function<int(ServiceContext&)>;

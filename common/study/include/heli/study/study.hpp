@@ -146,19 +146,19 @@ Stats stats_of(const std::vector<double>& values);
 std::vector<RunSpec> expand(const StudyPlan& plan);
 
 /// Inputs of (controller, cell): scenario loaded with the controller's preset, change applied.
-sim::RunInputs prepare(const StudyPlan& plan, std::size_t controller, std::size_t cell);
+run::RunInputs prepare(const StudyPlan& plan, std::size_t controller, std::size_t cell);
 
 /// True if runs of these inputs differ by seed: sensor noise or dropouts, Dryden turbulence,
 /// or a random mismatch draw.
-bool is_random(const sim::RunInputs& prepared, const Cell& cell);
+bool is_random(const run::RunInputs& prepared, const Cell& cell);
 
 /// prepare() for every (controller, cell) the cell is flown by (others stay default), and each
 /// cell's runs set: plan.runs_per_cell if is_random, else 1.
-std::vector<std::vector<sim::RunInputs>> prepare_all(StudyPlan& plan);
+std::vector<std::vector<run::RunInputs>> prepare_all(StudyPlan& plan);
 
 /// The inputs of one run: the prepared inputs with its seed (and, for kRandomMismatch, its
 /// draw) applied.
-sim::RunInputs inputs_for_run(const sim::RunInputs& prepared, const Cell& cell, std::uint64_t seed);
+run::RunInputs inputs_for_run(const run::RunInputs& prepared, const Cell& cell, std::uint64_t seed);
 
 /// The control-effort figures of a run, per channel: RMS of the actuator's offset from the
 /// nominal trim [deg] and time at a travel limit [s] (from the commands recorded).
@@ -169,7 +169,7 @@ void add_final_error(const std::vector<sim::Row>& rows, RunRecord& record);
 
 /// Runs one run to the end; returns its record and (if `keep_rows`) leaves its recording in
 /// `rows_out`.
-RunRecord run_one(const sim::RunInputs& inputs, const RunSpec& spec,
+RunRecord run_one(const run::RunInputs& inputs, const RunSpec& spec,
                   std::vector<sim::Row>* rows_out = nullptr);
 
 /// The cells whose run-0 recordings the figures need: the targets' tracking and disturbance
@@ -181,7 +181,7 @@ std::vector<bool> example_cells(const StudyPlan& plan);
 /// every (controller, cell) with example_cells(plan)[cell] keeps its recording in
 /// `examples[controller][cell]` (the others stay empty: a recording is ~0.4 MB per second).
 std::vector<RunRecord> run_all(const StudyPlan& plan,
-                               const std::vector<std::vector<sim::RunInputs>>& prepared,
+                               const std::vector<std::vector<run::RunInputs>>& prepared,
                                const std::vector<RunSpec>& specs, unsigned jobs,
                                std::vector<std::vector<std::vector<sim::Row>>>& examples,
                                const std::function<void(std::size_t, std::size_t)>& on_done);
