@@ -81,7 +81,7 @@ Recorder::Recorder(const run::RunTiming& timing, sim::RowSink& out)
     : total_steps_(timing.total_steps),
       record_every_(std::max<std::uint64_t>(timing.record_every, 1)),
       controller_every_(std::max<std::uint64_t>(timing.controller_every, 1)),
-      dt_s_(timing.dt_s),
+      run_timing_(timing),
       out_(out),
       window_(std::max<std::uint64_t>(
           kMinWindowSteps, static_cast<std::uint64_t>(std::llround(kWindowS / timing.dt_s)))),
@@ -183,8 +183,8 @@ bool Recorder::on_plant_state(const msg::PlantState& m) noexcept {
   sim::Row& r = at(k).row;
   release_ready();
   if (k == total_steps_ || !recorded(k)) return true;
-  // The same time expression as ClosedLoop::record (step * dt), not the message's sim_time_s.
-  r.t_s = static_cast<double>(k) * dt_s_;
+  // The run's own t_k (every role computes it so), not the message's sim_time_s.
+  r.t_s = run_timing_.time_s(k);
   const math::Euler e{m.euler_rad()[0], m.euler_rad()[1], m.euler_rad()[2]};
   r.angle = to_array(e);
   const math::Vec3 w(m.rates_body_radps()[0], m.rates_body_radps()[1], m.rates_body_radps()[2]);

@@ -146,7 +146,7 @@ class Recorder {
   std::uint64_t total_steps_;
   std::uint64_t record_every_;
   std::uint64_t controller_every_;
-  double dt_s_;
+  run::RunTiming run_timing_;
   sim::RowSink& out_;
   std::uint64_t window_;
   std::vector<Slot> slots_;  ///< step k in slots_[k % size], for k in [base_, base_ + size)
