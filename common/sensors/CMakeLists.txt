@@ -1,7 +1,6 @@
 # heli_sensors: IMU (gyro, accelerometer) and AHRS (attitude) emulation with noise, bias,
 # quantisation, saturation, sample-and-hold, delay and dropout. Eigen + heli_math only.
 add_library(heli_sensors STATIC
-  src/random.cpp
   src/noise.cpp
   src/sensor_config.cpp
   src/sensor_suite.cpp)

@@ -7,6 +7,7 @@
 
 #include "heli/dds/codes.hpp"
 #include "heli/dds/conversions.hpp"
+#include "heli/metrics/percentile.hpp"
 
 namespace heli::supervisor {
 namespace {
@@ -31,11 +32,11 @@ sim::Vec3a to_array(const math::Euler& e) {
 
 // Nearest-rank percentile (p in [0, 100]) of a histogram of n > 0 values: the middle of its bin.
 double nearest_rank(const std::vector<std::uint32_t>& bins, std::uint64_t n, double p) {
-  const double rank = std::max(std::ceil(p / 100.0 * static_cast<double>(n)), 1.0);
+  const std::uint64_t rank = metrics::nearest_rank(n, p);
   std::uint64_t seen = 0;
   for (std::size_t i = 0; i < bins.size(); ++i) {
     seen += bins[i];
-    if (static_cast<double>(seen) >= rank) return (static_cast<double>(i) + 0.5) * kPeriodBinUs;
+    if (seen >= rank) return (static_cast<double>(i) + 0.5) * kPeriodBinUs;
   }
   return (static_cast<double>(bins.size()) - 0.5) * kPeriodBinUs;
 }

@@ -3,21 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "heli/metrics/percentile.hpp"
+
 namespace heli::metrics {
 namespace {
 
 /// The histogram never starts below this [us]: one host's steady clock resolves ~0.01 us, and
 /// zero or negative one-way times (clock granularity) have to land in a bin too.
 constexpr double kHistogramFloorUs = 0.1;
-
-/// Linear interpolation at rank p/100 * (n - 1) of sorted values (as metrics::percentile).
-double at_rank(const std::vector<double>& sorted, double p) {
-  const double rank = p / 100.0 * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  const double frac = rank - static_cast<double>(lo);
-  return sorted[lo] + frac * (sorted[hi] - sorted[lo]);
-}
 
 }  // namespace
 
@@ -31,10 +24,10 @@ LatencySummary summarise_latency(std::vector<double> samples_us) {
   s.count = samples_us.size();
   s.min_us = samples_us.front();
   s.max_us = samples_us.back();
-  s.p50_us = at_rank(samples_us, 50.0);
-  s.p90_us = at_rank(samples_us, 90.0);
-  s.p99_us = at_rank(samples_us, 99.0);
-  s.p999_us = at_rank(samples_us, 99.9);
+  s.p50_us = interpolated_percentile(samples_us, 50.0);
+  s.p90_us = interpolated_percentile(samples_us, 90.0);
+  s.p99_us = interpolated_percentile(samples_us, 99.0);
+  s.p999_us = interpolated_percentile(samples_us, 99.9);
   double sum = 0.0;
   for (double v : samples_us) sum += v;
   s.mean_us = sum / static_cast<double>(s.count);

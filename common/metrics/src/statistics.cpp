@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "heli/metrics/percentile.hpp"
+
 namespace heli::metrics {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -46,13 +48,7 @@ double percentile(std::vector<double> values, double p) {
                values.end());
   if (values.empty()) return kNaN;
   std::sort(values.begin(), values.end());
-  // Hyndman & Fan definition 7: rank h = (n - 1) p / 100, value interpolated between the
-  // order statistics floor(h) and floor(h) + 1 (0-based).
-  const double h = static_cast<double>(values.size() - 1U) * p / kPercentMax;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1U, values.size() - 1U);
-  const double frac = h - static_cast<double>(lo);
-  return values[lo] + frac * (values[hi] - values[lo]);
+  return interpolated_percentile(values, p);
 }
 
 }  // namespace heli::metrics

@@ -18,8 +18,6 @@ constexpr double kDrydenMaxAltitudeFt = 1000.0;
 // Continuous white noise of two-sided PSD pi drives the spec's H(s) to output variance sigma^2
 // (sigma^2 = (1/2pi) int |H|^2 S dw); sampled at dt it is a sequence of variance pi/dt.
 constexpr double kWhiteNoisePsd = kPi;
-// 2^-53: maps the top 53 bits of a 64-bit draw to a double in [0, 1).
-constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
 
 [[noreturn]] void reject(const std::string& field, double value, const std::string& accepted) {
   std::ostringstream msg;
@@ -127,27 +125,12 @@ void DisturbanceSet::reset() {
   }
 }
 
-double DisturbanceSet::gaussian(DrydenState& s) noexcept {
-  // Own Box-Muller (std::normal_distribution is implementation-defined, so not reproducible
-  // across standard libraries).
-  if (s.has_spare) {
-    s.has_spare = false;
-    return s.spare;
-  }
-  const double u1 = (static_cast<double>(s.rng() >> 11) + 1.0) * kTwoPowMinus53;  // (0, 1]
-  const double u2 = static_cast<double>(s.rng() >> 11) * kTwoPowMinus53;          // [0, 1)
-  const double radius = std::sqrt(-2.0 * std::log(u1));
-  s.spare = radius * std::sin(2.0 * kPi * u2);
-  s.has_spare = true;
-  return radius * std::cos(2.0 * kPi * u2);
-}
-
 Vec3 DisturbanceSet::advance(const DrydenTurbulence& d, DrydenState& s, double dt_s) noexcept {
   const Vec3 len = dryden_scale_lengths_m(d.altitude_m);
   const double speed = d.airspeed_mps;
   // u: first-order Gauss-Markov, discretised exactly: x+ = a x + sigma sqrt(1 - a^2) n.
   const double a = std::exp(-speed * dt_s / len.x());
-  s.u = a * s.u + d.sigma_mps.x() * std::sqrt(1.0 - a * a) * gaussian(s);
+  s.u = a * s.u + d.sigma_mps.x() * std::sqrt(1.0 - a * a) * s.rng.normal();
   // v, w: second-order spec filters, bilinear, fed with sampled white noise of PSD pi.
   const double noise_scale = std::sqrt(kWhiteNoisePsd / dt_s);
   const double tv = len.y() / speed, tw = len.z() / speed;
@@ -155,9 +138,9 @@ Vec3 DisturbanceSet::advance(const DrydenTurbulence& d, DrydenState& s, double d
   const double kw = d.sigma_mps.z() * std::sqrt(len.z() / (kPi * speed));
   const double root3 = std::sqrt(3.0);
   const double v =
-      biquad_step(kv, root3 * tv, tv, dt_s, noise_scale * gaussian(s), s.v_in, s.v_out);
+      biquad_step(kv, root3 * tv, tv, dt_s, noise_scale * s.rng.normal(), s.v_in, s.v_out);
   const double w =
-      biquad_step(kw, root3 * tw, tw, dt_s, noise_scale * gaussian(s), s.w_in, s.w_out);
+      biquad_step(kw, root3 * tw, tw, dt_s, noise_scale * s.rng.normal(), s.w_in, s.w_out);
   return Vec3(s.u, v, w);
 }
 

@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "heli/metrics/percentile.hpp"
+
 namespace heli::runtime {
 namespace {
 constexpr double kNsPerUs = 1e3;
-// Nearest-rank percentile of a sorted window (no interpolation: a reported period was observed).
+// Nearest rank (no interpolation): a reported period was observed.
 std::int64_t nearest_rank(const std::vector<std::int64_t>& sorted, std::size_t n, double pct) {
-  const double rank = pct / 100.0 * static_cast<double>(n);
-  std::size_t idx = static_cast<std::size_t>(rank);
-  if (static_cast<double>(idx) < rank) ++idx;  // ceil
-  if (idx == 0) idx = 1;
-  return sorted[std::min(idx, n) - 1];
+  return sorted[static_cast<std::size_t>(metrics::nearest_rank(n, pct)) - 1U];
 }
 }  // namespace
 

@@ -28,8 +28,8 @@ void SensorChannel::configure(const ChannelConfig& config, double base_rate_hz, 
   decimation_ = whole_steps(base_rate_hz / config.rate_hz);
   delay_steps_ = whole_steps(config.delay_s * base_rate_hz);
   noise_.configure(config.noise, 1.0 / config.rate_hz,
-                   derive_seed(seed, kStreamsPerChannel * channel_id + kNoiseStream));
-  seed_ = derive_seed(seed, kStreamsPerChannel * channel_id + kDropoutStream);
+                   math::derive_seed(seed, kStreamsPerChannel * channel_id + kNoiseStream));
+  seed_ = math::derive_seed(seed, kStreamsPerChannel * channel_id + kDropoutStream);
   // Slot k % (L + 1) holds the step-k entry; the entry of step k - L is still there at step k.
   line_.assign(static_cast<std::size_t>(delay_steps_ + 1U), Slot{});
   reset();

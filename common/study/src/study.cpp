@@ -10,14 +10,14 @@
 #include <thread>
 
 #include "heli/config/run_yaml.hpp"
-#include "heli/sensors/random.hpp"
+#include "heli/math/random.hpp"
 
 namespace heli::study {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMsToS = 1e-3;
-// Random streams of one run, derived from its seed (sensors::derive_seed): the sensor suite
+// Random streams of one run, derived from its seed (math::derive_seed): the sensor suite
 // and the scenario's Dryden turbulence take their own, the mismatch draw a third.
 constexpr std::uint64_t kStreamSensors = 1;
 constexpr std::uint64_t kStreamTurbulence = 2;
@@ -33,7 +33,7 @@ double first_or_nan(const std::vector<sim::DisturbanceResult>& d,
   return d.empty() ? kNaN : d.front().*f;
 }
 
-double uniform(sensors::Rng& rng, double half_width) {
+double uniform(math::Rng& rng, double half_width) {
   return 1.0 + half_width * (2.0 * rng.uniform() - 1.0);
 }
 
@@ -104,7 +104,7 @@ std::vector<RunSpec> expand(const StudyPlan& plan) {
       if (!plan.cells[k].flown_by.at(c)) continue;
       for (int r = 0; r < plan.cells[k].runs; ++r) {
         // The same seeds for every controller: each meets the same noise and the same draws.
-        specs.push_back({c, k, r, sensors::derive_seed(plan.seed, static_cast<std::uint64_t>(r))});
+        specs.push_back({c, k, r, math::derive_seed(plan.seed, static_cast<std::uint64_t>(r))});
       }
     }
   }
@@ -201,15 +201,15 @@ std::vector<std::vector<run::RunInputs>> prepare_all(StudyPlan& plan) {
 run::RunInputs inputs_for_run(const run::RunInputs& prepared, const Cell& cell,
                               std::uint64_t seed) {
   run::RunInputs in = prepared;
-  in.sensors.seed = sensors::derive_seed(seed, kStreamSensors);
+  in.sensors.seed = math::derive_seed(seed, kStreamSensors);
   std::uint64_t stream = 0;
   for (auto& d : in.scenario.disturbances) {
     if (d.kind == scenario::DisturbanceKind::kDryden) {
-      d.seed = sensors::derive_seed(sensors::derive_seed(seed, kStreamTurbulence), stream++);
+      d.seed = math::derive_seed(math::derive_seed(seed, kStreamTurbulence), stream++);
     }
   }
   if (cell.change == Change::kRandomMismatch) {
-    sensors::Rng rng(sensors::derive_seed(seed, kStreamMismatch));
+    math::Rng rng(math::derive_seed(seed, kStreamMismatch));
     for (int i = 0; i < 3; ++i) in.plant.inertia_kgm2[i] *= uniform(rng, cell.value);
     in.plant.mass_kg *= uniform(rng, cell.value * kMassToInertiaSpread);
   }

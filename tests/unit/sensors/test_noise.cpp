@@ -1,12 +1,12 @@
-// unit.sensors.noise: the random streams and the three-axis error model.
+// unit.sensors.noise: the three-axis error model.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "heli/math/random.hpp"
 #include "heli/sensors/noise.hpp"
-#include "heli/sensors/random.hpp"
 
 namespace heli::sensors {
 namespace {
@@ -26,71 +26,6 @@ Moments moments(const std::vector<double>& x) {
   double ss = 0.0;
   for (double v : x) ss += (v - m) * (v - m);
   return {m, std::sqrt(ss / static_cast<double>(x.size() - 1U))};
-}
-
-TEST(Rng, GivenSameSeed_WhenDrawn_ThenBitIdenticalSequences) {
-  // GIVEN two generators with the same seed
-  Rng a(42);
-  Rng b(42);
-  // WHEN both draw a mix of uniforms and normals
-  // THEN every value is bit-identical
-  for (int i = 0; i < 1000; ++i) {
-    ASSERT_EQ(a.uniform(), b.uniform());
-    ASSERT_EQ(a.normal(), b.normal());
-  }
-}
-
-TEST(Rng, GivenReseed_WhenDrawnAgain_ThenSequenceRestarts) {
-  // GIVEN a generator that has drawn an odd number of normals (a cached variate is pending)
-  Rng a(7);
-  std::vector<double> first;
-  for (int i = 0; i < 11; ++i) first.push_back(a.normal());
-  // WHEN it is re-seeded with the same seed
-  a.seed(7);
-  // THEN the sequence restarts exactly (the cached variate was discarded)
-  for (double v : first) ASSERT_EQ(a.normal(), v);
-}
-
-TEST(Rng, GivenUniform_WhenDrawnManyTimes_ThenInUnitIntervalWithMeanOneHalf) {
-  // GIVEN a generator
-  Rng rng(3);
-  // WHEN 200k uniforms are drawn
-  double sum = 0.0;
-  double lo = 1.0;
-  double hi = 0.0;
-  for (int i = 0; i < kManySamples; ++i) {
-    const double u = rng.uniform();
-    sum += u;
-    lo = std::fmin(lo, u);
-    hi = std::fmax(hi, u);
-  }
-  // THEN all are in [0, 1) and the mean is 1/2 within 5 sigma (sigma = sqrt(1/12/n))
-  EXPECT_GE(lo, 0.0);
-  EXPECT_LT(hi, 1.0);
-  EXPECT_NEAR(sum / kManySamples, 0.5, 5.0 * std::sqrt(1.0 / 12.0 / kManySamples));
-}
-
-TEST(Rng, GivenNormal_WhenDrawnManyTimes_ThenMeanZeroAndUnitStd) {
-  // GIVEN a generator
-  Rng rng(11);
-  // WHEN 200k normals are drawn
-  std::vector<double> x;
-  x.reserve(kManySamples);
-  for (int i = 0; i < kManySamples; ++i) x.push_back(rng.normal());
-  const Moments m = moments(x);
-  // THEN mean ~ 0 (5 sigma of the sample mean) and std within 1 %
-  EXPECT_NEAR(m.mean, 0.0, 5.0 / std::sqrt(static_cast<double>(kManySamples)));
-  EXPECT_NEAR(m.std, 1.0, 0.01);
-}
-
-TEST(DeriveSeed, GivenDifferentStreams_WhenDerived_ThenSeedsDiffer) {
-  // GIVEN one user seed
-  // WHEN seeds for streams 0..5 are derived
-  // THEN they are pairwise different, and differ from the same streams of another seed
-  for (std::uint64_t i = 0; i < 6; ++i) {
-    for (std::uint64_t j = i + 1U; j < 6; ++j) EXPECT_NE(derive_seed(1, i), derive_seed(1, j));
-    EXPECT_NE(derive_seed(1, i), derive_seed(2, i));
-  }
 }
 
 TEST(TriaxialNoise, GivenWhiteNoiseOnly_When200kSamples_ThenStdWithin5PercentAndMeanNearZero) {
@@ -125,7 +60,7 @@ TEST(TriaxialNoise, GivenBiasRandomWalk_WhenManyRuns_ThenBiasVarianceGrowsLinear
   // WHEN 2000 independent runs (seeds) are advanced for 0.25 s and 1 s
   for (int run = 0; run < kRuns; ++run) {
     TriaxialNoise noise;
-    noise.configure(cfg, kSamplePeriod_s, derive_seed(5, static_cast<std::uint64_t>(run)));
+    noise.configure(cfg, kSamplePeriod_s, math::derive_seed(5, static_cast<std::uint64_t>(run)));
     Vec3 y = Vec3::Zero();
     for (int k = 0; k <= kStepsLong; ++k) {
       y = noise.apply(Vec3::Zero());  // output at sample k carries the bias after k increments
@@ -152,7 +87,7 @@ TEST(TriaxialNoise, GivenInitialBias_WhenManyResets_ThenBiasStdMatchesAndIsConst
   // WHEN 5000 differently seeded models are configured and sampled twice
   for (std::uint64_t run = 0; run < 5000U; ++run) {
     TriaxialNoise noise;
-    noise.configure(cfg, kSamplePeriod_s, derive_seed(8, run));
+    noise.configure(cfg, kSamplePeriod_s, math::derive_seed(8, run));
     const Vec3 y0 = noise.apply(Vec3::Zero());
     const Vec3 y1 = noise.apply(Vec3::Zero());
     // THEN without a random walk the bias does not change between samples

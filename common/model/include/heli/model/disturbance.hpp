@@ -4,8 +4,9 @@
 #include <cstdint>
 #include <heli/model/state.hpp>
 #include <limits>
-#include <random>
 #include <vector>
+
+#include "heli/math/random.hpp"
 
 namespace heli::model {
 
@@ -76,16 +77,13 @@ class DisturbanceSet {
 
  private:
   struct DrydenState {
-    std::mt19937_64 rng;
-    bool has_spare{false};
-    double spare{0.0};
+    math::Rng rng;
     double u{0.0};             // along-wind output [m/s] (exact first-order update)
     double v_in[2]{0.0, 0.0};  // last two inputs of the lateral bilinear biquad
     double v_out[2]{0.0, 0.0};
     double w_in[2]{0.0, 0.0};
     double w_out[2]{0.0, 0.0};
   };
-  static double gaussian(DrydenState& s) noexcept;
   Vec3 advance(const DrydenTurbulence& d, DrydenState& s, double dt_s) noexcept;
 
   DisturbanceConfig config_;

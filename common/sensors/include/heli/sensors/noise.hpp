@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "heli/math/rotation.hpp"
-#include "heli/sensors/random.hpp"
+#include "heli/math/random.hpp"
 #include "heli/sensors/sensor_config.hpp"
 
 namespace heli::sensors {
@@ -44,7 +44,7 @@ class TriaxialNoise {
   AxisNoise noise_{};
   double walk_step_std_{0.0};  // bias_random_walk_std * sqrt(T) [unit]
   std::uint64_t seed_{0};
-  Rng rng_{};
+  math::Rng rng_{};
   Vec3 bias_{Vec3::Zero()};
 };
 

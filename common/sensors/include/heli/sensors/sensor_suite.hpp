@@ -8,7 +8,7 @@
 
 #include "heli/math/rotation.hpp"
 #include "heli/sensors/noise.hpp"
-#include "heli/sensors/random.hpp"
+#include "heli/math/random.hpp"
 #include "heli/sensors/sensor_config.hpp"
 
 namespace heli::sensors {
@@ -87,7 +87,7 @@ class SensorChannel {
   std::uint64_t delay_steps_{0};
   std::uint64_t seed_{0};
   TriaxialNoise noise_{};
-  Rng dropout_rng_{};
+  math::Rng dropout_rng_{};
   std::vector<Slot> line_{};  // ring buffer of delay_steps_ + 1 slots, sized in configure()
   Output held_{};
   std::uint64_t dropped_count_{0};
