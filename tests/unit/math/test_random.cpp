@@ -11,20 +11,6 @@
 namespace heli::math {
 namespace {
 
-struct Moments {
-  double mean;
-  double std;
-};
-
-Moments moments(const std::vector<double>& x) {
-  double sum = 0.0;
-  for (double v : x) sum += v;
-  const double m = sum / static_cast<double>(x.size());
-  double ss = 0.0;
-  for (double v : x) ss += (v - m) * (v - m);
-  return {m, std::sqrt(ss / static_cast<double>(x.size() - 1U))};
-}
-
 constexpr int kManySamples = 200000;
 
 TEST(Rng, GivenSameSeed_WhenDrawn_ThenBitIdenticalSequences) {
@@ -73,13 +59,18 @@ TEST(Rng, GivenNormal_WhenDrawnManyTimes_ThenMeanZeroAndUnitStd) {
   // GIVEN a generator
   Rng rng(11);
   // WHEN 200k normals are drawn
-  std::vector<double> x;
-  x.reserve(kManySamples);
-  for (int i = 0; i < kManySamples; ++i) x.push_back(rng.normal());
-  const Moments m = moments(x);
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  for (int i = 0; i < kManySamples; ++i) {
+    const double v = rng.normal();
+    sum += v;
+    sum_sq += v * v;
+  }
+  const double mean = sum / kManySamples;
+  const double std_dev = std::sqrt(sum_sq / kManySamples - mean * mean);
   // THEN mean ~ 0 (5 sigma of the sample mean) and std within 1 %
-  EXPECT_NEAR(m.mean, 0.0, 5.0 / std::sqrt(static_cast<double>(kManySamples)));
-  EXPECT_NEAR(m.std, 1.0, 0.01);
+  EXPECT_NEAR(mean, 0.0, 5.0 / std::sqrt(static_cast<double>(kManySamples)));
+  EXPECT_NEAR(std_dev, 1.0, 0.01);
 }
 
 TEST(DeriveSeed, GivenDifferentStreams_WhenDerived_ThenSeedsDiffer) {
