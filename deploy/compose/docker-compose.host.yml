@@ -23,7 +23,7 @@ x-heli: &heli
 x-args: &args >-
   --scenario deploy/scenarios/${HELI_SCENARIO:-paper.yaml}
   --mode ${HELI_MODE:-lockstep}
-  --domain ${HELI_DOMAIN:-42}
+  --domain ${HELI_DOMAIN_ID:-42}
   --run-id ${HELI_RUN_ID:-1}
   --profile ${HELI_PROFILE:-shm}
   --security ${HELI_SECURITY:-auto}

@@ -7,7 +7,7 @@
 #   docker-compose -f deploy/compose/docker-compose.yml down -v
 #
 # Settings (environment, with defaults): HELI_SCENARIO (paper.yaml: a file of
-# deploy/scenarios/), HELI_MODE (lockstep | realtime), HELI_DOMAIN (42), HELI_RUN_ID (1),
+# deploy/scenarios/), HELI_MODE (lockstep | realtime), HELI_DOMAIN_ID (42), HELI_RUN_ID (1),
 # HELI_PROFILE (compose_bridge: DDS discovery by multicast inside this network;
 # compose_bridge_ds: through the Discovery Server container, start it with
 # `--profile discovery-server`), BASE_IMAGE (debian:bookworm), HELI_OUT_DIR (a host folder
@@ -29,7 +29,7 @@ x-heli: &heli
 x-args: &args >-
   --scenario deploy/scenarios/${HELI_SCENARIO:-paper.yaml}
   --mode ${HELI_MODE:-lockstep}
-  --domain ${HELI_DOMAIN:-42}
+  --domain ${HELI_DOMAIN_ID:-42}
   --run-id ${HELI_RUN_ID:-1}
   --profile ${HELI_PROFILE:-compose_bridge}
   --security ${HELI_SECURITY:-auto}

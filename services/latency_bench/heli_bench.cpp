@@ -21,11 +21,14 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "cli_parse.hpp"
+#include "heli/dds/participant.hpp"
 #include "heli/dds/topics.hpp"
 #include "heli/metrics/latency.hpp"
 #include "heli/probe/latency_json.hpp"
@@ -48,7 +51,6 @@ constexpr int kExitOutput = 4;
 /// Per-run duration [s] of the full and the --quick matrix.
 constexpr double kFullDurationS = 10.0;
 constexpr double kQuickDurationS = 1.0;
-constexpr int kDefaultDomain = 42;
 
 /// A baseline transport: how the two processes talk.
 struct Transport {
@@ -238,7 +240,7 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   std::vector<double> rates;
   std::vector<std::string> only;
-  int domain = kDefaultDomain;
+  std::optional<long> domain_option;
   std::string profiles = default_profiles_file();
   std::string role;
   int pinger_port = 0;
@@ -259,7 +261,8 @@ int main(int argc, char** argv) {
   app.add_option("--security-dir", security_dir,
                  "DDS-Security material of the secure rows (deploy/security/make_pki.sh; "
                  "default: env HELI_SECURITY_DIR, else build/security)");
-  app.add_option("--domain", domain, "DDS domain id (default 42)")->check(CLI::Range(0, 232));
+  app.add_option("--domain", domain_option,
+                 "DDS domain id 0..232 (default: env HELI_DOMAIN_ID, else 42)");
   app.add_option("--profiles", profiles, "Fast DDS XML profiles file (default deploy's)");
   std::vector<std::string> parts{"baselines", "system"};
   int load_threads = 0;
@@ -285,6 +288,13 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 done; 1 bad option; 2 a baseline or system run failed; 4 output not written.");
   if (const auto rc = heli::tools::parse_command_line(app, argc, argv)) return *rc;
+  int domain = heli::dds::kDefaultDomainId;
+  try {
+    domain = heli::dds::resolve_domain_id(domain_option, "--domain");
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "heli-bench: %s\n", e.what());
+    return 1;
+  }
 
   auto setup_for = [&](const std::string& participant, const std::string& qos,
                        const std::string& security) {

@@ -32,9 +32,9 @@ for p in $(grep -ho 'HELI_PROFILE:-[a-z_]*' "$compose_dir"/*.yml | sed 's/.*:-//
 done
 # the settings reach every service's command line (rendered YAML read by python3-yaml, which
 # docker-compose itself depends on)
-rendered="$(HELI_MODE=realtime HELI_SCENARIO=doublets.yaml HELI_DOMAIN=7 \
+rendered="$(HELI_MODE=realtime HELI_SCENARIO=doublets.yaml HELI_DOMAIN_ID=7 \
   docker-compose -f "$bridge" config)"
-check "HELI_MODE / HELI_SCENARIO / HELI_DOMAIN reach the four services" /usr/bin/python3 -c '
+check "HELI_MODE / HELI_SCENARIO / HELI_DOMAIN_ID reach the four services" /usr/bin/python3 -c '
 import sys, yaml
 doc = yaml.safe_load(sys.argv[1])
 want = "--scenario deploy/scenarios/doublets.yaml --mode realtime --domain 7"

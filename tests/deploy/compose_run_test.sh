@@ -113,7 +113,7 @@ if [ -n "$ext_if" ]; then
 fi
 trap 'cleanup; rtps_counter_off "$chain" "-o $ext_if"' EXIT
 
-export HELI_DOMAIN="$domain" HELI_MODE=lockstep HELI_SCENARIO=paper.yaml
+export HELI_DOMAIN_ID="$domain" HELI_MODE=lockstep HELI_SCENARIO=paper.yaml
 unset HELI_OUT_DIR  # the test reads the report from the compose volume, the default
 compose config -q || fail "docker-compose config -q rejects $compose_file"
 say "local reference: heli-launch --mode lockstep on the same scenario"

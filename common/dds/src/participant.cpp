@@ -81,18 +81,21 @@ bool container_only_profile(const std::string& name) noexcept {
   return name.rfind(kContainerProfilePrefix, 0) == 0;
 }
 
-std::optional<int> domain_id_from_env() {
-  const char* env = std::getenv(kDomainIdEnv);
-  if (env == nullptr || *env == '\0') {
-    return std::nullopt;
+int resolve_domain_id(std::optional<long> given, const std::string& given_name) {
+  const std::string accepted = "accepted: an integer in [0, " + std::to_string(kMaxDomainId) + "]";
+  if (given) {
+    if (*given < 0 || *given > kMaxDomainId) {
+      throw std::invalid_argument(given_name + ": got " + std::to_string(*given) + ", " + accepted);
+    }
+    return static_cast<int>(*given);
   }
+  const char* env = std::getenv(kDomainIdEnv);
+  if (env == nullptr || *env == '\0') return kDefaultDomainId;
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(env, &end, 10);
   if (errno != 0 || end == env || *end != '\0' || v < 0 || v > kMaxDomainId) {
-    throw std::invalid_argument(std::string(kDomainIdEnv) + ": got '" + env +
-                                "', accepted: an integer in [0, " + std::to_string(kMaxDomainId) +
-                                "]");
+    throw std::invalid_argument(std::string(kDomainIdEnv) + ": got '" + env + "', " + accepted);
   }
   return static_cast<int>(v);
 }
@@ -117,20 +120,9 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
         "=1); accepted here: shm or udp_loopback (or lan from deploy/dds/make_lan_profiles.sh; " +
         options_.profiles_file + ")");
   }
-  std::optional<int> domain = options_.domain_id;
-  if (!domain) {
-    domain = domain_id_from_env();
-  }
-  if (!domain) {
-    eprosima::fastrtps::ParticipantAttributes attr;
-    eprosima::fastrtps::xmlparser::XMLProfileManager::fillParticipantAttributes(options_.profile,
-                                                                                attr, false);
-    domain = static_cast<int>(attr.domainId);
-  }
-  if (*domain < 0 || *domain > kMaxDomainId) {
-    throw std::invalid_argument("DDS domain id: got " + std::to_string(*domain) +
-                                ", accepted: [0, " + std::to_string(kMaxDomainId) + "]");
-  }
+  const std::optional<long> given =
+      options_.domain_id ? std::optional<long>(*options_.domain_id) : std::nullopt;
+  const int domain = resolve_domain_id(given, "DDS domain id");
   // A secure Discovery Server came with Fast DDS 2.10.0 ("Feature: secure discovery server",
   // eProsima/Fast-DDS #3283); a 2.9.1 client with security never discovers anyone through one.
   using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
@@ -153,12 +145,12 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   apply_security(options_.security, qos);
   listener_.on_refused = options_.on_refused;
   install_thread_fault_guard();  // before Fast DDS starts its threads
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(*domain), qos,
-                                             &listener_, fdds::StatusMask::none());
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos, &listener_,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error(
         "DDS participant with profile '" + options_.profile + "' on domain " +
-        std::to_string(*domain) + ", security " + to_string(options_.security.level) +
+        std::to_string(domain) + ", security " + to_string(options_.security.level) +
         (options_.security.level == SecurityLevel::kOff
              ? std::string()
              : " (identity '" + options_.security.identity + "' of " + options_.security.dir +

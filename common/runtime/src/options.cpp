@@ -148,14 +148,8 @@ void resolve(ServiceOptions& o) {
   } else {
     throw std::invalid_argument("--mode: got \"" + o.mode + "\", accepted: realtime, lockstep");
   }
-  if (o.domain_id < 0) {
-    // HELI_DOMAIN_ID throws with its own message when it is not an integer in range.
-    o.domain_id = dds::domain_id_from_env().value_or(kDefaultDomainId);
-  }
-  if (o.domain_id > dds::kMaxDomainId) {
-    throw std::invalid_argument("--domain: got " + std::to_string(o.domain_id) + ", accepted: 0.." +
-                                std::to_string(dds::kMaxDomainId));
-  }
+  o.domain_id = dds::resolve_domain_id(
+      o.domain_id == kDomainNotGiven ? std::nullopt : std::optional<long>(o.domain_id), "--domain");
   // The compose_ profiles (deploy/compose/) only in the heli image: they use every interface of
   // their network namespace, which on a host is every interface of the machine.
   const bool compose_profile =

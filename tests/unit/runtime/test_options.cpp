@@ -51,10 +51,10 @@ TEST(ServiceOptions, GivenDefaults_WhenResolved_ThenLockstepDomain42AndProfilesF
   resolve(o);
   // THEN the documented defaults apply, and the scenario's own controller preset stays
   EXPECT_EQ(o.clock, dds::ClockMode::kLockstep);
-  EXPECT_EQ(o.domain_id, kDefaultDomainId);
+  EXPECT_EQ(o.domain_id, dds::kDefaultDomainId);
   EXPECT_EQ(o.profile, "shm");
   EXPECT_EQ(o.profiles_file, std::string(HELI_DEPLOY_DIR) + "/dds/profiles.xml");
-  EXPECT_EQ(participant_options(o).domain_id, kDefaultDomainId);
+  EXPECT_EQ(participant_options(o).domain_id, dds::kDefaultDomainId);
   EXPECT_EQ(o.preset_file, "");
 }
 
@@ -84,6 +84,8 @@ TEST(ServiceOptions, GivenBadValues_WhenResolved_ThenTheMessageNamesTheOption) {
   o = base;
   o.domain_id = 300;
   EXPECT_NE(message_of(o).find("--domain: got 300"), std::string::npos);
+  o.domain_id = -5;
+  EXPECT_NE(message_of(o).find("--domain: got -5"), std::string::npos);
   o = base;
   o.profile = "tcp";
   EXPECT_NE(message_of(o).find("--profile"), std::string::npos);

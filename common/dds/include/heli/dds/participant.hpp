@@ -23,8 +23,10 @@
 
 namespace heli::dds {
 
-/// Environment variable that overrides the profile's domain id.
+/// Environment variable giving the domain id when no option does (tools, services, compose).
 constexpr const char* kDomainIdEnv = "HELI_DOMAIN_ID";
+/// Domain id used when neither an option nor HELI_DOMAIN_ID gives one.
+constexpr int kDefaultDomainId = 42;
 /// Largest domain id whose UDP ports stay below 65535 (7400 + 250 * 232 + offsets,
 /// RTPS 2.2 9.6.1.1).
 constexpr int kMaxDomainId = 232;
@@ -51,9 +53,10 @@ bool in_heli_container() noexcept;
 /// True for a participant profile meant for the heli containers only (kContainerProfilePrefix).
 bool container_only_profile(const std::string& name) noexcept;
 
-/// The domain id from HELI_DOMAIN_ID, if set. Throws std::invalid_argument when it is not an
-/// integer in [0, kMaxDomainId].
-std::optional<int> domain_id_from_env();
+/// The one domain-id rule of every participant: `given` (an option, named `given_name` in
+/// messages, e.g. "--domain"), else HELI_DOMAIN_ID, else kDefaultDomainId. Throws
+/// std::invalid_argument naming the option or the variable, the value and [0, kMaxDomainId].
+int resolve_domain_id(std::optional<long> given, const std::string& given_name);
 
 /// Called on a Fast DDS thread for every remote participant that failed authentication or
 /// access control: its GUID as text. Keep it short (it runs on the participant's listener thread).
@@ -62,7 +65,7 @@ using RefusedParticipantHandler = std::function<void(const std::string& guid)>;
 struct ParticipantOptions {
   std::string profiles_file;     ///< path of deploy/dds/profiles.xml (or another profiles file)
   std::string profile{"shm"};    ///< participant profile name in that file
-  std::optional<int> domain_id;  ///< overrides HELI_DOMAIN_ID, which overrides the profile's
+  std::optional<int> domain_id;  ///< else resolve_domain_id(): HELI_DOMAIN_ID, else 42
   SecurityOptions security;      ///< DDS-Security level, material folder and identity
   /// DDS partition of the participant's publisher and subscriber: endpoints match only within
   /// one partition, so two runs on one domain never exchange a sample. "" = the default one.

@@ -29,8 +29,8 @@ constexpr int kExitOutput = 4;    ///< results could not be written
 /// A service lost the supervisor's heartbeat (liveliness or silence) and stopped on its own.
 constexpr int kExitSupervisorLost = 5;
 
-/// Domain id used when neither --domain nor HELI_DOMAIN_ID is given.
-constexpr int kDefaultDomainId = 42;
+/// ServiceOptions::domain_id before resolve(): --domain was not on the line.
+constexpr int kDomainNotGiven = -1;
 /// Run id of a service started on its own without --run-id (heli-launch draws a random one).
 constexpr std::uint32_t kDefaultRunId = 1;
 /// Prefix of the DDS partition of a run: every endpoint of run id N is in "heli.run.N", so two
@@ -44,7 +44,7 @@ struct ServiceOptions {
   std::string preset;                         ///< --preset: name or file; "" = scenario's
   std::string preset_file;                    ///< the preset's file, set by resolve()
   std::string mode{"lockstep"};               ///< --mode: realtime | lockstep
-  int domain_id{-1};                          ///< --domain; -1 = not given on the line
+  int domain_id{kDomainNotGiven};             ///< --domain, then resolve()d
   std::string profile{dds::kProfileShm};      ///< --profile: shm | udp_loopback
   std::string loop_qos{dds::kQosLoopStream};  ///< --loop-qos: loop_stream | loop_stream_copy
   double duration_s{0.0};                     ///< --duration [s]; 0 = the scenario's
@@ -73,11 +73,11 @@ void add_stats_option(CLI::App& app, ServiceOptions& o);
 /// applied. Throws config::ConfigError naming the file and field.
 run::RunInputs load_inputs(const ServiceOptions& o);
 
-/// Resolves the defaults (domain: --domain, else HELI_DOMAIN_ID, else kDefaultDomainId;
+/// Resolves the defaults (domain: dds::resolve_domain_id of --domain;
 /// profiles file: --profiles, else $HELI_DEPLOY_DIR/dds/profiles.xml, else the source tree's
 /// deploy/dds/profiles.xml; preset_file: config::resolve_preset(preset)) and validates every
 /// field. Throws std::invalid_argument naming the option, the value and what is accepted, e.g.
-/// "--domain: got 300, accepted: 0..232".
+/// "--domain: got 300, accepted: an integer in [0, 232]".
 void resolve(ServiceOptions& o);
 
 /// The participant options of a resolved ServiceOptions: profile, domain, the run's partition
