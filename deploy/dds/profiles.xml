@@ -235,7 +235,7 @@
       loop writer has a reader served by the transport: a sample that goes through the SHM
       transport costs the writing loop 3 heap allocations per write in 2.9
       (SharedMemTransport::copy_to_shared_buffer). Needs the loop_stream writer's depth 64
-      above. heli-supervisor uses this definition when the file has it (else its built-in one).
+      above. heli-supervisor refuses a profiles file without it.
       With a writer on loop_stream_copy it falls back to the transport.
     -->
     <data_reader profile_name="heli_supervisor_record">

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -64,26 +63,9 @@ using TelemetryReader = dds::Reader<msg::ControllerTelemetry, msg::ControllerTel
 using ReferenceWriter = dds::Writer<msg::AttitudeReference, msg::AttitudeReferencePubSubType>;
 using RunStatusWriter = dds::Writer<msg::RunStatus, msg::RunStatusPubSubType>;
 
-/// The supervisor's own reader QoS for the loop topics: loop_stream's best effort, but a history
-/// of kRecordDepth. With depth 1 a SensorSample(k) not yet taken could be replaced by
-/// SensorSample(k+1) (the controller -> plant -> sensors chain does not wait for the
-/// supervisor). Data-sharing AUTOMATIC: a reader served by the SHM transport instead costs each
-/// loop writer 3 heap allocations per write in Fast DDS 2.9; the loop_stream writer
-/// keeps 64 samples, the pool this reader points into. deploy/dds/profiles.xml defines the same
-/// profile, which takes precedence over this built-in one.
+/// The supervisor's reader QoS for the loop topics, defined in the profiles file only
+/// (deploy/dds/profiles.xml says why: best effort with a history of 64 and data-sharing).
 constexpr const char* kQosRecord = "heli_supervisor_record";
-constexpr int kRecordDepth = 64;
-const std::string kRecordProfileXml = std::string(
-                                          R"(<?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
-<data_reader profile_name=")") + kQosRecord +
-                                      R"(">
-<topic><historyQos><kind>KEEP_LAST</kind><depth>)" +
-                                      std::to_string(kRecordDepth) +
-                                      R"(</depth></historyQos></topic>
-<qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability>
-<data_sharing><kind>AUTOMATIC</kind></data_sharing></qos>
-</data_reader></profiles></dds>)";
 
 /// Wait-set slice while waiting for data [s]: bounds the reaction time of the heartbeat watch.
 constexpr double kWaitSliceS = 0.01;
@@ -312,10 +294,9 @@ void Supervisor::setup() {
       participant_->domain_id(), participant_->profile(), o_.common.profiles_file, popts.partition,
       dds::to_string(participant_->security_level()), popts.security.identity, popts.security.dir);
   if (!dds::reader_profile_exists(kQosRecord)) {
-    if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_string(
-            kRecordProfileXml.c_str(), kRecordProfileXml.size()) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("could not load the supervisor's reader profile");
-    }
+    throw std::invalid_argument(o_.common.profiles_file + ": data_reader profile '" + kQosRecord +
+                                "': missing, accepted: a profiles file that defines it (as "
+                                "deploy/dds/profiles.xml and make_lan_profiles.sh's output do)");
   }
   heartbeat_ =
       std::make_unique<runtime::HeartbeatPublisher>(*participant_, dds::ServiceId::kSupervisor);
