@@ -10,6 +10,7 @@ add_library(heli_runtime STATIC
   src/pacer.cpp
   src/mode_follower.cpp
   src/single_writer.cpp
+  src/service_loop.cpp
   src/service_main.cpp
   src/stats.cpp
   src/process.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -11,20 +12,10 @@
 #include "heli/runtime/stats.hpp"
 
 namespace heli::services {
-namespace {
-
-constexpr double kMinWaitS = 1e-4;  // WaitSet::wait needs a timeout > 0 [s]
-
-}  // namespace
-
 ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
                              const runtime::ServiceOptions& opts, const run::RunInputs& inputs,
                              std::shared_ptr<spdlog::logger> log)
-    : ws_(ws),
-      opts_(opts),
-      log_(std::move(log)),
-      heartbeat_(p, dds::ServiceId::kController),
-      mode_(p, ws, opts.run_id),
+    : loop_(p, ws, opts, dds::ServiceId::kController, "controller", std::move(log)),
       sample_reader_(p, dds::kTopicSensorSample, opts.loop_qos),
       reference_reader_(p, dds::kTopicAttitudeReference, opts.loop_qos),
       command_writer_(p, dds::kTopicActuatorCommand, opts.loop_qos,
@@ -33,10 +24,10 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
       // already times this loop, and in 2.9 each write to a deadline-monitored writer wakes the
       // participant's event thread twice (timer cancel + restart), ~2 % of a core at 1 kHz.
       telemetry_writer_(p, dds::kTopicControllerTelemetry, opts.loop_qos) {
-  ws_.attach(sample_reader_);
-  ws_.attach(reference_reader_);
-  mode_.guard_single_writer({{dds::kTopicSensorSample, &sample_reader_.counters()},
-                             {dds::kTopicAttitudeReference, &reference_reader_.counters()}});
+  ws.attach(sample_reader_);
+  ws.attach(reference_reader_);
+  loop_.mode().guard_single_writer({{dds::kTopicSensorSample, &sample_reader_.counters()},
+                                    {dds::kTopicAttitudeReference, &reference_reader_.counters()}});
   const scenario::Scenario& sc = inputs.scenario;
   const run::RunTiming timing = run::make_timing(sc);
   controller_.configure(inputs, timing);
@@ -49,7 +40,7 @@ ControllerApp::ControllerApp(dds::Participant& p, dds::WaitSet& ws,
       &probe_.add_channel("supervisor_to_controller",
                           "AttitudeReference stamp_ns -> taken by the controller [ns]", cap);
   compute_ = &probe_.add_channel("controller_update", "one AttitudeController::update() [ns]", cap);
-  log_->info(
+  loop_.log().info(
       "controller: {} preset '{}', every {} plant step(s) (h = {} s), failsafe after {:.1f} ms",
       control::to_string(inputs.controller.type), inputs.controller.preset_name(),
       timing.controller_every, timing.controller_dt_s, kFailsafeDeadlines * deadline_s_ * 1e3);
@@ -67,7 +58,7 @@ void ControllerApp::answer(std::uint64_t k) noexcept {
     if (updated) {
       compute_->record(t1, t1 - t0);
       ++counters_.updates;
-      if (first) log_->info("controller: reset to the first measured attitude at step {}", k);
+      if (first) loop_.log().info("controller: reset to the first measured attitude at step {}", k);
     }
   }
   const control::ControllerOutput& output = controller_.output();
@@ -83,8 +74,8 @@ void ControllerApp::answer(std::uint64_t k) noexcept {
   answered_step_ = k;
   have_answer_ = true;
   ++counters_.commands;
-  periods_.tick(command_msg_.stamp_ns());
-  heartbeat_.counters().sim_time_s = sample_.sim_time_s();
+  loop_.periods().tick(command_msg_.stamp_ns());
+  loop_.counters().sim_time_s = sample_.sim_time_s();
 }
 
 void ControllerApp::republish() noexcept {
@@ -110,7 +101,7 @@ void ControllerApp::try_answer_lockstep(bool new_sample) noexcept {
   if (reference_for(sample_.step()) == nullptr) {
     // The look-ahead did not come (lost, or a supervisor without it): wake on references again.
     if (!references_wake_) {
-      ws_.set_wakes(reference_reader_, true);
+      loop_.wait_set().set_wakes(reference_reader_, true);
       references_wake_ = true;
     }
     return;
@@ -132,7 +123,7 @@ void ControllerApp::on_sample(bool lockstep) noexcept {
     return;
   }
   if (last_sample_seq_ != 0 && scratch_sample_.seq() > last_sample_seq_ + 1) {
-    heartbeat_.counters().seq_gaps += scratch_sample_.seq() - last_sample_seq_ - 1;
+    loop_.counters().seq_gaps += scratch_sample_.seq() - last_sample_seq_ - 1;
   }
   last_sample_seq_ = scratch_sample_.seq();
   sample_ = scratch_sample_;
@@ -144,9 +135,9 @@ void ControllerApp::on_sample(bool lockstep) noexcept {
   last_valid_sample_ns_ = dds::steady_now_ns();
   if (holding_) {
     holding_ = false;
-    heartbeat_.set_state(dds::ServiceState::kRunning);
-    heartbeat_.publish_now(&periods_);
-    log_->info("controller: sensor data back at step {}, failsafe hold released", sample_.step());
+    loop_.set_state(dds::ServiceState::kRunning);
+    loop_.log().info("controller: sensor data back at step {}, failsafe hold released",
+                     sample_.step());
   }
   if (!have_answer_ || sample_.step() != answered_step_) answer(sample_.step());
 }
@@ -165,7 +156,7 @@ void ControllerApp::on_reference(bool lockstep) noexcept {
       // The look-ahead gives each step's reference a loop round early: from the first answer
       // on, only sensor samples wake the loop (references are taken first at each wake-up),
       // one thread wake-up per step less.
-      ws_.set_wakes(reference_reader_, false);
+      loop_.wait_set().set_wakes(reference_reader_, false);
       references_wake_ = false;
     }
   }
@@ -190,26 +181,26 @@ void ControllerApp::check_failsafe(std::int64_t now_ns) noexcept {
   if (!holding_) {
     holding_ = true;
     ++counters_.failsafe_entries;
-    heartbeat_.set_state(dds::ServiceState::kHolding);
-    heartbeat_.publish_now(&periods_);
-    log_->warn("controller: FAILSAFE no valid sensor sample for {:.1f} ms: holding nominal trim",
-               silent_s * 1e3);
+    loop_.set_state(dds::ServiceState::kHolding);
+    loop_.log().warn(
+        "controller: FAILSAFE no valid sensor sample for {:.1f} ms: holding nominal trim",
+        silent_s * 1e3);
   }
   publish_hold();
 }
 
 bool ControllerApp::lifecycle() noexcept {
   bool changed = false;
-  if (!mode_.keep_running(ws_, *log_, "controller", &changed)) return false;
-  runtime::acknowledge_arm(mode_, heartbeat_,
-                           sample_reader_.matched() >= 1 && reference_reader_.matched() >= 1);
-  if (changed && mode_.mode() == dds::Mode::kRun && !running_) {
+  if (!loop_.keep_running(sample_reader_.matched() >= 1 && reference_reader_.matched() >= 1,
+                          &changed)) {
+    return false;
+  }
+  if (changed && loop_.run_commanded() && !running_) {
     running_ = true;
     last_valid_sample_ns_ = dds::steady_now_ns();  // the failsafe clock starts with the run
     probe_.start_run(last_valid_sample_ns_);
-    heartbeat_.set_state(dds::ServiceState::kRunning);
-    heartbeat_.publish_now(&periods_);
-    log_->info(
+    loop_.set_state(dds::ServiceState::kRunning);
+    loop_.log().info(
         "controller: running; samples from {} writer(s), references from {}, commands to {} "
         "reader(s), telemetry to {}",
         sample_reader_.matched(), reference_reader_.matched(), command_writer_.matched(),
@@ -219,19 +210,13 @@ bool ControllerApp::lifecycle() noexcept {
 }
 
 int ControllerApp::run() {
-  heartbeat_.set_state(dds::ServiceState::kReady);
-  heartbeat_.publish_now();
-  log_->info("controller: ready on domain {} ({}), waiting for mode=run of run {}", opts_.domain_id,
-             opts_.profile, opts_.run_id);
+  loop_.announce_ready();
   for (;;) {
-    const std::int64_t now0 = dds::steady_now_ns();
-    double wait_s = heartbeat_.seconds_until_due(now0);
-    const bool realtime = running_ && mode_.clock() == dds::ClockMode::kRealtime;
-    if (realtime) wait_s = std::min(wait_s, deadline_s_);
-    ws_.wait(std::max(kMinWaitS, wait_s));
+    const bool realtime = running_ && loop_.mode().clock() == dds::ClockMode::kRealtime;
+    loop_.wait(realtime ? deadline_s_ : std::numeric_limits<double>::infinity());
     if (!lifecycle()) break;
-    ++heartbeat_.counters().loop_count;
-    const bool lockstep = mode_.clock() == dds::ClockMode::kLockstep;
+    ++loop_.counters().loop_count;
+    const bool lockstep = loop_.mode().clock() == dds::ClockMode::kLockstep;
     // References first: in lockstep the pair of step k is then complete when its sample is seen.
     if (running_) probe_.iteration();
     while (reference_reader_.take_next(scratch_reference_)) {
@@ -253,23 +238,19 @@ int ControllerApp::run() {
     // trim until the first command), and a sensor service that never starts is the
     // supervisor's start-up timeout to report.
     if (running_ && !lockstep && have_sample_) check_failsafe(dds::steady_now_ns());
-    heartbeat_.counters().rejected_inputs =
-        counters_.rejected_samples + counters_.rejected_references + controller_.rejected_inputs();
-    heartbeat_.counters().deadline_missed = command_writer_.offered_deadline_missed();
-    heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
+    loop_.heartbeat(
+        counters_.rejected_samples + counters_.rejected_references + controller_.rejected_inputs(),
+        command_writer_.offered_deadline_missed());
   }
   probe_.end_run(dds::steady_now_ns());
-  if (running_ && mode_.supervisor_lost()) {
+  if (running_ && loop_.mode().supervisor_lost()) {
     // Nobody supervises the run any more: the last word to the plant is the failsafe hold
     // (nominal trim), which it keeps flying until it stops on its own.
-    heartbeat_.set_state(dds::ServiceState::kHolding);
-    heartbeat_.publish_now(&periods_);
+    loop_.set_state(dds::ServiceState::kHolding);
     publish_hold();
   }
-  heartbeat_.set_state(dds::ServiceState::kStopping);
-  heartbeat_.publish_now(&periods_);
-  const runtime::PeriodSummary s = periods_.summary();
-  log_->info(
+  const runtime::PeriodSummary s = loop_.stopping();
+  loop_.log().info(
       "controller: stopping at step {}; updates {}, commands {}, republished {}, rejected "
       "samples {} references {} by the controller {}, failsafe entries {} hold commands {}, "
       "before run {}, "
@@ -277,7 +258,7 @@ int ControllerApp::run() {
       answered_step_, counters_.updates, counters_.commands, counters_.republished,
       counters_.rejected_samples, counters_.rejected_references, controller_.rejected_inputs(),
       counters_.failsafe_entries, counters_.failsafe_commands, counters_.before_run,
-      heartbeat_.counters().seq_gaps, s.p50_us, s.p99_us, s.max_us);
+      loop_.counters().seq_gaps, s.p50_us, s.p99_us, s.max_us);
   probe_.set_counter("controller_updates", counters_.updates);
   probe_.set_counter("commands", counters_.commands);
   probe_.set_counter("republished", counters_.republished);
@@ -285,9 +266,9 @@ int ControllerApp::run() {
   probe_.set_counter("rejected_references", counters_.rejected_references);
   probe_.set_counter("rejected_by_controller", controller_.rejected_inputs());
   probe_.set_counter("failsafe_entries", counters_.failsafe_entries);
-  probe_.set_counter("sample_seq_gaps", heartbeat_.counters().seq_gaps);
+  probe_.set_counter("sample_seq_gaps", loop_.counters().seq_gaps);
   probe_.set_counter("command_offered_deadline_missed", command_writer_.offered_deadline_missed());
-  return mode_.exit_code(runtime::write_stats(probe_, opts_, *log_));
+  return loop_.exit_code(runtime::write_stats(probe_, loop_.options(), loop_.log()));
 }
 
 }  // namespace heli::services

@@ -28,10 +28,8 @@
 #include "heli/dds/wait_set.hpp"
 #include "heli/probe/loop_probe.hpp"
 #include "heli/run/controller_stage.hpp"
-#include "heli/runtime/heartbeat.hpp"
-#include "heli/runtime/loop_stats.hpp"
-#include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
+#include "heli/runtime/service_loop.hpp"
 #include "sensor_sample.h"
 #include "sensor_samplePubSubTypes.h"
 
@@ -75,16 +73,11 @@ class ControllerApp {
   const math::Euler* reference_for(std::uint64_t k) const noexcept;
   void store_reference(std::uint64_t k, const math::Euler& e) noexcept;
 
-  dds::WaitSet& ws_;
-  runtime::ServiceOptions opts_;
-  std::shared_ptr<spdlog::logger> log_;
-  runtime::HeartbeatPublisher heartbeat_;
-  runtime::ModeFollower mode_;
+  runtime::ServiceLoop loop_;
   dds::Reader<msg::SensorSample, msg::SensorSamplePubSubType> sample_reader_;
   dds::Reader<msg::AttitudeReference, msg::AttitudeReferencePubSubType> reference_reader_;
   dds::Writer<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_writer_;
   dds::Writer<msg::ControllerTelemetry, msg::ControllerTelemetryPubSubType> telemetry_writer_;
-  runtime::LoopStats periods_;
   probe::LoopProbe probe_{"controller"};
   probe::Channel* sample_hop_{nullptr};     // sensors_to_controller [ns]
   probe::Channel* reference_hop_{nullptr};  // supervisor_to_controller [ns]

@@ -26,16 +26,12 @@ double seconds_since(std::int64_t then_ns, std::int64_t now_ns) {
 
 PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
                    const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log)
-    : ws_(ws),
-      opts_(opts),
-      log_(std::move(log)),
-      heartbeat_(p, dds::ServiceId::kPlant),
-      mode_(p, ws, opts.run_id),
+    : loop_(p, ws, opts, dds::ServiceId::kPlant, "plant", std::move(log)),
       state_writer_(p, dds::kTopicPlantState, opts.loop_qos,
                     dds::deadline_for_rate(inputs.scenario.plant_rate_hz)),
       command_reader_(p, dds::kTopicActuatorCommand, opts.loop_qos) {
-  ws_.attach(command_reader_);
-  mode_.guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
+  ws.attach(command_reader_);
+  loop_.mode().guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
   timing_ = run::make_timing(inputs.scenario);
   plant_.configure(inputs, timing_);
   controller_rate_hz_ = inputs.scenario.controller_rate_hz;
@@ -48,13 +44,13 @@ PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Service
   round_ = &probe_.add_channel("loop_round",
                                "PlantState(k) published -> the command for step k taken [ns]", cap);
   period_ = &probe_.add_channel("plant_period", "plant step to plant step [ns]", cap);
-  if (opts_.clock == dds::ClockMode::kRealtime) {
+  if (opts.clock == dds::ClockMode::kRealtime) {
     lateness_ = &probe_.add_channel("plant_tick_lateness",
                                     "wake-up after the pacer's planned tick time [ns]", cap);
   }
-  log_->info("plant: {} steps of {:.6f} s ({:.1f} s), hover trim collective {:.3f} deg",
-             timing_.total_steps, timing_.dt_s, inputs.scenario.duration_s,
-             math::rad_to_deg(plant_.trim().command.collective_rad));
+  loop_.log().info("plant: {} steps of {:.6f} s ({:.1f} s), hover trim collective {:.3f} deg",
+                   timing_.total_steps, timing_.dt_s, inputs.scenario.duration_s,
+                   math::rad_to_deg(plant_.trim().command.collective_rad));
 }
 
 void PlantApp::publish_state() noexcept {
@@ -69,18 +65,17 @@ void PlantApp::publish_state() noexcept {
   published_ns_[k % kPublishRing] = state_msg_.stamp_ns();
   published_step_[k % kPublishRing] = k;
   state_writer_.write(state_msg_);
-  heartbeat_.counters().sim_time_s = e.sim_time_s;
+  loop_.counters().sim_time_s = e.sim_time_s;
 }
 
 void PlantApp::advance(const model::ActuatorCommand& u) noexcept {
   const char* reason = plant_.step(u);
   ++counters_.steps;
   if (reason != nullptr) {
-    log_->error("plant diverged at step {} (t = {:.3f} s): {}", plant_.k(), plant_.time_s(),
-                reason);
+    loop_.log().error("plant diverged at step {} (t = {:.3f} s): {}", plant_.k(), plant_.time_s(),
+                      reason);
     done_ = true;
-    heartbeat_.set_state(dds::ServiceState::kStopping);
-    heartbeat_.publish_now(&periods_);
+    loop_.set_state(dds::ServiceState::kStopping);
     return;
   }
   finish_if_done();
@@ -89,9 +84,9 @@ void PlantApp::advance(const model::ActuatorCommand& u) noexcept {
 void PlantApp::finish_if_done() noexcept {
   if (plant_.k() < timing_.total_steps || done_) return;
   done_ = true;
-  log_->info("plant: run complete, {} steps ({:.3f} s simulated)", plant_.k(), plant_.time_s());
-  heartbeat_.set_state(dds::ServiceState::kStopping);
-  heartbeat_.publish_now(&periods_);
+  loop_.log().info("plant: run complete, {} steps ({:.3f} s simulated)", plant_.k(),
+                   plant_.time_s());
+  loop_.set_state(dds::ServiceState::kStopping);
 }
 
 void PlantApp::record_command(std::int64_t arrival_ns, bool lockstep) noexcept {
@@ -118,7 +113,7 @@ bool PlantApp::take_commands(bool lockstep, model::ActuatorCommand& out) noexcep
     }
     record_command(arrival_ns, lockstep);
     if (last_command_seq_ != 0 && command_msg_.seq() > last_command_seq_ + 1) {
-      heartbeat_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
+      loop_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
     }
     last_command_seq_ = command_msg_.seq();
     if (lockstep && command_msg_.step() != plant_.k()) {
@@ -130,48 +125,42 @@ bool PlantApp::take_commands(bool lockstep, model::ActuatorCommand& out) noexcep
     last_command_ns_ = arrival_ns;
     got = true;
   }
-  heartbeat_.counters().rejected_inputs = counters_.rejected_commands;
   return got && !done_;
 }
 
 void PlantApp::tick_period(std::int64_t now_ns) noexcept {
-  periods_.tick(now_ns);
+  loop_.periods().tick(now_ns);
   if (last_period_ns_ >= 0 && probe_.started()) period_->record(now_ns, now_ns - last_period_ns_);
   last_period_ns_ = now_ns;
 }
 
 void PlantApp::heartbeat() noexcept {
-  heartbeat_.counters().deadline_missed = state_writer_.offered_deadline_missed();
-  heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
+  loop_.heartbeat(counters_.rejected_commands, state_writer_.offered_deadline_missed());
 }
 
 bool PlantApp::service_lifecycle() noexcept {
-  if (!mode_.keep_running(ws_, *log_, "plant")) return false;
-  runtime::acknowledge_arm(mode_, heartbeat_, command_reader_.matched() >= 1);
-  return true;
+  return loop_.keep_running(command_reader_.matched() >= 1);
 }
 
 int PlantApp::run() {
-  heartbeat_.set_state(dds::ServiceState::kReady);
-  heartbeat_.publish_now();
-  log_->info("plant: ready on domain {} ({}), waiting for mode=run of run {}", opts_.domain_id,
-             opts_.profile, opts_.run_id);
+  loop_.announce_ready();
   model::ActuatorCommand ignored;
-  while (!(mode_.received() && mode_.mode() == dds::Mode::kRun)) {
-    ws_.wait(std::max(kMinWaitS, heartbeat_.seconds_until_due(dds::steady_now_ns())));
+  while (!loop_.run_commanded()) {
+    loop_.wait();
     if (!service_lifecycle()) return stop();
     take_commands(false, ignored);  // nothing is flown before the run; keeps the wait-set idle
     heartbeat();
   }
-  if (mode_.clock() != opts_.clock) {
-    log_->warn("plant: started with --mode {} but the supervisor runs {}; following the supervisor",
-               opts_.mode, runtime::to_string(mode_.clock()));
+  const dds::ClockMode clock = loop_.mode().clock();
+  if (clock != loop_.options().clock) {
+    loop_.log().warn(
+        "plant: started with --mode {} but the supervisor runs {}; following the supervisor",
+        loop_.options().mode, runtime::to_string(clock));
   }
-  heartbeat_.set_state(dds::ServiceState::kRunning);
-  heartbeat_.publish_now();
-  log_->info("plant: running ({}), state matched by {} reader(s), commands from {} writer(s)",
-             runtime::to_string(mode_.clock()), state_writer_.matched(), command_reader_.matched());
-  const int rc = mode_.clock() == dds::ClockMode::kLockstep ? run_lockstep() : run_realtime();
+  loop_.set_state(dds::ServiceState::kRunning);
+  loop_.log().info("plant: running ({}), state matched by {} reader(s), commands from {} writer(s)",
+                   runtime::to_string(clock), state_writer_.matched(), command_reader_.matched());
+  const int rc = clock == dds::ClockMode::kLockstep ? run_lockstep() : run_realtime();
   (void)rc;
   return stop();
 }
@@ -183,12 +172,9 @@ int PlantApp::run_lockstep() {
   tick_period(last_pub_ns);
   model::ActuatorCommand u;
   for (;;) {
-    const std::int64_t now0 = dds::steady_now_ns();
-    const double wait_s = std::min(kRetransmitTimeoutS - seconds_since(last_pub_ns, now0),
-                                   heartbeat_.seconds_until_due(now0));
-    ws_.wait(std::max(kMinWaitS, wait_s));
+    loop_.wait(kRetransmitTimeoutS - seconds_since(last_pub_ns, dds::steady_now_ns()));
     if (!service_lifecycle()) break;
-    ++heartbeat_.counters().loop_count;
+    ++loop_.counters().loop_count;
     probe_.iteration();
     if (take_commands(true, u)) {
       advance(u);
@@ -212,7 +198,7 @@ bool PlantApp::wait_for_tick(const runtime::Pacer& pacer) noexcept {
     const double left_s = std::chrono::duration<double>(left).count();
     // The last stretch is left to the pacer's sleep_until: a wait-set timeout is coarser.
     if (left_s < kMinWaitS) return true;
-    ws_.wait(left_s);
+    loop_.wait_set().wait(left_s);
     if (!service_lifecycle()) return false;
     if (take_commands(false, u)) command_ = u;  // the newest valid command; else the last holds
   }
@@ -228,7 +214,7 @@ int PlantApp::run_realtime() {
     if (!wait_for_tick(pacer)) break;
     const std::int64_t late_ns = pacer.wait_next();
     if (!service_lifecycle()) break;
-    ++heartbeat_.counters().loop_count;
+    ++loop_.counters().loop_count;
     probe_.iteration();
     const std::int64_t now_ns = dds::steady_now_ns();
     if (lateness_ != nullptr) {
@@ -243,8 +229,8 @@ int PlantApp::run_realtime() {
     }
     heartbeat();
   }
-  log_->info("plant: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
-             pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
+  loop_.log().info("plant: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
+                   pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
   pacer_missed_ = pacer.missed();
   return runtime::kExitOk;
 }
@@ -256,31 +242,27 @@ void PlantApp::check_command_timeout(std::int64_t now_ns) noexcept {
   if (late && !command_failsafe_) {
     command_failsafe_ = true;
     ++counters_.command_timeouts;
-    heartbeat_.set_state(dds::ServiceState::kHolding);
-    heartbeat_.publish_now(&periods_);
-    log_->warn(
+    loop_.set_state(dds::ServiceState::kHolding);
+    loop_.log().warn(
         "plant: FAILSAFE no valid command for {:.1f} ms ({} deadlines) at step {}: "
         "holding the last command",
         timeout_s * 1e3, kCommandTimeoutDeadlines, plant_.k());
   } else if (!late && command_failsafe_) {
     command_failsafe_ = false;
-    heartbeat_.set_state(dds::ServiceState::kRunning);
-    heartbeat_.publish_now(&periods_);
-    log_->info("plant: commands back at step {}, failsafe released", plant_.k());
+    loop_.set_state(dds::ServiceState::kRunning);
+    loop_.log().info("plant: commands back at step {}, failsafe released", plant_.k());
   }
 }
 
 int PlantApp::stop() noexcept {
   probe_.end_run(dds::steady_now_ns());
-  heartbeat_.set_state(dds::ServiceState::kStopping);
-  heartbeat_.publish_now(&periods_);
-  const runtime::PeriodSummary s = periods_.summary();
-  log_->info(
+  const runtime::PeriodSummary s = loop_.stopping();
+  loop_.log().info(
       "plant: stopping at step {}; steps {}, retransmits {}, commands applied {}, rejected {}, "
       "other step {}, seq gaps {}, offered deadline missed {}, period p50 {:.1f} us p99 {:.1f} us "
       "max {:.1f} us",
       plant_.k(), counters_.steps, counters_.retransmits, counters_.commands_applied,
-      counters_.rejected_commands, counters_.other_step, heartbeat_.counters().seq_gaps,
+      counters_.rejected_commands, counters_.other_step, loop_.counters().seq_gaps,
       state_writer_.offered_deadline_missed(), s.p50_us, s.p99_us, s.max_us);
   try {
     probe_.set_counter("steps", counters_.steps);
@@ -288,7 +270,7 @@ int PlantApp::stop() noexcept {
     probe_.set_counter("commands_applied", counters_.commands_applied);
     probe_.set_counter("rejected_commands", counters_.rejected_commands);
     probe_.set_counter("other_step_commands", counters_.other_step);
-    probe_.set_counter("command_seq_gaps", heartbeat_.counters().seq_gaps);
+    probe_.set_counter("command_seq_gaps", loop_.counters().seq_gaps);
     probe_.set_counter("plant_state_offered_deadline_missed",
                        state_writer_.offered_deadline_missed());
     probe_.set_counter("pacer_missed_ticks", pacer_missed_);
@@ -296,7 +278,7 @@ int PlantApp::stop() noexcept {
   } catch (const std::exception&) {
     return runtime::kExitOutput;  // out of memory at the very end: nothing else to save
   }
-  return mode_.exit_code(runtime::write_stats(probe_, opts_, *log_));
+  return loop_.exit_code(runtime::write_stats(probe_, loop_.options(), loop_.log()));
 }
 
 }  // namespace heli::services

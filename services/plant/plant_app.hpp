@@ -22,11 +22,9 @@
 #include "heli/probe/loop_probe.hpp"
 #include "heli/run/plant_stage.hpp"
 #include "heli/run/timing.hpp"
-#include "heli/runtime/heartbeat.hpp"
-#include "heli/runtime/loop_stats.hpp"
-#include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
 #include "heli/runtime/pacer.hpp"
+#include "heli/runtime/service_loop.hpp"
 #include "plant_state.h"
 #include "plant_statePubSubTypes.h"
 
@@ -81,14 +79,9 @@ class PlantApp {
   bool service_lifecycle() noexcept;  // false: leave the loop (stop)
   void heartbeat() noexcept;
 
-  dds::WaitSet& ws_;
-  runtime::ServiceOptions opts_;
-  std::shared_ptr<spdlog::logger> log_;
-  runtime::HeartbeatPublisher heartbeat_;
-  runtime::ModeFollower mode_;
+  runtime::ServiceLoop loop_;
   dds::Writer<msg::PlantState, msg::PlantStatePubSubType> state_writer_;
   dds::Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_reader_;
-  runtime::LoopStats periods_;
   probe::LoopProbe probe_{"plant"};
   probe::Channel* hop_{nullptr};       // controller_to_plant [ns]
   probe::Channel* e2e_{nullptr};       // sensor_to_actuator [ns]

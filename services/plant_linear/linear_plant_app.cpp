@@ -9,37 +9,26 @@
 #include "heli/runtime/pacer.hpp"
 
 namespace heli::services {
-namespace {
-
-// Shortest wait-set timeout [s] (WaitSet::wait needs > 0).
-constexpr double kMinWaitS = 1e-4;
-
-}  // namespace
-
 LinearPlantApp::LinearPlantApp(dds::Participant& p, dds::WaitSet& ws,
                                const runtime::ServiceOptions& opts, const run::RunInputs& inputs,
                                const linear_hover::Params& model,
                                std::shared_ptr<spdlog::logger> log)
-    : ws_(ws),
-      opts_(opts),
-      log_(std::move(log)),
-      heartbeat_(p, dds::ServiceId::kPlant),
-      mode_(p, ws, opts.run_id),
+    : loop_(p, ws, opts, dds::ServiceId::kPlant, "plant-linear", std::move(log)),
       state_writer_(p, dds::kTopicPlantState, opts.loop_qos,
                     dds::deadline_for_rate(inputs.scenario.plant_rate_hz)),
       command_reader_(p, dds::kTopicActuatorCommand, opts.loop_qos) {
   const scenario::Scenario& sc = inputs.scenario;
-  ws_.attach(command_reader_);
-  mode_.guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
+  ws.attach(command_reader_);
+  loop_.mode().guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
   timing_ = run::make_timing(sc);
   plant_.configure(model);
   plant_.reset(linear_hover::trim_state(model, sc.initial_yaw_rad));
   command_ = model.trim_command;
   if (!sc.disturbances.empty()) {
-    log_->warn("plant-linear: the scenario's {} disturbance(s) are not applied by this plant",
-               sc.disturbances.size());
+    loop_.log().warn("plant-linear: the scenario's {} disturbance(s) are not applied by this plant",
+                     sc.disturbances.size());
   }
-  log_->info(
+  loop_.log().info(
       "plant-linear: linear hover model, {} steps of {:.6f} s ({:.1f} s), trim roll {:.2f} deg, "
       "collective {:.3f} deg",
       timing_.total_steps, timing_.dt_s, sc.duration_s, math::rad_to_deg(model.roll_trim_rad),
@@ -68,7 +57,7 @@ void LinearPlantApp::publish_state() noexcept {
   state_msg_.disturbance_torque_body_nm({0.0, 0.0, 0.0});  // not known on real hardware
   dds::stamp(state_msg_, ++seq_);
   state_writer_.write(state_msg_);
-  heartbeat_.counters().sim_time_s = state_msg_.sim_time_s();
+  loop_.counters().sim_time_s = state_msg_.sim_time_s();
 }
 
 void LinearPlantApp::take_commands() noexcept {
@@ -78,14 +67,13 @@ void LinearPlantApp::take_commands() noexcept {
       continue;
     }
     if (last_command_seq_ != 0 && command_msg_.seq() > last_command_seq_ + 1) {
-      heartbeat_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
+      loop_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
     }
     last_command_seq_ = command_msg_.seq();
     const auto& b = command_msg_.blade_pitch_rad();
     command_ << b[0], b[1], b[2], b[3];
     ++commands_applied_;
   }
-  heartbeat_.counters().rejected_inputs = rejected_commands_;
 }
 
 void LinearPlantApp::advance() noexcept {
@@ -96,59 +84,51 @@ void LinearPlantApp::advance() noexcept {
                                                     linear_hover::rates(plant_.state()))
                            : "plant state is not finite";
   if (reason != nullptr) {
-    log_->error("plant-linear diverged at step {} (t = {:.3f} s): {}", k_, timing_.time_s(k_),
-                reason);
+    loop_.log().error("plant-linear diverged at step {} (t = {:.3f} s): {}", k_, timing_.time_s(k_),
+                      reason);
   } else if (k_ >= timing_.total_steps) {
-    log_->info("plant-linear: run complete, {} steps", k_);
+    loop_.log().info("plant-linear: run complete, {} steps", k_);
   } else {
     return;
   }
   done_ = true;
-  heartbeat_.set_state(dds::ServiceState::kStopping);
-  heartbeat_.publish_now(&periods_);
+  loop_.set_state(dds::ServiceState::kStopping);
 }
 
 void LinearPlantApp::heartbeat() noexcept {
-  heartbeat_.counters().deadline_missed = state_writer_.offered_deadline_missed();
-  heartbeat_.publish_if_due(dds::steady_now_ns(), &periods_);
+  loop_.heartbeat(rejected_commands_, state_writer_.offered_deadline_missed());
 }
 
 bool LinearPlantApp::lifecycle() noexcept {
-  if (!mode_.keep_running(ws_, *log_, "plant-linear")) return false;
-  runtime::acknowledge_arm(mode_, heartbeat_, command_reader_.matched() >= 1);
-  return true;
+  return loop_.keep_running(command_reader_.matched() >= 1);
 }
 
 int LinearPlantApp::run() {
-  heartbeat_.set_state(dds::ServiceState::kReady);
-  heartbeat_.publish_now();
-  log_->info("plant-linear: ready on domain {} ({}), waiting for mode=run of run {}",
-             opts_.domain_id, opts_.profile, opts_.run_id);
-  while (!(mode_.received() && mode_.mode() == dds::Mode::kRun)) {
-    ws_.wait(std::max(kMinWaitS, heartbeat_.seconds_until_due(dds::steady_now_ns())));
+  loop_.announce_ready();
+  while (!loop_.run_commanded()) {
+    loop_.wait();
     if (!lifecycle()) return stop(runtime::kExitOk);
     while (command_reader_.take_next(command_msg_)) {
       // nothing is flown before the run; taking keeps the wait-set idle
     }
     heartbeat();
   }
-  if (mode_.clock() != dds::ClockMode::kRealtime) {
-    log_->error(
+  if (loop_.mode().clock() != dds::ClockMode::kRealtime) {
+    loop_.log().error(
         "plant-linear: the supervisor runs {}, but this plant (like a hardware bridge) runs in "
         "realtime only: start the run with --mode realtime",
-        runtime::to_string(mode_.clock()));
+        runtime::to_string(loop_.mode().clock()));
     return stop(runtime::kExitConfig);
   }
-  heartbeat_.set_state(dds::ServiceState::kRunning);
-  heartbeat_.publish_now();
+  loop_.set_state(dds::ServiceState::kRunning);
   runtime::Pacer pacer(timing_.plant_rate_hz);
   publish_state();
   pacer.start();
   for (;;) {
     pacer.wait_next();
     if (!lifecycle()) break;
-    ++heartbeat_.counters().loop_count;
-    periods_.tick(dds::steady_now_ns());
+    ++loop_.counters().loop_count;
+    loop_.periods().tick(dds::steady_now_ns());
     take_commands();
     if (!done_) {
       advance();
@@ -156,21 +136,19 @@ int LinearPlantApp::run() {
     }
     heartbeat();
   }
-  log_->info("plant-linear: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
-             pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
+  loop_.log().info("plant-linear: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
+                   pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
   return stop(runtime::kExitOk);
 }
 
 int LinearPlantApp::stop(int code) noexcept {
-  heartbeat_.set_state(dds::ServiceState::kStopping);
-  heartbeat_.publish_now(&periods_);
-  const runtime::PeriodSummary s = periods_.summary();
-  log_->info(
+  const runtime::PeriodSummary s = loop_.stopping();
+  loop_.log().info(
       "plant-linear: stopping at step {}; commands applied {}, rejected {}, seq gaps {}, offered "
       "deadline missed {}, period p50 {:.1f} us p99 {:.1f} us max {:.1f} us",
-      k_, commands_applied_, rejected_commands_, heartbeat_.counters().seq_gaps,
+      k_, commands_applied_, rejected_commands_, loop_.counters().seq_gaps,
       state_writer_.offered_deadline_missed(), s.p50_us, s.p99_us, s.max_us);
-  return code;
+  return loop_.exit_code(code);
 }
 
 }  // namespace heli::services

@@ -18,10 +18,8 @@
 #include "heli/linear_hover/linear_hover.hpp"
 #include "heli/run/plant_stage.hpp"
 #include "heli/run/timing.hpp"
-#include "heli/runtime/heartbeat.hpp"
-#include "heli/runtime/loop_stats.hpp"
-#include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
+#include "heli/runtime/service_loop.hpp"
 #include "plant_state.h"
 #include "plant_statePubSubTypes.h"
 
@@ -46,14 +44,9 @@ class LinearPlantApp {
   void heartbeat() noexcept;
   int stop(int code) noexcept;
 
-  dds::WaitSet& ws_;
-  runtime::ServiceOptions opts_;
-  std::shared_ptr<spdlog::logger> log_;
-  runtime::HeartbeatPublisher heartbeat_;
-  runtime::ModeFollower mode_;
+  runtime::ServiceLoop loop_;
   dds::Writer<msg::PlantState, msg::PlantStatePubSubType> state_writer_;
   dds::Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_reader_;
-  runtime::LoopStats periods_;
 
   linear_hover::Plant plant_;
   linear_hover::Command command_{linear_hover::Command::Zero()};

@@ -12,10 +12,8 @@
 #include "heli/dds/wait_set.hpp"
 #include "heli/probe/loop_probe.hpp"
 #include "heli/run/sensor_stage.hpp"
-#include "heli/runtime/heartbeat.hpp"
-#include "heli/runtime/loop_stats.hpp"
-#include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
+#include "heli/runtime/service_loop.hpp"
 #include "plant_state.h"
 #include "plant_statePubSubTypes.h"
 #include "sensor_sample.h"
@@ -44,14 +42,9 @@ class SensorsApp {
   void on_state(const msg::PlantState& m) noexcept;
   bool lifecycle() noexcept;
 
-  dds::WaitSet& ws_;
-  runtime::ServiceOptions opts_;
-  std::shared_ptr<spdlog::logger> log_;
-  runtime::HeartbeatPublisher heartbeat_;
-  runtime::ModeFollower mode_;
+  runtime::ServiceLoop loop_;
   dds::Reader<msg::PlantState, msg::PlantStatePubSubType> state_reader_;
   dds::Writer<msg::SensorSample, msg::SensorSamplePubSubType> sample_writer_;
-  runtime::LoopStats periods_;
   probe::LoopProbe probe_{"sensors"};
   probe::Channel* hop_{nullptr};      // plant_to_sensors [ns]
   probe::Channel* compute_{nullptr};  // sensor_update [ns]

@@ -43,7 +43,9 @@ constexpr long kLastDomain = 199;
 constexpr std::chrono::seconds kUnderWayTimeout{30};  // safety net
 /// How long the run records before the fault (not asserted on).
 constexpr std::chrono::seconds kRecordBeforeFault{1};
-/// How long a SIGSTOPped process stays stopped: three heartbeat leases (0.5 s).
+/// The heartbeat QoS's liveliness lease [s] (deploy/dds/profiles.xml).
+constexpr double kHeartbeatLeaseS = 0.5;
+/// How long a SIGSTOPped process stays stopped: three heartbeat leases.
 constexpr std::chrono::milliseconds kFrozen{1500};
 /// No process of the run may outlive a fault by more than this: the 2 s requirement plus 2 s
 /// of margin for a loaded CI machine (measured: see the README's failsafe table).
@@ -216,11 +218,11 @@ class SinglePointFaults : public ::testing::Test {
         << logs();
   }
 
-  /// The exit code heli-launch logged for `service`, -1 if none.
+  /// The exit code heli-launch logged for `service` in its last start, -1 if none.
   int service_code(const std::string& service) const {
     const std::string text = slurp(out_ / "launch.log");
     const std::string key = service + " exited with code ";
-    const auto at = text.find(key);
+    const auto at = text.rfind(key);  // of the last start (heli-launch may start twice)
     if (at == std::string::npos) return -1;
     return std::stoi(text.substr(at + key.size()));
   }
@@ -230,6 +232,15 @@ class SinglePointFaults : public ::testing::Test {
   }
 
   std::string logs() const { return fault_logs(dir_); }
+
+  /// The plant's largest pacer lateness [s] as its log states it at the end; -1 if none.
+  double plant_max_lateness_s() const {
+    const std::string log = slurp(out_ / "plant.log");
+    const std::string key = "max lateness ";
+    const auto at = log.rfind(key);
+    if (at == std::string::npos) return -1.0;
+    return std::stod(log.substr(at + key.size())) * 1e-6;  // logged in [us]
+  }
 
   /// The cases where the supervisor survives a service fault: it fails safe naming `service`,
   /// keeps the recording and an aborted summary, and the launch exits 3.
@@ -353,7 +364,13 @@ TEST_F(SinglePointFaults, GivenSensorsStopped_WhenResumed_ThenControllerHeldAndS
   std::this_thread::sleep_for(kFrozen);
   kill_service(pids_.at("sensors"), "sensors", SIGCONT);
   const double gone_s = seconds_until_all_gone();
-  expect_supervisor_failsafe("sensors", gone_s);
+  // Fast DDS 2.9.1 can block the plant's write of PlantState inside the frozen reader's shared
+  // memory (it stopped holding a lock of it): the plant's own loop then stalls past its lease,
+  // and the supervisor may name the plant, whose heartbeat it lost first. Only then.
+  const bool plant_stalled = plant_max_lateness_s() > kHeartbeatLeaseS;
+  const bool names_plant = line_with_both(slurp(out_ / "supervisor.log"), "FAILSAFE", "plant");
+  std::printf("[ measured ] plant max lateness %.3f s\n", plant_max_lateness_s());
+  expect_supervisor_failsafe(plant_stalled && names_plant ? "plant" : "sensors", gone_s);
   EXPECT_TRUE(contains(slurp(out_ / "controller.log"), "FAILSAFE no valid sensor sample"))
       << logs();
 }
