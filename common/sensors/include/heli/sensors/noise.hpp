@@ -4,8 +4,8 @@
 // introduction to inertial navigation", sections 4-5).
 #include <cstdint>
 
-#include "heli/math/rotation.hpp"
 #include "heli/math/random.hpp"
+#include "heli/math/rotation.hpp"
 #include "heli/sensors/sensor_config.hpp"
 
 namespace heli::sensors {

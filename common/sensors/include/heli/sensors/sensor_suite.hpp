@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "heli/math/random.hpp"
 #include "heli/math/rotation.hpp"
 #include "heli/sensors/noise.hpp"
-#include "heli/math/random.hpp"
 #include "heli/sensors/sensor_config.hpp"
 
 namespace heli::sensors {
