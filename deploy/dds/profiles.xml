@@ -313,7 +313,7 @@
       next one 0.1 s later renews the lease. BEST_EFFORT, depth 1 (data-sharing by default, the
       type is plain): in 2.9 a RELIABLE write costs the service loop ~10 heap allocations
       (StatefulWriter internals) and every take an ACKNACK through the SHM transport (3 more),
-      which would break the loops' zero-allocation budget (issue 4).
+      which would break the loops' zero-allocation budget.
     -->
     <data_writer profile_name="heartbeat">
       <topic>

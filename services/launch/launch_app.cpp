@@ -95,7 +95,7 @@ std::set<std::string> held_shm_files() {
 
 /// A service killed by a signal, or one that stopped after a lost Fast DDS thread (it must not
 /// delete its entities, dds/thread_fault.hpp), leaves its Fast DDS files behind (segments, port
-/// files, their semaphores, data-sharing pools: notes/fastdds-2.9.md pitfall 6); so does a
+/// files, their semaphores, data-sharing pools: docs/fastdds-notes.md §6); so does a
 /// clean peer whose port a killed one still referenced. Once every service has ended, the files
 /// any of them held and no live process holds are removed: by name, so that nothing of another
 /// run on this machine is touched (a file another process maps is held).

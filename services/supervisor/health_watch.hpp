@@ -33,7 +33,7 @@ class HealthWatch {
   static constexpr std::array<dds::ServiceId, 3> kWatched{
       dds::ServiceId::kPlant, dds::ServiceId::kSensors, dds::ServiceId::kController};
 
-  /// One heartbeat reader per watched service (one reader per topic: notes of Fast DDS 2.9),
+  /// One heartbeat reader per watched service (one reader per topic: docs/fastdds-notes.md §5),
   /// attached to `ws`; heartbeats taken go to `heartbeats` as well.
   HealthWatch(dds::Participant& p, dds::WaitSet& ws, spdlog::logger& log, HeartbeatLog& heartbeats,
               double silence_s);

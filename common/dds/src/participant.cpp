@@ -141,7 +141,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
         "--discovery-server), which is encrypted");
   }
   // The qos is the profile's (transports, discovery) plus the security properties; it is passed
-  // whole, so the XML default profile plays no part (pitfall 4).
+  // whole, so the XML default profile plays no part (docs/fastdds-notes.md §4).
   apply_security(options_.security, qos);
   listener_.on_refused = options_.on_refused;
   install_thread_fault_guard();  // before Fast DDS starts its threads

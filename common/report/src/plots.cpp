@@ -13,7 +13,7 @@ extern char** environ;
 namespace heli::report {
 
 // Debian's matplotlib lives with the system interpreter; a pyenv or venv python on PATH may
-// lack it, so the path is fixed (DEVELOPERS.md).
+// lack it, so the path is fixed (the README's stack: python3-matplotlib with /usr/bin/python3).
 constexpr const char* kPython = "/usr/bin/python3";
 
 int run_python_script(const char* env_override, const std::string& compiled_in,

@@ -51,7 +51,8 @@ TEST(QosStatus,
   PlantWriter w(p, kTopicPlantState, kQosLoopStream, kLoopDeadlineS);
   PlantReader r(p, kTopicPlantState, kQosLoopStream, kLoopDeadlineS);
   ASSERT_TRUE(wait_until([&] { return w.matched() > 0 && r.matched() > 0; }));
-  // ... and samples flowing at 1 kHz (reader deadlines start with the first sample, pitfall 3)
+  // ... and samples flowing at 1 kHz (reader deadlines start with the first sample,
+  // docs/fastdds-notes.md §3)
   msg::PlantState m;
   for (int i = 1; i <= kSamplesBeforeSilence; ++i) {
     stamp(m, static_cast<std::uint64_t>(i));

@@ -73,9 +73,9 @@ TEST_F(HilLinearPlant,
     EXPECT_LT(c.at("settling_time_s").get<double>(), 3.0) << ch;
     EXPECT_LT(c.at("steady_state_error_deg").get<double>(), 0.5) << ch;
   }
-  // ... and the controller's failsafe hold, if a scheduling hiccup of this shared machine ever
-  // starved it of sensor samples for 25 ms (seen once in 2026-12 CI while the compose test built
-  // its image), was released every time it was entered: a count, not a timing.
+  // ... and the controller's failsafe hold, if a scheduling hiccup of a shared machine ever
+  // starves it of sensor samples for 25 ms (a test building a container image next to it can),
+  // was released every time it was entered: a count, not a timing.
   const std::string ctl = slurp(out / "controller.log");
   std::size_t entered = 0;
   std::size_t released = 0;

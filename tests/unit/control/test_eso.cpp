@@ -73,7 +73,8 @@ TEST(ExtendedStateObserver, GivenPaperNleso_WhenObservingDoubleIntegrator_ThenLi
 
 TEST(ExtendedStateObserver, GivenTunedRangeLinearEso_WhenObservingDoubleIntegrator_ThenConverges) {
   // GIVEN linear ESOs across the tuned preset's range, omega0 = 40..80 rad/s
-  //       (deploy/config/controller/tuned.yaml ships 40; unit.config.control_yaml runs the file)
+  //       (the preset rule; deploy/config/controller/tuned.yaml itself ships 200 and 120, which
+  //       unit.config.control_yaml loads)
   for (double omega0 : {40.0, 60.0, 80.0}) {
     const EsoParams p = linear_eso_from_bandwidth(omega0);
     validate(p, kH);

@@ -15,6 +15,8 @@ namespace heli::config {
 ///   rule: paper              # optional: derive everything from h (paper section 4.1) and list
 ///                            # no channels (literal_paper_sign: true beside it reproduces
 ///                            # defect 1); otherwise roll, pitch and yaw are all required:
+///   rotor_rate_compensation: true            # optional (false): cancel the rotor's flap-back
+///                                            # with the measured body rates (needs the gyro)
 ///   roll:
 ///     td: {r: 10, h_s: 0.001}                  # h_s optional (fhan filter step, default h)
 ///     eso: {type: linear, omega0: 60, b0: 1}   # or beta1/beta2/beta3 instead of omega0
@@ -24,6 +26,8 @@ namespace heli::config {
 ///     nlsef: {type: fhan, r1: .., h1_s: .., c: 1}   # c optional (1)
 ///     u_limit: 200                             # |U| clamp [rad/s^2]
 ///     reference_feedforward: true              # optional (false = eq 23)
+///     input_lag_s: 0.125                       # optional (0): the actuator lag [s] the ESO
+///                                              # and the reference model assume (rotor + servo)
 ///   (every nlsef also accepts literal_paper_sign: true, which diverges: defect 1.)
 ///
 /// Unknown keys are refused. The result is validated with heli::control::validate. Throws

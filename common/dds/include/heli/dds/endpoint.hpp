@@ -3,9 +3,10 @@
 // (deploy/dds/profiles.xml: loop_stream, latched, heartbeat) plus an optional deadline override.
 //
 // Every writer has its own DataWriterListener: in 2.9.1 a missed deadline on a writer without
-// one falls through to the publisher/participant listener and crashes (pitfall 1, fixed only in
-// 2.9.2). Listener callbacks run on the participant's one listener thread; they only bump
-// atomic counters (pitfall 9: keep callbacks short, create or delete nothing in them).
+// one falls through to the publisher/participant listener and crashes (docs/fastdds-notes.md §1,
+// fixed only in 2.9.2). Listener callbacks run on the participant's one listener thread; they only
+// bump atomic counters (docs/fastdds-notes.md §9: keep callbacks short, create or delete nothing in
+// them).
 #include <atomic>
 #include <cstdint>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -168,10 +169,10 @@ class Writer {
               deadline_s) {}
 
   /// Publishes one sample. False if Fast DDS refused it (counted). May block up to the
-  /// reliability max_blocking_time (pitfall 7). Heap allocations on the calling thread (2.9,
-  /// measured): none when every matched reader is served by data-sharing and the writer is
-  /// BEST_EFFORT; 3 per write when a reader is served by the SHM transport (data-sharing off
-  /// at either end, e.g. loop_stream_copy); ~10 for a RELIABLE writer, whatever the delivery.
+  /// reliability max_blocking_time (docs/fastdds-notes.md §7). Heap allocations on the calling
+  /// thread (2.9, measured): none when every matched reader is served by data-sharing and the
+  /// writer is BEST_EFFORT; 3 per write when a reader is served by the SHM transport (data-sharing
+  /// off at either end, e.g. loop_stream_copy); ~10 for a RELIABLE writer, whatever the delivery.
   bool write(const Msg& m) noexcept {
     // DataWriter::write takes void* in 2.9 although it only reads the sample.
     return core_.write(const_cast<Msg*>(&m));

@@ -1,11 +1,12 @@
 #pragma once
-// One DomainParticipant per process (notes/fastdds-2.9.md, pitfall 9: one listener thread and
+// One DomainParticipant per process (docs/fastdds-notes.md §9: one listener thread and
 // one event thread per participant; CPU grows with participants), created from a named XML
 // participant profile, with its one Publisher, one Subscriber and the topics.
 //
-// Trap avoided (pitfall 4): the XML is loaded explicitly with load_XML_profiles_file (once per
-// file and process: loading a file twice is an error in 2.9) and the participant is created with
-// create_participant_with_profile; FASTRTPS_DEFAULT_PROFILES_FILE is never relied upon.
+// Trap avoided (docs/fastdds-notes.md §4): the XML is loaded explicitly with load_XML_profiles_file
+// (once per file and process: loading a file twice is an error in 2.9) and the participant is
+// created with create_participant_with_profile; FASTRTPS_DEFAULT_PROFILES_FILE is never relied
+// upon.
 #include <atomic>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -92,7 +93,8 @@ class Participant {
   /// message when the profile is unknown or creation fails.
   explicit Participant(const ParticipantOptions& options);
   /// Deletes every endpoint still alive, then delete_contained_entities() and delete_participant():
-  /// a clean exit leaves no fastrtps_* / fast_datasharing_* files in /dev/shm (pitfall 6).
+  /// a clean exit leaves no fastrtps_* / fast_datasharing_* files in /dev/shm
+  /// (docs/fastdds-notes.md §6).
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -121,7 +123,8 @@ class Participant {
 
  private:
   /// Reports DDS-Security's verdict on each remote participant (Fast DDS calls it whatever the
-  /// status mask; every writer and reader keeps its own listener for the rest, pitfall 1).
+  /// status mask; every writer and reader keeps its own listener for the rest,
+  /// docs/fastdds-notes.md §1).
   struct Listener : eprosima::fastdds::dds::DomainParticipantListener {
     void onParticipantAuthentication(
         eprosima::fastdds::dds::DomainParticipant* participant,

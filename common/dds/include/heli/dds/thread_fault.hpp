@@ -6,8 +6,8 @@
 // process's data-sharing listener thread (DataSharingListener::run) times out on the lock after
 // 1 s (boost.interprocess, BOOST_INTERPROCESS_TIMEOUT_WHEN_LOCKING) and 2.9.1 does not catch the
 // exception there (later Fast DDS releases do): std::terminate aborts the reader's process, e.g.
-// the supervisor 1 s after it failed safe on a killed controller (CI, 2026-12-16: exit 134,
-// no summary.json). Our own writes already catch the same exception (WriterCore::write).
+// the supervisor 1 s after it failed safe on a killed controller (exit 134, no summary.json).
+// Our own writes already catch the same exception (WriterCore::write).
 //
 // The guard is a std::terminate handler. For an exception of boost::interprocess thrown in a
 // thread of Fast DDS it records the fault, asks the process to stop as SIGTERM does (the

@@ -53,10 +53,10 @@ constexpr double kControllerTelemetryRateHz = 1000.0;
 constexpr double kHeartbeatRateHz = 10.0;
 
 /// The floor of every deadline [s]: Fast DDS 2.9 truncates deadline timers to whole
-/// milliseconds, so shorter deadlines raise false alarms (notes/fastdds-2.9.md, pitfall 2).
+/// milliseconds, so shorter deadlines raise false alarms (docs/fastdds-notes.md §2).
 constexpr double kMinDeadlineS = 0.005;
 /// Periods a loop topic may miss before its deadline fires: one late sample is jitter, two are
-/// a stall (pitfall 2: keep deadlines >= 2 periods).
+/// a stall (docs/fastdds-notes.md §2: keep deadlines >= 2 periods).
 constexpr double kDeadlinePeriods = 2.0;
 
 /// Deadline [s] for a topic published at rate_hz [Hz] (> 0): max(2 periods, 5 ms).

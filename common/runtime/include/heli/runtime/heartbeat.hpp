@@ -2,7 +2,7 @@
 // The heartbeat of one service: its own topic (heli/heartbeat/<service>), QoS "heartbeat"
 // (MANUAL_BY_TOPIC liveliness, 0.5 s lease: every write renews it), written at
 // dds::kHeartbeatRateHz from the service's own loop, so that a stalled loop also stops the
-// heartbeat (notes/fastdds-2.9.md, supervisor patterns and pitfall 5).
+// heartbeat (docs/fastdds-notes.md §5).
 #include <cstdint>
 #include <memory>
 

@@ -3,7 +3,7 @@
 // newest valid command of this process's run (commands with another run_id are ignored and
 // counted; invalid ones are rejected and counted), and watches the supervisor's heartbeat: once
 // seen, its loss (liveliness lost on the 0.5 s lease, or silent for kSupervisorSilenceS: the
-// steady-clock backstop of notes/fastdds-2.9.md pitfall 5) stops the service as mode=stop would,
+// steady-clock backstop of docs/fastdds-notes.md §5) stops the service as mode=stop would,
 // and the service exits kExitSupervisorLost. No service flies on without its supervisor.
 // It also guards the run's single writers (heli/runtime/single_writer.hpp): a second writer on
 // the mode topic, the supervisor's heartbeat or a loop topic the service reads stops the service
@@ -71,7 +71,8 @@ class ModeFollower {
 
  private:
   std::unique_ptr<ModeReader> reader_;
-  std::unique_ptr<HeartbeatReader> supervisor_;  // one reader on the topic (pitfall 5)
+  std::unique_ptr<HeartbeatReader>
+      supervisor_;  // one reader on the topic (docs/fastdds-notes.md §5)
   msg::Heartbeat heartbeat_scratch_{};
   bool supervisor_seen_{false};
   std::int64_t supervisor_last_ns_{0};
