@@ -11,4 +11,19 @@ namespace heli::tools {
 std::shared_ptr<spdlog::logger> make_cli_logger(const std::string& name,
                                                 const std::string& log_file, bool quiet);
 
+/// One log line per criterion of a run (sim::RunSummary::criteria): its value and pass (info)
+/// or FAIL (warning), as heli-sim and heli-supervisor both report them.
+template <typename Criteria>
+void log_criteria(spdlog::logger& log, const Criteria& criteria) {
+  for (const auto& cr : criteria) {
+    if (cr.pass) {
+      log.info("criterion {}.{} <= {}: {:.4g} pass", cr.criterion.channel, cr.criterion.metric,
+               cr.criterion.max, cr.value);
+    } else {
+      log.warn("criterion {}.{} <= {}: {:.4g} FAIL", cr.criterion.channel, cr.criterion.metric,
+               cr.criterion.max, cr.value);
+    }
+  }
+}
+
 }  // namespace heli::tools

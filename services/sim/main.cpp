@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -52,30 +54,33 @@ class StreamedRows : public heli::sim::RowSink {
   heli::report::StreamWriter& writer_;
 };
 
-}  // namespace
+struct SimOptions {
+  std::string scenario_file;
+  std::string out_dir;
+  std::string preset;
+  bool no_plots{false};
+  std::optional<std::uint64_t> sensor_seed;
+  bool quiet{false};
+};
 
-int main(int argc, char** argv) {
+/// The command line; a return code when the process is to end here.
+std::optional<int> parse(int argc, char** argv, SimOptions& o) {
   CLI::App app{
       "heli-sim: closed-loop attitude simulation of a small unmanned helicopter with the\n"
       "three-channel ADRC (plant + sensors + controller in one process, deterministic).\n"
       "Writes OUT/timeseries.csv (SI units in every column name), OUT/summary.json\n"
       "(per-channel tracking metrics in degrees and seconds), OUT/*.png and OUT/heli-sim.log."};
-  std::string scenario_file;
-  std::string out_dir;
-  std::string preset;
-  bool no_plots = false;
   long long sensor_seed = 0;  // signed: CLI11 would wrap "-1" into 2^64 - 1 for an unsigned
-  bool quiet = false;
-  app.add_option("--scenario", scenario_file, "scenario YAML, e.g. deploy/scenarios/paper.yaml")
+  app.add_option("--scenario", o.scenario_file, "scenario YAML, e.g. deploy/scenarios/paper.yaml")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "output folder (created if missing)")->required();
-  app.add_option("--preset", preset,
+  app.add_option("--out", o.out_dir, "output folder (created if missing)")->required();
+  app.add_option("--preset", o.preset,
                  "controller preset replacing the scenario's: a name (paper, tuned) or a file");
   app.add_option("--sensor-seed", sensor_seed,
                  "replace the sensor file's RNG seed (same seed: bit-identical run)");
-  app.add_flag("--no-plots", no_plots, "skip the PNG plots");
-  app.add_flag("-q,--quiet", quiet, "only warnings and errors on the terminal");
+  app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
+  app.add_flag("-q,--quiet", o.quiet, "only warnings and errors on the terminal");
   app.footer(
       "Exit codes: 0 run completed and met the scenario's criteria; 1 bad input (the message\n"
       "names file, field, value and what is accepted); 3 diverged or missed a criterion;\n"
@@ -86,20 +91,91 @@ int main(int argc, char** argv) {
                  std::numeric_limits<long long>::max());
     return kExitConfig;
   }
+  if (app.count("--sensor-seed") > 0) o.sensor_seed = static_cast<std::uint64_t>(sensor_seed);
+  return std::nullopt;
+}
 
+/// Loads the run's inputs and configures `loop`; false (logged) on bad input.
+bool configure(const SimOptions& o, spdlog::logger& log, heli::sim::ClosedLoop& loop) {
+  try {
+    heli::run::RunInputs inputs = heli::config::load_run_inputs(o.scenario_file, o.preset);
+    if (o.sensor_seed) inputs.sensors.seed = *o.sensor_seed;
+    log.info("scenario '{}' ({}): {:.1f} s, plant {:.0f} Hz, controller {:.0f} Hz",
+             inputs.scenario.name, o.scenario_file, inputs.scenario.duration_s,
+             inputs.scenario.plant_rate_hz, inputs.scenario.controller_rate_hz);
+    log.info("plant: {}; controller's model: {}; sensors: {}", inputs.scenario.helicopter_file,
+             inputs.scenario.nominal_helicopter_file, inputs.scenario.sensors_file);
+    log.info("controller preset '{}' ({}); sensor seed {}", inputs.controller.preset_name(),
+             inputs.scenario.controller_file, inputs.sensors.seed);
+    loop.configure(inputs);
+  } catch (const std::exception& e) {
+    log.error("{}", e.what());
+    return false;
+  }
+  const auto& trim = loop.plant_trim();
+  log.info(
+      "hover trim: collective {:.3f} deg, lon {:.3f} deg, lat {:.3f} deg, pedal {:.3f} deg, "
+      "roll {:.3f} deg, pitch {:.3f} deg (residual {:.1e}, {} iterations)",
+      heli::math::rad_to_deg(trim.command.collective_rad),
+      heli::math::rad_to_deg(trim.command.lon_cyclic_rad),
+      heli::math::rad_to_deg(trim.command.lat_cyclic_rad),
+      heli::math::rad_to_deg(trim.command.pedal_rad),
+      heli::math::rad_to_deg(trim.attitude.roll_rad),
+      heli::math::rad_to_deg(trim.attitude.pitch_rad), trim.max_residual, trim.iterations);
+  return true;
+}
+
+/// Flies the whole run with a progress bar; the wall time [s].
+double fly(heli::sim::ClosedLoop& loop, heli::report::StreamWriter& writer, bool quiet) {
+  heli::tools::ProgressBar bar(loop.total_steps(), !quiet && heli::tools::stderr_is_terminal());
+  const heli::run::RunTiming& timing = loop.timing();
+  const std::uint64_t stride = std::max<std::uint64_t>(1, loop.total_steps() / 200);
+  const auto t0 = std::chrono::steady_clock::now();
+  writer.start();
+  while (loop.step()) {
+    if (writer.failed()) break;  // results cannot be written: stop flying, keep what is there
+    if (loop.steps_done() % stride == 0) {
+      bar.update(loop.steps_done(), timing.time_s(loop.steps_done()));
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  bar.update(loop.total_steps(), timing.time_s(loop.steps_done()));
+  bar.finish();
+  return wall;
+}
+
+/// The run's results in the log: per channel, then each criterion.
+void log_results(spdlog::logger& log, const heli::sim::RunSummary& summary) {
+  for (std::size_t c = 0; c < heli::scenario::kChannelCount; ++c) {
+    const auto& ch = summary.channels[c];
+    log.info("{:>5}: RMS error {:.3f} deg, max {:.3f} deg, ESO RMS {:.3f} deg{}",
+             heli::scenario::kChannelNames[c], ch.rms_error_deg, ch.max_error_deg,
+             ch.eso_rms_error_deg,
+             ch.has_step ? fmt::format(", first step: overshoot {:.2f} %, settling {:.3f} s",
+                                       ch.first_step.overshoot_pct, ch.first_step.settling_time_s)
+                         : std::string());
+  }
+  heli::tools::log_criteria(log, summary.criteria);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  SimOptions o;
+  if (const auto rc = parse(argc, argv, o)) return *rc;
   std::shared_ptr<spdlog::logger> log;
   try {
     std::vector<std::string> owned = heli::report::run_result_files();
     owned.emplace_back(kLogFile);
-    heli::report::prepare_out_dir(out_dir, owned);
-    log = heli::tools::make_cli_logger("heli-sim",
-                                       (std::filesystem::path(out_dir) / kLogFile).string(), quiet);
+    heli::report::prepare_out_dir(o.out_dir, owned);
+    log = heli::tools::make_cli_logger(
+        "heli-sim", (std::filesystem::path(o.out_dir) / kLogFile).string(), o.quiet);
   } catch (const std::exception& e) {  // OutputError, or spdlog's when the log cannot be opened
     std::fprintf(stderr, "heli-sim: --out: %s\n", e.what());
     return kExitOutput;
   }
 
-  const std::filesystem::path out(out_dir);
+  const std::filesystem::path out(o.out_dir);
   heli::sim::ClosedLoop loop;
   heli::report::StreamWriter writer;
   std::unique_ptr<heli::report::TimeseriesSink> rows;
@@ -112,97 +188,37 @@ int main(int argc, char** argv) {
   StreamedRows streamed(*rows, writer);
   writer.add(*rows);
   loop.set_row_sink(&streamed);
-  try {
-    heli::run::RunInputs inputs = heli::config::load_run_inputs(scenario_file, preset);
-    if (app.count("--sensor-seed") > 0)
-      inputs.sensors.seed = static_cast<std::uint64_t>(sensor_seed);
-    log->info("scenario '{}' ({}): {:.1f} s, plant {:.0f} Hz, controller {:.0f} Hz",
-              inputs.scenario.name, scenario_file, inputs.scenario.duration_s,
-              inputs.scenario.plant_rate_hz, inputs.scenario.controller_rate_hz);
-    log->info("plant: {}; controller's model: {}; sensors: {}", inputs.scenario.helicopter_file,
-              inputs.scenario.nominal_helicopter_file, inputs.scenario.sensors_file);
-    log->info("controller preset '{}' ({}); sensor seed {}", inputs.controller.preset_name(),
-              inputs.scenario.controller_file, inputs.sensors.seed);
-    loop.configure(inputs);
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
+  if (!configure(o, *log, loop)) {
     // Nothing flew: the recording's file (opened before, so the loop holds no rows) goes too.
     std::error_code ec;
     std::filesystem::remove(out / "timeseries.csv", ec);
     return kExitConfig;
   }
-  const auto& trim = loop.plant_trim();
-  log->info(
-      "hover trim: collective {:.3f} deg, lon {:.3f} deg, lat {:.3f} deg, pedal {:.3f} deg, "
-      "roll {:.3f} deg, pitch {:.3f} deg (residual {:.1e}, {} iterations)",
-      heli::math::rad_to_deg(trim.command.collective_rad),
-      heli::math::rad_to_deg(trim.command.lon_cyclic_rad),
-      heli::math::rad_to_deg(trim.command.lat_cyclic_rad),
-      heli::math::rad_to_deg(trim.command.pedal_rad),
-      heli::math::rad_to_deg(trim.attitude.roll_rad),
-      heli::math::rad_to_deg(trim.attitude.pitch_rad), trim.max_residual, trim.iterations);
-
-  heli::tools::ProgressBar bar(loop.total_steps(), !quiet && heli::tools::stderr_is_terminal());
-  const double dt = 1.0 / loop.inputs().scenario.plant_rate_hz;
-  const std::uint64_t stride = std::max<std::uint64_t>(1, loop.total_steps() / 200);
-  const auto t0 = std::chrono::steady_clock::now();
-  writer.start();
-  while (loop.step()) {
-    if (writer.failed()) break;  // results cannot be written: stop flying, keep what is there
-    if (loop.steps_done() % stride == 0) {
-      bar.update(loop.steps_done(), static_cast<double>(loop.steps_done()) * dt);
-    }
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  bar.update(loop.total_steps(), static_cast<double>(loop.steps_done()) * dt);
-  bar.finish();
-
+  const double wall = fly(loop, writer, o.quiet);
   if (const std::string err = writer.finish(); !err.empty()) {
     log->error("{} (stopped at t = {:.3f} s; the rows before are in timeseries.csv)", err,
-               static_cast<double>(loop.steps_done()) * dt);
+               loop.timing().time_s(loop.steps_done()));
     return kExitOutput;
   }
   heli::sim::RunSummary summary;
   try {
     summary = heli::sim::summarise(loop, rows->series(), wall);
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return kExitOutput;
-  }
-  if (loop.status() == heli::sim::RunStatus::kDiverged) {
-    log->error("run diverged at t = {:.3f} s: {}", loop.divergence_time_s(),
-               loop.divergence_reason());
-  }
-  log->info("simulated {:.2f} s in {:.3f} s wall ({:.0f}x real time)", summary.sim_time_s, wall,
-            wall > 0 ? summary.sim_time_s / wall : 0.0);
-
-  try {
+    if (loop.status() == heli::sim::RunStatus::kDiverged) {
+      log->error("run diverged at t = {:.3f} s: {}", loop.divergence_time_s(),
+                 loop.divergence_reason());
+    }
+    log->info("simulated {:.2f} s in {:.3f} s wall ({:.0f}x real time)", summary.sim_time_s, wall,
+              wall > 0 ? summary.sim_time_s / wall : 0.0);
     heli::report::write_json((out / "summary.json").string(),
                              heli::report::summary_to_json(summary));
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return kExitOutput;
   }
-  for (std::size_t c = 0; c < heli::scenario::kChannelCount; ++c) {
-    const auto& ch = summary.channels[c];
-    log->info("{:>5}: RMS error {:.3f} deg, max {:.3f} deg, ESO RMS {:.3f} deg{}",
-              heli::scenario::kChannelNames[c], ch.rms_error_deg, ch.max_error_deg,
-              ch.eso_rms_error_deg,
-              ch.has_step ? fmt::format(", first step: overshoot {:.2f} %, settling {:.3f} s",
-                                        ch.first_step.overshoot_pct, ch.first_step.settling_time_s)
-                          : std::string());
-  }
-  for (const auto& cr : summary.criteria) {
-    (cr.pass ? log->info("criterion {}.{} <= {}: {:.4g} pass", cr.criterion.channel,
-                         cr.criterion.metric, cr.criterion.max, cr.value)
-             : log->warn("criterion {}.{} <= {}: {:.4g} FAIL", cr.criterion.channel,
-                         cr.criterion.metric, cr.criterion.max, cr.value));
-  }
-  if (!no_plots) {
+  log_results(*log, summary);
+  if (!o.no_plots) {
     std::string err;
-    if (heli::report::write_plots(out.string(), err) != 0) {
-      log->warn("plots not written: {}", err);
-    }
+    if (heli::report::write_plots(out.string(), err) != 0) log->warn("plots not written: {}", err);
   }
   log->info("results in {}/ ({}, {})", out.string(),
             heli::report::existing_files(out.string(), heli::report::run_result_files()), kLogFile);

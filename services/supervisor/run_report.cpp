@@ -55,16 +55,4 @@ void log_topic_figures(spdlog::logger& log, const Recorder& r) {
   }
 }
 
-void log_criteria(spdlog::logger& log, const sim::RunSummary& s) {
-  for (const auto& cr : s.criteria) {
-    if (cr.pass) {
-      log.info("criterion {}.{} <= {}: {:.4g} pass", cr.criterion.channel, cr.criterion.metric,
-               cr.criterion.max, cr.value);
-    } else {
-      log.warn("criterion {}.{} <= {}: {:.4g} FAIL", cr.criterion.channel, cr.criterion.metric,
-               cr.criterion.max, cr.value);
-    }
-  }
-}
-
 }  // namespace heli::supervisor

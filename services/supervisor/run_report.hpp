@@ -1,7 +1,6 @@
 #pragma once
 // What the supervisor reports of a recorded run besides the summary's metrics: the loop topics'
-// figures (summary.json "timing".topics and one log line per topic) and each criterion's
-// verdict in the log.
+// figures (summary.json "timing".topics and one log line per topic).
 #include <spdlog/logger.h>
 
 #include <cstdint>
@@ -25,8 +24,5 @@ nlohmann::json timing_json(const Recorder& r, const char* clock, std::uint64_t e
 
 /// One log line per loop topic with the same figures.
 void log_topic_figures(spdlog::logger& log, const Recorder& r);
-
-/// One log line per criterion: its value and pass (info) or FAIL (warning).
-void log_criteria(spdlog::logger& log, const sim::RunSummary& s);
 
 }  // namespace heli::supervisor

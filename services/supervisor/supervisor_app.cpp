@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_log.hpp"
 #include "heli/config/run_yaml.hpp"
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/thread_fault.hpp"
@@ -405,7 +406,7 @@ int Supervisor::write_outputs() {
     log_->error("{}", e.what());
     return runtime::kExitOutput;
   }
-  log_criteria(*log_, summary);
+  tools::log_criteria(*log_, summary.criteria);
   if (!output_error_.empty()) {
     log_->error("results incomplete: {}; timeseries.csv holds the {} rows written before",
                 output_error_, timeseries_->rows_written());
