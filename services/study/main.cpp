@@ -7,7 +7,10 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "cli_log.hpp"
 #include "cli_parse.hpp"
@@ -25,9 +28,18 @@ constexpr int kExitOutput = 4;      // results could not be written
 constexpr int kProgressSteps = 10;  // log lines over a study: every 10 %
 constexpr const char* kLogFile = "heli-study.log";
 
-}  // namespace
+struct StudyOptions {
+  std::string study_file = std::string(HELI_DEPLOY_DIR) + "/study/default.yaml";
+  std::string out_dir;
+  int runs{0};
+  unsigned jobs{std::max(1u, std::thread::hardware_concurrency())};
+  std::string publish;
+  bool no_plots{false};
+  bool quiet{false};
+};
 
-int main(int argc, char** argv) {
+/// The command line; a return code when the process is to end here.
+std::optional<int> parse(int argc, char** argv, StudyOptions& o) {
   CLI::App app{
       "heli-study: control-quality study. Flies every controller of the study file (ADRC\n"
       "presets and the PID / linear-ADRC baselines) through every cell (a scenario and one\n"
@@ -36,42 +48,65 @@ int main(int argc, char** argv) {
       "(tables of mean ± std, the targets judged, figures), OUT/runs.csv (one row per run),\n"
       "OUT/stats.json, OUT/series/ (run 0 of the figures' cells), OUT/figures/*.png,\n"
       "OUT/heli-study.log. OUT/figures and OUT/series are replaced on every run."};
-  std::string study_file = std::string(HELI_DEPLOY_DIR) + "/study/default.yaml";
-  std::string out_dir;
-  int runs = 0;
-  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
-  std::string publish;
-  bool no_plots = false;
-  bool quiet = false;
-  app.add_option("--study", study_file, "study YAML")
+  app.add_option("--study", o.study_file, "study YAML")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "output folder (created if missing)")->required();
-  app.add_option("--runs", runs, "replace the file's runs_per_cell (e.g. 3 for a quick look)")
+  app.add_option("--out", o.out_dir, "output folder (created if missing)")->required();
+  app.add_option("--runs", o.runs, "replace the file's runs_per_cell (e.g. 3 for a quick look)")
       ->check(CLI::Range(1, 100000));
-  app.add_option("--jobs", jobs, "parallel runs (default: the cores)")
+  app.add_option("--jobs", o.jobs, "parallel runs (default: the cores)")
       ->capture_default_str()
       ->check(CLI::Range(1u, 256u));
-  app.add_option("--publish", publish,
+  app.add_option("--publish", o.publish,
                  "also write the report to this .md file, its figures to a folder of the same "
                  "name beside it (docs/control-study.md -> docs/control-study/*.png)");
-  app.add_flag("--no-plots", no_plots, "skip the PNG figures");
-  app.add_flag("-q,--quiet", quiet, "only warnings and errors on the terminal");
+  app.add_flag("--no-plots", o.no_plots, "skip the PNG figures");
+  app.add_flag("-q,--quiet", o.quiet, "only warnings and errors on the terminal");
   app.footer(
       "Exit codes: 0 study done (the report says whether the targets were met); 1 bad input\n"
       "(the message names file, field, value and what is accepted); 2 a run could not be set\n"
       "up; 4 results could not be written.");
-  if (const auto rc = heli::tools::parse_command_line(app, argc, argv)) return *rc;
+  return heli::tools::parse_command_line(app, argc, argv);
+}
 
-  const std::filesystem::path out(out_dir);
+/// The report and its pictures at `publish` (runs.csv, stats.json and series/ stay in `out`).
+void publish_report(const std::filesystem::path& out, const std::string& publish,
+                    const heli::study::StudyPlan& plan, const heli::study::StudyStats& stats,
+                    const heli::study::StudyInfo& info, const std::vector<std::string>& figures,
+                    spdlog::logger& log) {
+  const std::filesystem::path md(publish);
+  const std::filesystem::path fig_dir = md.parent_path() / md.stem();
+  std::vector<std::string> published;
+  std::filesystem::create_directories(fig_dir);
+  // Only this study's figures beside the report: earlier PNGs go, nothing else is touched.
+  for (const auto& e : std::filesystem::directory_iterator(fig_dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".png") std::filesystem::remove(e);
+  }
+  for (const std::string& f : figures) {
+    const std::filesystem::path src = out / f;
+    if (!std::filesystem::exists(src)) continue;
+    std::filesystem::copy_file(src, fig_dir / src.filename(),
+                               std::filesystem::copy_options::overwrite_existing);
+    published.push_back((std::filesystem::path(md.stem()) / src.filename()).string());
+  }
+  heli::study::write_report(publish, plan, stats, info, published);
+  log.info("published: {} and {} figures in {}/", publish, published.size(), fig_dir.string());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  StudyOptions o;
+  if (const auto rc = parse(argc, argv, o)) return *rc;
+  const std::filesystem::path out(o.out_dir);
   std::shared_ptr<spdlog::logger> log;
   try {
     // An earlier study's report, tables, figures and recordings go before this one flies: a
     // study that fails part-way leaves only its own files.
-    heli::report::prepare_out_dir(out_dir, {"runs.csv", "stats.json", "report.md", kLogFile});
+    heli::report::prepare_out_dir(o.out_dir, {"runs.csv", "stats.json", "report.md", kLogFile});
     std::filesystem::remove_all(out / "figures");
     std::filesystem::remove_all(out / "series");
-    log = heli::tools::make_cli_logger("heli-study", (out / kLogFile).string(), quiet);
+    log = heli::tools::make_cli_logger("heli-study", (out / kLogFile).string(), o.quiet);
   } catch (const std::exception& e) {  // OutputError, filesystem_error, or spdlog's
     std::fprintf(stderr, "heli-study: --out: %s\n", e.what());
     return kExitOutput;
@@ -80,8 +115,8 @@ int main(int argc, char** argv) {
   heli::study::StudyPlan plan;
   std::vector<std::vector<heli::run::RunInputs>> prepared;
   try {
-    plan = heli::study::load_plan(study_file);
-    if (runs > 0) plan.runs_per_cell = runs;
+    plan = heli::study::load_plan(o.study_file);
+    if (o.runs > 0) plan.runs_per_cell = o.runs;
     prepared = heli::study::prepare_all(plan);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
@@ -91,7 +126,7 @@ int main(int argc, char** argv) {
   std::string command = "build/bin/heli-study";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   log->info("study '{}' ({}): {} controllers, {} cells, {} runs on {} threads", plan.name,
-            plan.source_file, plan.controllers.size(), plan.cells.size(), specs.size(), jobs);
+            plan.source_file, plan.controllers.size(), plan.cells.size(), specs.size(), o.jobs);
 
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<heli::study::RunRecord> records;
@@ -99,7 +134,7 @@ int main(int argc, char** argv) {
   std::size_t next_report = 0;
   try {
     records = heli::study::run_all(
-        plan, prepared, specs, jobs, examples, [&](std::size_t done, std::size_t total) {
+        plan, prepared, specs, o.jobs, examples, [&](std::size_t done, std::size_t total) {
           if (done * kProgressSteps >= next_report * total) {
             const double s =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -119,7 +154,7 @@ int main(int argc, char** argv) {
 
   heli::study::StudyInfo info;
   info.command = command;
-  info.jobs = jobs;
+  info.jobs = o.jobs;
   info.wall_time_s = wall;
   info.total_runs = records.size();
   const heli::study::StudyStats stats = heli::study::aggregate(plan, records);
@@ -133,7 +168,7 @@ int main(int argc, char** argv) {
     return kExitOutput;
   }
   std::vector<std::string> figures;
-  if (!no_plots) {
+  if (!o.no_plots) {
     std::string err;
     if (heli::study::write_figures(out.string(), err) == 0) {
       figures = heli::study::figure_files(plan);
@@ -143,35 +178,18 @@ int main(int argc, char** argv) {
   }
   try {
     heli::study::write_report((out / "report.md").string(), plan, stats, info, figures);
+    log->info("report: {}", (out / "report.md").string());
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return kExitOutput;
   }
-  log->info("report: {}", (out / "report.md").string());
-  if (!publish.empty()) {
-    // The report and its pictures only: runs.csv, stats.json and series/ stay in --out.
-    const std::filesystem::path md(publish);
-    const std::filesystem::path fig_dir = md.parent_path() / md.stem();
-    std::vector<std::string> published;
+  if (!o.publish.empty()) {
     try {
-      std::filesystem::create_directories(fig_dir);
-      // Only this study's figures beside the report: earlier PNGs go, nothing else is touched.
-      for (const auto& e : std::filesystem::directory_iterator(fig_dir)) {
-        if (e.is_regular_file() && e.path().extension() == ".png") std::filesystem::remove(e);
-      }
-      for (const std::string& f : figures) {
-        const std::filesystem::path src = out / f;
-        if (!std::filesystem::exists(src)) continue;
-        std::filesystem::copy_file(src, fig_dir / src.filename(),
-                                   std::filesystem::copy_options::overwrite_existing);
-        published.push_back((std::filesystem::path(md.stem()) / src.filename()).string());
-      }
-      heli::study::write_report(publish, plan, stats, info, published);
+      publish_report(out, o.publish, plan, stats, info, figures, *log);
     } catch (const std::exception& e) {
-      log->error("--publish {}: {}", publish, e.what());
+      log->error("--publish {}: {}", o.publish, e.what());
       return kExitOutput;
     }
-    log->info("published: {} and {} figures in {}/", publish, published.size(), fig_dir.string());
   }
   return kExitOk;
 }
