@@ -2,7 +2,7 @@
 # ping-pong between two processes of this host, per transport and rate) and the distributed
 # system itself (heli-launch per transport, rate and clock mode, each service's loop probe),
 # compared in one run; plots with plot_bench.py.
-add_executable(heli-bench heli_bench.cpp ping_pong.cpp system_runs.cpp)
+add_executable(heli-bench heli_bench.cpp baseline_figures.cpp bench_md.cpp ping_pong.cpp system_runs.cpp)
 target_link_libraries(heli-bench PRIVATE heli_dds heli_runtime heli_probe heli_report heli_cli
                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(heli-bench PRIVATE
