@@ -6,7 +6,7 @@
 #include "fuzz_support.hpp"
 #include "heli/config/control_yaml.hpp"
 #include "heli/config/run_yaml.hpp"
-#include "heli/sim/closed_loop.hpp"
+#include "heli/run/controller_stage.hpp"
 
 namespace {
 

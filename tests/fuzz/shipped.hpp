@@ -8,8 +8,8 @@
 #include "heli/control/controller.hpp"
 #include "heli/model/plant.hpp"
 #include "heli/model/trim.hpp"
+#include "heli/run/controller_stage.hpp"
 #include "heli/sensors/sensor_suite.hpp"
-#include "heli/sim/closed_loop.hpp"
 
 namespace heli::fuzz {
 
