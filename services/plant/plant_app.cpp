@@ -34,7 +34,8 @@ PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::Service
   loop_.mode().guard_single_writer({{dds::kTopicActuatorCommand, &command_reader_.counters()}});
   timing_ = run::make_timing(inputs.scenario);
   plant_.configure(inputs, timing_);
-  controller_rate_hz_ = inputs.scenario.controller_rate_hz;
+  command_timeout_s_ =
+      kCommandTimeoutDeadlines * dds::deadline_for_rate(inputs.scenario.controller_rate_hz);
   command_ = plant_.trim().command;  // held until the first valid command arrives
   const std::size_t cap = runtime::channel_capacity(timing_.total_steps);
   hop_ = &probe_.add_channel("controller_to_plant",
@@ -237,8 +238,7 @@ int PlantApp::run_realtime() {
 
 void PlantApp::check_command_timeout(std::int64_t now_ns) noexcept {
   if (last_command_ns_ < 0 || done_) return;
-  const double timeout_s = kCommandTimeoutDeadlines * dds::deadline_for_rate(controller_rate_hz_);
-  const bool late = seconds_since(last_command_ns_, now_ns) > timeout_s;
+  const bool late = seconds_since(last_command_ns_, now_ns) > command_timeout_s_;
   if (late && !command_failsafe_) {
     command_failsafe_ = true;
     ++counters_.command_timeouts;
@@ -246,7 +246,7 @@ void PlantApp::check_command_timeout(std::int64_t now_ns) noexcept {
     loop_.log().warn(
         "plant: FAILSAFE no valid command for {:.1f} ms ({} deadlines) at step {}: "
         "holding the last command",
-        timeout_s * 1e3, kCommandTimeoutDeadlines, plant_.k());
+        command_timeout_s_ * 1e3, kCommandTimeoutDeadlines, plant_.k());
   } else if (!late && command_failsafe_) {
     command_failsafe_ = false;
     loop_.set_state(dds::ServiceState::kRunning);

@@ -100,7 +100,7 @@ class PlantApp {
   model::ActuatorCommand command_{};
   msg::PlantState state_msg_{};
   msg::ActuatorCommand command_msg_{};
-  double controller_rate_hz_{0.0};
+  double command_timeout_s_{0.025};  // kCommandTimeoutDeadlines command deadlines [s]
   std::uint64_t seq_{0};
   std::uint64_t last_command_seq_{0};
   std::int64_t last_command_ns_{-1};  // steady time the last valid command was taken [ns]
