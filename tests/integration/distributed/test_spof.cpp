@@ -265,7 +265,10 @@ class SinglePointFaults : public ::testing::Test {
     const std::string log = slurp(out_ / (service + ".log"));
     if (code == kExitRuntime && contains(log, "a Fast DDS thread")) return;
     EXPECT_EQ(code, kExitSupervisorLost) << service << "\n" << logs();
-    EXPECT_TRUE(contains(log, "FAILSAFE supervisor")) << service << "\n" << logs();
+    // Either of ModeFollower's two losses: the lease lapsed, or no heartbeat for 1 s (a
+    // service whose liveliness event came late, e.g. under a sanitizer, sees the second first).
+    EXPECT_TRUE(line_with_both(log, "FAILSAFE", "supervisor heartbeat")) << service << "\n"
+                                                                          << logs();
   }
 
   fs::path dir_, out_;
