@@ -268,7 +268,7 @@ class SinglePointFaults : public ::testing::Test {
     // Either of ModeFollower's two losses: the lease lapsed, or no heartbeat for 1 s (a
     // service whose liveliness event came late, e.g. under a sanitizer, sees the second first).
     EXPECT_TRUE(line_with_both(log, "FAILSAFE", "supervisor heartbeat")) << service << "\n"
-                                                                          << logs();
+                                                                         << logs();
   }
 
   fs::path dir_, out_;
