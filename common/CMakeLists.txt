@@ -1,4 +1,5 @@
 # Pure libraries: none of them links Fast DDS.
+add_subdirectory(util)       # heli_util: enum name tables (header-only, no domain)
 add_subdirectory(math)       # heli_math: rotations, quaternions, RK4
 add_subdirectory(model)      # heli_model: helicopter parameters, forces, dynamics, trim, disturbances
 add_subdirectory(linear_hover)  # heli_linear_hover: the independent linear hover model (HIL proof)

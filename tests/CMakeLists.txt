@@ -45,6 +45,7 @@ function(heli_add_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${name}")
 endfunction()
 
+add_subdirectory(unit/util)
 add_subdirectory(unit/math)
 add_subdirectory(unit/model)
 add_subdirectory(unit/linear_hover)

@@ -4,6 +4,6 @@ file(GLOB heli_config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_library(heli_config STATIC ${heli_config_sources})
 target_include_directories(heli_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(heli_config PUBLIC yaml-cpp heli_model heli_linear_hover heli_control heli_sensors heli_scenario)
-target_link_libraries(heli_config PUBLIC heli_run)
+target_link_libraries(heli_config PUBLIC heli_run heli_util)
 target_compile_definitions(heli_config PRIVATE HELI_DEPLOY_DIR="${HELI_DEPLOY_DIR}")
 heli_target_warnings(heli_config)

@@ -15,5 +15,5 @@ add_library(heli_control STATIC
   src/presets.cpp
   src/validate_util.cpp)
 target_include_directories(heli_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(heli_control PUBLIC heli_math)
+target_link_libraries(heli_control PUBLIC heli_math heli_util)
 heli_target_warnings(heli_control)

@@ -9,6 +9,6 @@ add_library(heli_dds STATIC
   src/thread_fault.cpp
   src/wait_set.cpp)
 target_include_directories(heli_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(heli_dds PUBLIC heli_idl heli_math heli_model heli_sensors heli_control
+target_link_libraries(heli_dds PUBLIC heli_idl heli_util heli_math heli_model heli_sensors heli_control
                       fastrtps fastcdr Threads::Threads)
 heli_target_warnings(heli_dds)

@@ -16,7 +16,7 @@ add_library(heli_runtime STATIC
   src/process.cpp
   src/security_material.cpp)
 target_include_directories(heli_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(heli_runtime PUBLIC heli_dds heli_config heli_sim heli_probe heli_report CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(heli_runtime PUBLIC heli_dds heli_config heli_probe heli_report heli_util CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(heli_runtime PRIVATE HELI_DEPLOY_DIR_DEFAULT="${HELI_DEPLOY_DIR}"
                            HELI_SECURITY_DIR_DEFAULT="${HELI_SECURITY_DIR}")
 heli_target_warnings(heli_runtime)

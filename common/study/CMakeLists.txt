@@ -3,7 +3,7 @@
 add_library(heli_study STATIC src/study.cpp src/plan_yaml.cpp src/study_report.cpp)
 target_include_directories(heli_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(heli_study PUBLIC heli_sim heli_config heli_report nlohmann_json::nlohmann_json
+target_link_libraries(heli_study PUBLIC heli_sim heli_config heli_report heli_util nlohmann_json::nlohmann_json
                                         Threads::Threads)
 target_compile_definitions(heli_study PRIVATE
   HELI_STUDY_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_study.py")

@@ -8,6 +8,7 @@
 #include "heli/dds/codes.hpp"
 #include "heli/dds/conversions.hpp"
 #include "heli/metrics/percentile.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::supervisor {
 namespace {
@@ -55,18 +56,14 @@ std::size_t ring_size(std::uint64_t window) {
 
 }  // namespace
 
+constexpr util::EnumName<LoopTopic> kLoopTopicNames[] = {
+    {LoopTopic::kPlantState, "plant_state"},
+    {LoopTopic::kSensorSample, "sensor_sample"},
+    {LoopTopic::kActuatorCommand, "actuator_command"},
+    {LoopTopic::kControllerTelemetry, "controller_telemetry"}};
+
 const char* to_string(LoopTopic t) noexcept {
-  switch (t) {
-    case LoopTopic::kPlantState:
-      return "plant_state";
-    case LoopTopic::kSensorSample:
-      return "sensor_sample";
-    case LoopTopic::kActuatorCommand:
-      return "actuator_command";
-    case LoopTopic::kControllerTelemetry:
-      return "controller_telemetry";
-  }
-  return "?";
+  return util::name_of(kLoopTopicNames, t);
 }
 
 PeriodFigures period_figures(const TopicTiming& t) {

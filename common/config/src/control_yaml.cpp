@@ -196,11 +196,10 @@ control::CascadedPidParams parse_pid_preset(const YamlNode& root, double h_s) {
 
 control::ControllerParams parse_controller_preset(const YamlNode& root, double h_s) {
   control::ControllerParams p;
-  if (root.choice_or("type", {"adrc", "cascaded_pid"}, "adrc") == "cascaded_pid") {
-    p.type = control::ControllerType::kCascadedPid;
+  p.type = root.choice_or("type", control::kControllerTypeNames, control::ControllerType::kAdrc);
+  if (p.type == control::ControllerType::kCascadedPid) {
     p.pid = parse_pid_preset(root, h_s);
   } else {
-    p.type = control::ControllerType::kAdrc;
     p.adrc = parse_adrc_preset(root, h_s);
   }
   return p;

@@ -32,11 +32,7 @@ math::Vec3 vec3(const YamlNode& node, const std::string& key) {
 scenario::ReferenceSegment load_segment(const YamlNode& n) {
   n.expect_only({"type", "t_start_s", "amplitude_deg", "duration_s", "period_s"});
   scenario::ReferenceSegment s;
-  const std::string type = n.choice("type", {"step", "ramp", "sine", "doublet"});
-  s.type = type == "step"   ? SignalType::kStep
-           : type == "ramp" ? SignalType::kRamp
-           : type == "sine" ? SignalType::kSine
-                            : SignalType::kDoublet;
+  s.type = n.choice("type", scenario::kSignalTypeNames);
   s.t_start_s = n.number("t_start_s");
   s.amplitude_rad = math::deg_to_rad(n.number("amplitude_deg"));
   if (s.type != SignalType::kStep) s.duration_s = n.number("duration_s");
@@ -48,22 +44,23 @@ scenario::DisturbanceSpec load_disturbance(const YamlNode& n) {
   n.expect_only({"type", "t_start_s", "duration_s", "torque_body_nm", "force_body_n",
                  "peak_ned_mps", "sigma_mps", "seed"});
   scenario::DisturbanceSpec d;
-  const std::string type = n.choice("type", {"torque", "force", "gust_1cos", "dryden"});
+  d.kind = n.choice("type", scenario::kDisturbanceKindNames);
   d.t_start_s = n.number("t_start_s");
   d.duration_s = n.number_or("duration_s", std::numeric_limits<double>::infinity());
-  if (type == "torque") {
-    d.kind = DisturbanceKind::kTorque;
-    d.vector = vec3(n, "torque_body_nm");
-  } else if (type == "force") {
-    d.kind = DisturbanceKind::kForce;
-    d.vector = vec3(n, "force_body_n");
-  } else if (type == "gust_1cos") {
-    d.kind = DisturbanceKind::kGust1Cos;
-    d.vector = vec3(n, "peak_ned_mps");
-  } else {
-    d.kind = DisturbanceKind::kDryden;
-    d.vector = vec3(n, "sigma_mps");
-    d.seed = static_cast<std::uint64_t>(n.integer_in_or("seed", 0, 1LL << 62, 1));
+  switch (d.kind) {
+    case DisturbanceKind::kTorque:
+      d.vector = vec3(n, "torque_body_nm");
+      break;
+    case DisturbanceKind::kForce:
+      d.vector = vec3(n, "force_body_n");
+      break;
+    case DisturbanceKind::kGust1Cos:
+      d.vector = vec3(n, "peak_ned_mps");
+      break;
+    case DisturbanceKind::kDryden:
+      d.vector = vec3(n, "sigma_mps");
+      d.seed = static_cast<std::uint64_t>(n.integer_in_or("seed", 0, 1LL << 62, 1));
+      break;
   }
   return d;
 }

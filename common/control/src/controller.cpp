@@ -3,13 +3,7 @@
 namespace heli::control {
 
 const char* to_string(ControllerType t) noexcept {
-  switch (t) {
-    case ControllerType::kAdrc:
-      return "adrc";
-    case ControllerType::kCascadedPid:
-      return "cascaded_pid";
-  }
-  return "?";
+  return util::name_of(kControllerTypeNames, t);
 }
 
 const std::string& ControllerParams::preset_name() const noexcept {

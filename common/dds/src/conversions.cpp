@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "heli/dds/codes.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::dds {
 
@@ -265,32 +266,21 @@ math::Euler next_from_msg(const msg::AttitudeReference& m) noexcept {
 
 // --- Validation ----------------------------------------------------------------------------------
 
+constexpr util::EnumName<Reject> kRejectNames[] = {
+    {Reject::kNone, "accepted"},
+    {Reject::kNonFinite, "non-finite value"},
+    {Reject::kNegativeTime, "negative time"},
+    {Reject::kAngleOutOfRange, "angle out of range"},
+    {Reject::kQuaternionNorm, "quaternion not unit"},
+    {Reject::kRateOutOfRange, "body rate out of range"},
+    {Reject::kAccelOutOfRange, "specific force out of range"},
+    {Reject::kFlappingOutOfRange, "flapping out of range"},
+    {Reject::kBladePitchOutOfRange, "blade pitch out of range"},
+    {Reject::kBadBits, "undefined bits set"},
+    {Reject::kBadEnum, "undefined enum value"}};
+
 const char* to_string(Reject r) noexcept {
-  switch (r) {
-    case Reject::kNone:
-      return "accepted";
-    case Reject::kNonFinite:
-      return "non-finite value";
-    case Reject::kNegativeTime:
-      return "negative time";
-    case Reject::kAngleOutOfRange:
-      return "angle out of range";
-    case Reject::kQuaternionNorm:
-      return "quaternion not unit";
-    case Reject::kRateOutOfRange:
-      return "body rate out of range";
-    case Reject::kAccelOutOfRange:
-      return "specific force out of range";
-    case Reject::kFlappingOutOfRange:
-      return "flapping out of range";
-    case Reject::kBladePitchOutOfRange:
-      return "blade pitch out of range";
-    case Reject::kBadBits:
-      return "undefined bits set";
-    case Reject::kBadEnum:
-      return "undefined enum value";
-  }
-  return "unknown";
+  return util::name_of(kRejectNames, r);
 }
 
 Validation validate(const msg::PlantState& m) noexcept {

@@ -1,6 +1,7 @@
 #include "heli/dds/security.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,17 +29,7 @@ std::string in_dir(const SecurityOptions& s, const std::string& name) {
 }  // namespace
 
 const char* to_string(SecurityLevel level) noexcept {
-  switch (level) {
-    case SecurityLevel::kOff:
-      return "off";
-    case SecurityLevel::kAuth:
-      return "auth";
-    case SecurityLevel::kSign:
-      return "sign";
-    case SecurityLevel::kEncrypt:
-      return "encrypt";
-  }
-  return "?";
+  return util::name_of(kSecurityLevelNames, level);
 }
 
 SecurityLevel security_level_for_profile(const std::string& profile) noexcept {
@@ -50,10 +41,7 @@ SecurityLevel security_level_for_profile(const std::string& profile) noexcept {
 SecurityLevel parse_security_level(const std::string& name, const std::string& profile,
                                    const std::string& option) {
   if (name == "auto") return security_level_for_profile(profile);
-  for (const SecurityLevel l :
-       {SecurityLevel::kOff, SecurityLevel::kAuth, SecurityLevel::kSign, SecurityLevel::kEncrypt}) {
-    if (name == to_string(l)) return l;
-  }
+  if (const std::optional<SecurityLevel> l = util::value_of(kSecurityLevelNames, name)) return *l;
   throw std::invalid_argument(option + ": got \"" + name + "\", accepted: " + kSecurityLevels);
 }
 

@@ -4,6 +4,7 @@
 
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/topics.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::runtime {
 
@@ -21,36 +22,23 @@ const char* heartbeat_topic(dds::ServiceId id) noexcept {
   return dds::kTopicHeartbeatSupervisor;
 }
 
+constexpr util::EnumName<dds::ServiceId> kServiceIdNames[] = {
+    {dds::ServiceId::kPlant, "plant"},
+    {dds::ServiceId::kSensors, "sensors"},
+    {dds::ServiceId::kController, "controller"},
+    {dds::ServiceId::kSupervisor, "supervisor"}};
+
 const char* to_string(dds::ServiceId id) noexcept {
-  switch (id) {
-    case dds::ServiceId::kPlant:
-      return "plant";
-    case dds::ServiceId::kSensors:
-      return "sensors";
-    case dds::ServiceId::kController:
-      return "controller";
-    case dds::ServiceId::kSupervisor:
-      return "supervisor";
-  }
-  return "?";
+  return util::name_of(kServiceIdNames, id);
 }
 
+constexpr util::EnumName<dds::ServiceState> kServiceStateNames[] = {
+    {dds::ServiceState::kStarting, "starting"}, {dds::ServiceState::kReady, "ready"},
+    {dds::ServiceState::kRunning, "running"},   {dds::ServiceState::kHolding, "holding"},
+    {dds::ServiceState::kStopping, "stopping"}, {dds::ServiceState::kArmed, "armed"}};
+
 const char* to_string(dds::ServiceState s) noexcept {
-  switch (s) {
-    case dds::ServiceState::kStarting:
-      return "starting";
-    case dds::ServiceState::kReady:
-      return "ready";
-    case dds::ServiceState::kRunning:
-      return "running";
-    case dds::ServiceState::kHolding:
-      return "holding";
-    case dds::ServiceState::kStopping:
-      return "stopping";
-    case dds::ServiceState::kArmed:
-      return "armed";
-  }
-  return "?";
+  return util::name_of(kServiceStateNames, s);
 }
 
 HeartbeatPublisher::HeartbeatPublisher(dds::Participant& p, dds::ServiceId id)

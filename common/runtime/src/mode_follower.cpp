@@ -3,23 +3,18 @@
 #include "heli/dds/conversions.hpp"
 #include "heli/dds/topics.hpp"
 #include "heli/runtime/options.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::runtime {
 
+constexpr util::EnumName<dds::Mode> kModeNames[] = {{dds::Mode::kIdle, "idle"},
+                                                    {dds::Mode::kArm, "arm"},
+                                                    {dds::Mode::kRun, "run"},
+                                                    {dds::Mode::kHold, "hold"},
+                                                    {dds::Mode::kStop, "stop"}};
+
 const char* to_string(dds::Mode m) noexcept {
-  switch (m) {
-    case dds::Mode::kIdle:
-      return "idle";
-    case dds::Mode::kArm:
-      return "arm";
-    case dds::Mode::kRun:
-      return "run";
-    case dds::Mode::kHold:
-      return "hold";
-    case dds::Mode::kStop:
-      return "stop";
-  }
-  return "?";
+  return util::name_of(kModeNames, m);
 }
 
 void acknowledge_arm(const ModeFollower& mode, HeartbeatPublisher& hb,

@@ -13,6 +13,7 @@
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/pacer.hpp"
 #include "heli/scenario/scenario.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::runtime {
 namespace {
@@ -32,14 +33,11 @@ std::string deploy_dir() {
   return HELI_DEPLOY_DIR_DEFAULT;
 }
 
+constexpr util::EnumName<dds::ClockMode> kClockModeNames[] = {
+    {dds::ClockMode::kRealtime, "realtime"}, {dds::ClockMode::kLockstep, "lockstep"}};
+
 const char* to_string(dds::ClockMode c) noexcept {
-  switch (c) {
-    case dds::ClockMode::kRealtime:
-      return "realtime";
-    case dds::ClockMode::kLockstep:
-      return "lockstep";
-  }
-  return "?";
+  return util::name_of(kClockModeNames, c);
 }
 
 void add_common_options(CLI::App& app, ServiceOptions& o, bool with_out) {

@@ -8,17 +8,7 @@
 namespace heli::scenario {
 
 const char* to_string(SignalType type) noexcept {
-  switch (type) {
-    case SignalType::kStep:
-      return "step";
-    case SignalType::kRamp:
-      return "ramp";
-    case SignalType::kSine:
-      return "sine";
-    case SignalType::kDoublet:
-      return "doublet";
-  }
-  return "?";
+  return util::name_of(kSignalTypeNames, type);
 }
 
 namespace {

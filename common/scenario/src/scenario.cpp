@@ -7,17 +7,7 @@
 namespace heli::scenario {
 
 const char* to_string(DisturbanceKind kind) noexcept {
-  switch (kind) {
-    case DisturbanceKind::kTorque:
-      return "torque";
-    case DisturbanceKind::kForce:
-      return "force";
-    case DisturbanceKind::kGust1Cos:
-      return "gust_1cos";
-    case DisturbanceKind::kDryden:
-      return "dryden";
-  }
-  return "?";
+  return util::name_of(kDisturbanceKindNames, kind);
 }
 
 namespace {

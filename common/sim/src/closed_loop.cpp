@@ -5,6 +5,7 @@
 
 #include "heli/model/dynamics.hpp"
 #include "heli/model/state.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::sim {
 namespace {
@@ -15,18 +16,13 @@ Vec3a euler_array(const math::Euler& e) {
 
 }  // namespace
 
+constexpr util::EnumName<RunStatus> kRunStatusNames[] = {{RunStatus::kNotStarted, "not_started"},
+                                                         {RunStatus::kRunning, "running"},
+                                                         {RunStatus::kCompleted, "completed"},
+                                                         {RunStatus::kDiverged, "diverged"}};
+
 const char* to_string(RunStatus s) noexcept {
-  switch (s) {
-    case RunStatus::kNotStarted:
-      return "not_started";
-    case RunStatus::kRunning:
-      return "running";
-    case RunStatus::kCompleted:
-      return "completed";
-    case RunStatus::kDiverged:
-      return "diverged";
-  }
-  return "?";
+  return util::name_of(kRunStatusNames, s);
 }
 
 void ClosedLoop::configure(const run::RunInputs& inputs) {

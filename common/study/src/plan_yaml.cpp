@@ -19,18 +19,17 @@ constexpr long long kMaxRunsPerCell = 100000;
 
 struct ChangeRange {
   Change change;
-  const char* name;
   double lo, hi;  // accepted values
 };
 // Bounds keep every cell physical: noise from none to 10x, a delay up to 100 ms, true inertia
 // and mass from a third to three times the design values, cyclic travel from 5 % to 100 %.
 constexpr std::array<ChangeRange, 6> kChanges{{
-    {Change::kNoiseScale, "noise_scale", 0.0, 10.0},
-    {Change::kSensorDelayMs, "sensor_delay_ms", 0.0, 100.0},
-    {Change::kInertiaScale, "inertia_scale", 0.3, 3.0},
-    {Change::kMassScale, "mass_scale", 0.3, 3.0},
-    {Change::kCyclicTravel, "cyclic_travel_scale", 0.05, 1.0},
-    {Change::kRandomMismatch, "random_mismatch", 0.0, 0.7},
+    {Change::kNoiseScale, 0.0, 10.0},
+    {Change::kSensorDelayMs, 0.0, 100.0},
+    {Change::kInertiaScale, 0.3, 3.0},
+    {Change::kMassScale, 0.3, 3.0},
+    {Change::kCyclicTravel, 0.05, 1.0},
+    {Change::kRandomMismatch, 0.0, 0.7},
 }};
 
 // The preset file's leading '#' lines, without the '# ': its own account of how it was tuned.
@@ -117,12 +116,13 @@ void parse_cell(const config::YamlNode& n, std::size_t i, const fs::path& dir,
            "given without 'change', which says what they set");
   }
   if (n.has("change")) {
-    const std::string ch =
-        n.choice("change", {"noise_scale", "sensor_delay_ms", "inertia_scale", "mass_scale",
-                            "cyclic_travel_scale", "random_mismatch"});
+    const Change change = n.choice("change", kChangeNames);
+    std::string settable;
     for (const ChangeRange& r : kChanges) {
-      if (ch == r.name) range = &r;
+      if (r.change == change) range = &r;
+      settable += std::string(settable.empty() ? "" : ", ") + to_string(r.change);
     }
+    if (range == nullptr) n.fail("change", "got 'none', accepted: " + settable);
     base.change = range->change;
     values.clear();
     if (n.has("values")) {
@@ -136,7 +136,7 @@ void parse_cell(const config::YamlNode& n, std::size_t i, const fs::path& dir,
       if (!(v >= range->lo && v <= range->hi)) {
         n.fail(n.has("values") ? "values" : "value",
                "got " + value_name(v) + ", accepted: " + value_name(range->lo) + " to " +
-                   value_name(range->hi) + " for " + range->name);
+                   value_name(range->hi) + " for " + to_string(range->change));
       }
     }
   }

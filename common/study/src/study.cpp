@@ -48,23 +48,7 @@ const std::array<const char*, kMetricCount> kMetricUnits{
     "deg", "deg", "%", "s", "s", "deg", "deg", "deg", "s", "deg·s", "deg", "s", "deg"};
 
 const char* to_string(Change c) noexcept {
-  switch (c) {
-    case Change::kNone:
-      return "none";
-    case Change::kNoiseScale:
-      return "noise_scale";
-    case Change::kSensorDelayMs:
-      return "sensor_delay_ms";
-    case Change::kInertiaScale:
-      return "inertia_scale";
-    case Change::kMassScale:
-      return "mass_scale";
-    case Change::kCyclicTravel:
-      return "cyclic_travel_scale";
-    case Change::kRandomMismatch:
-      return "random_mismatch";
-  }
-  return "?";
+  return util::name_of(kChangeNames, c);
 }
 
 Stats stats_of(const std::vector<double>& values) {

@@ -4,10 +4,14 @@
 // validate() and prefix its message with the file name.
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "heli/util/enum_names.hpp"
 
 namespace heli::config {
 
@@ -54,6 +58,17 @@ class YamlNode {
   std::string choice(const std::string& key, std::initializer_list<const char*> accepted) const;
   std::string choice_or(const std::string& key, std::initializer_list<const char*> accepted,
                         const std::string& fallback) const;
+  /// The enumerator whose name in `table` the string at `key` is; throws naming the others.
+  template <typename E, std::size_t N>
+  E choice(const std::string& key, const util::EnumName<E> (&table)[N]) const {
+    const std::string v = string(key);
+    if (const std::optional<E> e = util::value_of(table, v)) return *e;
+    fail(key, "got '" + v + "', accepted: " + util::names_list(table));
+  }
+  template <typename E, std::size_t N>
+  E choice_or(const std::string& key, const util::EnumName<E> (&table)[N], E fallback) const {
+    return has(key) ? choice(key, table) : fallback;
+  }
   /// This node's own scalar as a finite number (for sequence elements).
   double as_number() const;
   /// This node's own scalar as text (for sequence elements).

@@ -6,6 +6,7 @@
 
 #include "heli/control/adrc.hpp"
 #include "heli/control/cascaded_pid.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::control {
 
@@ -15,6 +16,9 @@ enum class ControllerType {
 };
 
 /// "adrc" | "cascaded_pid"
+/// The names of the values (YAML, logs, CSV).
+inline constexpr util::EnumName<ControllerType> kControllerTypeNames[] = {
+    {ControllerType::kAdrc, "adrc"}, {ControllerType::kCascadedPid, "cascaded_pid"}};
 const char* to_string(ControllerType t) noexcept;
 
 struct ControllerParams {

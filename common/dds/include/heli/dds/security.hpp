@@ -13,6 +13,8 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <string>
 
+#include "heli/util/enum_names.hpp"
+
 namespace heli::dds {
 
 enum class SecurityLevel { kOff, kAuth, kSign, kEncrypt };
@@ -35,6 +37,12 @@ struct SecurityOptions {
 /// accepted names.
 SecurityLevel parse_security_level(const std::string& name, const std::string& profile,
                                    const std::string& option);
+/// The names of the values (YAML, logs, CSV).
+inline constexpr util::EnumName<SecurityLevel> kSecurityLevelNames[] = {
+    {SecurityLevel::kOff, "off"},
+    {SecurityLevel::kAuth, "auth"},
+    {SecurityLevel::kSign, "sign"},
+    {SecurityLevel::kEncrypt, "encrypt"}};
 const char* to_string(SecurityLevel level) noexcept;
 
 /// The level "auto" picks: auth on shared memory (a local process can neither join nor write;

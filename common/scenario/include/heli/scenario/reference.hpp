@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "heli/math/rotation.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::scenario {
 
@@ -15,6 +16,12 @@ enum class SignalType {
   kDoublet,  ///< +amplitude for duration/2, then -amplitude for duration/2, then 0 (paper Figs 4-5)
 };
 
+/// The names of the values (YAML, logs, CSV).
+inline constexpr util::EnumName<SignalType> kSignalTypeNames[] = {
+    {SignalType::kStep, "step"},
+    {SignalType::kRamp, "ramp"},
+    {SignalType::kSine, "sine"},
+    {SignalType::kDoublet, "doublet"}};
 const char* to_string(SignalType type) noexcept;
 
 struct ReferenceSegment {

@@ -9,6 +9,7 @@
 
 #include "heli/math/rotation.hpp"
 #include "heli/scenario/reference.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::scenario {
 
@@ -19,6 +20,12 @@ enum class DisturbanceKind {
   kDryden,    ///< Dryden turbulence, per-axis sigma [m/s], over duration
 };
 
+/// The names of the values (YAML, logs, CSV).
+inline constexpr util::EnumName<DisturbanceKind> kDisturbanceKindNames[] = {
+    {DisturbanceKind::kTorque, "torque"},
+    {DisturbanceKind::kForce, "force"},
+    {DisturbanceKind::kGust1Cos, "gust_1cos"},
+    {DisturbanceKind::kDryden, "dryden"}};
 const char* to_string(DisturbanceKind kind) noexcept;
 
 struct DisturbanceSpec {

@@ -11,6 +11,7 @@
 
 #include "heli/sim/closed_loop.hpp"
 #include "heli/sim/summary.hpp"
+#include "heli/util/enum_names.hpp"
 
 namespace heli::study {
 
@@ -34,6 +35,15 @@ enum class Change {
 
 /// "none", "noise_scale", "sensor_delay_ms", "inertia_scale", "mass_scale",
 /// "cyclic_travel_scale", "random_mismatch"
+/// The names of the values (YAML, logs, CSV).
+inline constexpr util::EnumName<Change> kChangeNames[] = {
+    {Change::kNone, "none"},
+    {Change::kNoiseScale, "noise_scale"},
+    {Change::kSensorDelayMs, "sensor_delay_ms"},
+    {Change::kInertiaScale, "inertia_scale"},
+    {Change::kMassScale, "mass_scale"},
+    {Change::kCyclicTravel, "cyclic_travel_scale"},
+    {Change::kRandomMismatch, "random_mismatch"}};
 const char* to_string(Change c) noexcept;
 
 /// Mass is drawn over 2/3 of the inertia spread: +-30 % inertia goes with +-20 % mass, the
