@@ -56,11 +56,8 @@ std::size_t ring_size(std::uint64_t window) {
 
 }  // namespace
 
-constexpr util::EnumName<LoopTopic> kLoopTopicNames[] = {
-    {LoopTopic::kPlantState, "plant_state"},
-    {LoopTopic::kSensorSample, "sensor_sample"},
-    {LoopTopic::kActuatorCommand, "actuator_command"},
-    {LoopTopic::kControllerTelemetry, "controller_telemetry"}};
+constexpr auto kLoopTopicNames = util::enum_names<LoopTopic>(
+    "plant_state", "sensor_sample", "actuator_command", "controller_telemetry");
 
 const char* to_string(LoopTopic t) noexcept {
   return util::name_of(kLoopTopicNames, t);

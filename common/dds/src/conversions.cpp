@@ -266,18 +266,10 @@ math::Euler next_from_msg(const msg::AttitudeReference& m) noexcept {
 
 // --- Validation ----------------------------------------------------------------------------------
 
-constexpr util::EnumName<Reject> kRejectNames[] = {
-    {Reject::kNone, "accepted"},
-    {Reject::kNonFinite, "non-finite value"},
-    {Reject::kNegativeTime, "negative time"},
-    {Reject::kAngleOutOfRange, "angle out of range"},
-    {Reject::kQuaternionNorm, "quaternion not unit"},
-    {Reject::kRateOutOfRange, "body rate out of range"},
-    {Reject::kAccelOutOfRange, "specific force out of range"},
-    {Reject::kFlappingOutOfRange, "flapping out of range"},
-    {Reject::kBladePitchOutOfRange, "blade pitch out of range"},
-    {Reject::kBadBits, "undefined bits set"},
-    {Reject::kBadEnum, "undefined enum value"}};
+constexpr auto kRejectNames = util::enum_names<Reject>(
+    "accepted", "non-finite value", "negative time", "angle out of range", "quaternion not unit",
+    "body rate out of range", "specific force out of range", "flapping out of range",
+    "blade pitch out of range", "undefined bits set", "undefined enum value");
 
 const char* to_string(Reject r) noexcept {
   return util::name_of(kRejectNames, r);

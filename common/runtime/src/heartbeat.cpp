@@ -22,20 +22,15 @@ const char* heartbeat_topic(dds::ServiceId id) noexcept {
   return dds::kTopicHeartbeatSupervisor;
 }
 
-constexpr util::EnumName<dds::ServiceId> kServiceIdNames[] = {
-    {dds::ServiceId::kPlant, "plant"},
-    {dds::ServiceId::kSensors, "sensors"},
-    {dds::ServiceId::kController, "controller"},
-    {dds::ServiceId::kSupervisor, "supervisor"}};
+constexpr auto kServiceIdNames =
+    util::enum_names<dds::ServiceId>("plant", "sensors", "controller", "supervisor");
 
 const char* to_string(dds::ServiceId id) noexcept {
   return util::name_of(kServiceIdNames, id);
 }
 
-constexpr util::EnumName<dds::ServiceState> kServiceStateNames[] = {
-    {dds::ServiceState::kStarting, "starting"}, {dds::ServiceState::kReady, "ready"},
-    {dds::ServiceState::kRunning, "running"},   {dds::ServiceState::kHolding, "holding"},
-    {dds::ServiceState::kStopping, "stopping"}, {dds::ServiceState::kArmed, "armed"}};
+constexpr auto kServiceStateNames = util::enum_names<dds::ServiceState>(
+    "starting", "ready", "running", "holding", "stopping", "armed");
 
 const char* to_string(dds::ServiceState s) noexcept {
   return util::name_of(kServiceStateNames, s);

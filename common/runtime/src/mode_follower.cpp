@@ -7,11 +7,7 @@
 
 namespace heli::runtime {
 
-constexpr util::EnumName<dds::Mode> kModeNames[] = {{dds::Mode::kIdle, "idle"},
-                                                    {dds::Mode::kArm, "arm"},
-                                                    {dds::Mode::kRun, "run"},
-                                                    {dds::Mode::kHold, "hold"},
-                                                    {dds::Mode::kStop, "stop"}};
+constexpr auto kModeNames = util::enum_names<dds::Mode>("idle", "arm", "run", "hold", "stop");
 
 const char* to_string(dds::Mode m) noexcept {
   return util::name_of(kModeNames, m);

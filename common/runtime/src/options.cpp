@@ -33,8 +33,7 @@ std::string deploy_dir() {
   return HELI_DEPLOY_DIR_DEFAULT;
 }
 
-constexpr util::EnumName<dds::ClockMode> kClockModeNames[] = {
-    {dds::ClockMode::kRealtime, "realtime"}, {dds::ClockMode::kLockstep, "lockstep"}};
+constexpr auto kClockModeNames = util::enum_names<dds::ClockMode>("realtime", "lockstep");
 
 const char* to_string(dds::ClockMode c) noexcept {
   return util::name_of(kClockModeNames, c);

@@ -16,10 +16,8 @@ Vec3a euler_array(const math::Euler& e) {
 
 }  // namespace
 
-constexpr util::EnumName<RunStatus> kRunStatusNames[] = {{RunStatus::kNotStarted, "not_started"},
-                                                         {RunStatus::kRunning, "running"},
-                                                         {RunStatus::kCompleted, "completed"},
-                                                         {RunStatus::kDiverged, "diverged"}};
+constexpr auto kRunStatusNames =
+    util::enum_names<RunStatus>("not_started", "running", "completed", "diverged");
 
 const char* to_string(RunStatus s) noexcept {
   return util::name_of(kRunStatusNames, s);

@@ -6,18 +6,17 @@ namespace heli::util {
 namespace {
 
 enum class Fruit { kApple, kPear, kPlum };
-constexpr EnumName<Fruit> kFruitNames[] = {
-    {Fruit::kApple, "apple"}, {Fruit::kPear, "pear"}, {Fruit::kPlum, "plum"}};
+constexpr auto kFruitNames = enum_names<Fruit>("apple", "pear", "plum");
 
-TEST(EnumNames, GivenATable_WhenAValueIsNamed_ThenItsRowsNameComesBack) {
-  // GIVEN kFruitNames  WHEN each value is named  THEN the row's name, at compile time too
+TEST(EnumNames, GivenATable_WhenAValueIsNamed_ThenTheNameAtItsIndex) {
+  // GIVEN kFruitNames  WHEN each value is named  THEN the name at its index, at compile time too
   static_assert(name_of(kFruitNames, Fruit::kPear)[0] == 'p');
   EXPECT_STREQ(name_of(kFruitNames, Fruit::kApple), "apple");
   EXPECT_STREQ(name_of(kFruitNames, Fruit::kPlum), "plum");
 }
 
-TEST(EnumNames, GivenAValueWithoutARow_WhenNamed_ThenAQuestionMark) {
-  // GIVEN a value outside the table (as a corrupt octet cast to the enum would be)
+TEST(EnumNames, GivenAValuePastTheTable_WhenNamed_ThenAQuestionMark) {
+  // GIVEN a value past the table (as a corrupt octet cast to the enum would be)
   const auto corrupt = static_cast<Fruit>(7);
   // WHEN named  THEN "?" rather than a crash or an empty string
   EXPECT_STREQ(name_of(kFruitNames, corrupt), "?");
@@ -27,6 +26,7 @@ TEST(EnumNames, GivenAName_WhenLookedUp_ThenTheValueOrNothing) {
   // GIVEN the table  WHEN names are looked up
   // THEN an exact name gives its value; a wrong case, a prefix or an empty name gives nothing
   EXPECT_EQ(value_of(kFruitNames, "pear"), Fruit::kPear);
+  EXPECT_EQ(value_of(kFruitNames, "plum"), Fruit::kPlum);
   EXPECT_FALSE(value_of(kFruitNames, "Pear").has_value());
   EXPECT_FALSE(value_of(kFruitNames, "pea").has_value());
   EXPECT_FALSE(value_of(kFruitNames, "").has_value());

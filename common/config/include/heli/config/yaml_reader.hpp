@@ -60,13 +60,13 @@ class YamlNode {
                         const std::string& fallback) const;
   /// The enumerator whose name in `table` the string at `key` is; throws naming the others.
   template <typename E, std::size_t N>
-  E choice(const std::string& key, const util::EnumName<E> (&table)[N]) const {
+  E choice(const std::string& key, const util::EnumNames<E, N>& table) const {
     const std::string v = string(key);
     if (const std::optional<E> e = util::value_of(table, v)) return *e;
     fail(key, "got '" + v + "', accepted: " + util::names_list(table));
   }
   template <typename E, std::size_t N>
-  E choice_or(const std::string& key, const util::EnumName<E> (&table)[N], E fallback) const {
+  E choice_or(const std::string& key, const util::EnumNames<E, N>& table, E fallback) const {
     return has(key) ? choice(key, table) : fallback;
   }
   /// This node's own scalar as a finite number (for sequence elements).

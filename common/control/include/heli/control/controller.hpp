@@ -17,8 +17,8 @@ enum class ControllerType {
 
 /// "adrc" | "cascaded_pid"
 /// The names of the values (YAML, logs, CSV).
-inline constexpr util::EnumName<ControllerType> kControllerTypeNames[] = {
-    {ControllerType::kAdrc, "adrc"}, {ControllerType::kCascadedPid, "cascaded_pid"}};
+inline constexpr auto kControllerTypeNames =
+    util::enum_names<ControllerType>("adrc", "cascaded_pid");
 const char* to_string(ControllerType t) noexcept;
 
 struct ControllerParams {

@@ -38,11 +38,8 @@ struct SecurityOptions {
 SecurityLevel parse_security_level(const std::string& name, const std::string& profile,
                                    const std::string& option);
 /// The names of the values (YAML, logs, CSV).
-inline constexpr util::EnumName<SecurityLevel> kSecurityLevelNames[] = {
-    {SecurityLevel::kOff, "off"},
-    {SecurityLevel::kAuth, "auth"},
-    {SecurityLevel::kSign, "sign"},
-    {SecurityLevel::kEncrypt, "encrypt"}};
+inline constexpr auto kSecurityLevelNames =
+    util::enum_names<SecurityLevel>("off", "auth", "sign", "encrypt");
 const char* to_string(SecurityLevel level) noexcept;
 
 /// The level "auto" picks: auth on shared memory (a local process can neither join nor write;

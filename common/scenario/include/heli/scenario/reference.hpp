@@ -17,11 +17,8 @@ enum class SignalType {
 };
 
 /// The names of the values (YAML, logs, CSV).
-inline constexpr util::EnumName<SignalType> kSignalTypeNames[] = {
-    {SignalType::kStep, "step"},
-    {SignalType::kRamp, "ramp"},
-    {SignalType::kSine, "sine"},
-    {SignalType::kDoublet, "doublet"}};
+inline constexpr auto kSignalTypeNames =
+    util::enum_names<SignalType>("step", "ramp", "sine", "doublet");
 const char* to_string(SignalType type) noexcept;
 
 struct ReferenceSegment {

@@ -21,11 +21,8 @@ enum class DisturbanceKind {
 };
 
 /// The names of the values (YAML, logs, CSV).
-inline constexpr util::EnumName<DisturbanceKind> kDisturbanceKindNames[] = {
-    {DisturbanceKind::kTorque, "torque"},
-    {DisturbanceKind::kForce, "force"},
-    {DisturbanceKind::kGust1Cos, "gust_1cos"},
-    {DisturbanceKind::kDryden, "dryden"}};
+inline constexpr auto kDisturbanceKindNames =
+    util::enum_names<DisturbanceKind>("torque", "force", "gust_1cos", "dryden");
 const char* to_string(DisturbanceKind kind) noexcept;
 
 struct DisturbanceSpec {

@@ -36,14 +36,9 @@ enum class Change {
 /// "none", "noise_scale", "sensor_delay_ms", "inertia_scale", "mass_scale",
 /// "cyclic_travel_scale", "random_mismatch"
 /// The names of the values (YAML, logs, CSV).
-inline constexpr util::EnumName<Change> kChangeNames[] = {
-    {Change::kNone, "none"},
-    {Change::kNoiseScale, "noise_scale"},
-    {Change::kSensorDelayMs, "sensor_delay_ms"},
-    {Change::kInertiaScale, "inertia_scale"},
-    {Change::kMassScale, "mass_scale"},
-    {Change::kCyclicTravel, "cyclic_travel_scale"},
-    {Change::kRandomMismatch, "random_mismatch"}};
+inline constexpr auto kChangeNames =
+    util::enum_names<Change>("none", "noise_scale", "sensor_delay_ms", "inertia_scale",
+                             "mass_scale", "cyclic_travel_scale", "random_mismatch");
 const char* to_string(Change c) noexcept;
 
 /// Mass is drawn over 2/3 of the inertia spread: +-30 % inertia goes with +-20 % mass, the
