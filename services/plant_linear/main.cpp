@@ -21,17 +21,15 @@ std::string default_model_file() {
 
 int main(int argc, char** argv) {
   std::string model_file = default_model_file();
-  heli::runtime::ServiceSpec spec;
-  spec.name = "heli-plant-linear";
-  spec.identity = "bridge";
-  spec.description =
+  heli::runtime::ServiceSpec spec{
+      "heli-plant-linear", "bridge",
       "heli-plant-linear: a second, independent plant serving the plant contract\n"
       "(docs/hil-contract.md) the way a hardware bridge would: the helicopter's attitude\n"
       "dynamics linearised about hover (first-order flapping and servos, its own parameter\n"
       "file) stepped with RK4 on steady_clock at the scenario's plant_rate_hz [Hz]. Publishes\n"
       "heli/plant_state (SI units, rad, rad/s), applies heli/actuator_command (blade pitch\n"
       "[rad]). Realtime only; scenario disturbances are not applied. Use it in place of\n"
-      "heli-plant: heli-launch --plant heli-plant-linear --mode realtime ...";
+      "heli-plant: heli-launch --plant heli-plant-linear --mode realtime ..."};
   spec.extra_options = [&model_file](CLI::App& app) {
     app.add_option("--model", model_file,
                    "linear hover model YAML (default: $HELI_DEPLOY_DIR/config/helicopter/"

@@ -1,14 +1,12 @@
 # Service tests (HELI_BUILD_SERVICES=ON only): start the service binaries as child processes.
 # DDS domain ids: 130 plant smoke, 131 sensors smoke, 132 controller smoke, 133/134 loop
-# lockstep/realtime, 135 controller failsafe (helper A: 130-139;
-# the supervisor's tests use 140-149). Every DDS test takes the heli_dev_shm resource lock: the
-# /dev/shm before/after comparison must not see another DDS test's files.
-foreach(svc plant sensors controller)
-  heli_add_test(service.${svc}.smoke SOURCES test_${svc}_smoke.cpp LIBS heli_runtime)
-  target_include_directories(test_service_${svc}_smoke PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  add_dependencies(test_service_${svc}_smoke heli-${svc})
-  set_tests_properties(service.${svc}.smoke PROPERTIES RESOURCE_LOCK heli_dev_shm)
-endforeach()
+# lockstep/realtime, 135 controller failsafe, 140-149 the supervisor's tests. Every DDS test
+# takes the heli_dev_shm resource lock: the /dev/shm before/after comparison must not see
+# another DDS test's files.
+heli_add_test(service.loop_smoke SOURCES test_loop_service_smoke.cpp LIBS heli_runtime)
+target_include_directories(test_service_loop_smoke PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(test_service_loop_smoke heli-plant heli-sensors heli-controller)
+set_tests_properties(service.loop_smoke PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
 # The three loop services against heli-sim's closed loop, this test as supervisor: lockstep
 # (domain 133, bit-identical) and realtime (domain 134, completion only).
@@ -22,12 +20,11 @@ target_include_directories(test_service_controller_failsafe PRIVATE ${CMAKE_CURR
 add_dependencies(test_service_controller_failsafe heli-controller)
 set_tests_properties(service.controller.failsafe PROPERTIES RESOURCE_LOCK heli_dev_shm)
 
-# Helper B: heli-supervisor tests (service.supervisor.smoke).
+# heli-supervisor alone (service.supervisor.smoke).
 include(${CMAKE_CURRENT_SOURCE_DIR}/supervisor.cmake)
 
 # The tests' own participants use the build's DDS-Security material, as the services do.
-foreach(t test_service_plant_smoke test_service_sensors_smoke test_service_controller_smoke
-          test_service_loop test_service_controller_failsafe)
+foreach(t test_service_loop_smoke test_service_loop test_service_controller_failsafe)
   target_compile_definitions(${t} PRIVATE HELI_SECURITY_DIR="${HELI_SECURITY_DIR}")
   add_dependencies(${t} heli_security_material)
 endforeach()

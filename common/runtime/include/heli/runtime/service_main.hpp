@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
@@ -29,6 +30,11 @@ struct ServiceContext {
 using ServiceBody = std::function<int(ServiceContext&)>;
 
 struct ServiceSpec {
+  ServiceSpec(std::string name_, std::string identity_, std::string description_)
+      : name(std::move(name_)),
+        identity(std::move(identity_)),
+        description(std::move(description_)) {}
+
   std::string name;         ///< program and logger name, e.g. "heli-plant"
   std::string identity;     ///< DDS-Security certificate name, e.g. "plant" (--identity overrides)
   std::string description;  ///< --help text (units where they apply)
@@ -45,5 +51,15 @@ struct ServiceSpec {
 /// Runs the whole process; returns the exit code. Exceptions of `body` that escape are logged
 /// and give kExitConfig for std::invalid_argument (configuration), else kExitRuntime.
 int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBody& body);
+
+/// The whole main() of a loop service whose App is built from (participant, wait set, options,
+/// run inputs, log) and flies with run().
+template <typename App>
+int service_main_of(int argc, char** argv, const ServiceSpec& spec) {
+  return service_main(argc, argv, spec, [](ServiceContext& c) {
+    App app(c.participant, c.wait_set, c.options, c.inputs, c.log);
+    return app.run();
+  });
+}
 
 }  // namespace heli::runtime
