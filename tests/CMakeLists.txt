@@ -45,6 +45,15 @@ function(heli_add_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${name}")
 endfunction()
 
+# heli_add_unit_tests(<area> UNITS <unit>... LIBS ...): unit.<area>.<unit> from test_<unit>.cpp
+# for each unit, all linked to the same libraries.
+function(heli_add_unit_tests area)
+  cmake_parse_arguments(U "" "" "UNITS;LIBS" ${ARGN})
+  foreach(unit ${U_UNITS})
+    heli_add_test(unit.${area}.${unit} SOURCES test_${unit}.cpp LIBS ${U_LIBS})
+  endforeach()
+endfunction()
+
 add_subdirectory(unit/util)
 add_subdirectory(unit/math)
 add_subdirectory(unit/model)

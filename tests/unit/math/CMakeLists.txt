@@ -1,4 +1,2 @@
 # unit.math.*: tests for the heli_math headers.
-heli_add_test(unit.math.rotation SOURCES test_rotation.cpp LIBS heli_math)
-heli_add_test(unit.math.rk4 SOURCES test_rk4.cpp LIBS heli_math)
-heli_add_test(unit.math.random SOURCES test_random.cpp LIBS heli_math)
+heli_add_unit_tests(math LIBS heli_math UNITS rotation rk4 random)

@@ -1,2 +1,1 @@
-heli_add_test(unit.scenario.reference SOURCES test_reference.cpp LIBS heli_scenario)
-heli_add_test(unit.scenario.scenario SOURCES test_scenario.cpp LIBS heli_scenario)
+heli_add_unit_tests(scenario LIBS heli_scenario UNITS reference scenario)

@@ -1,2 +1,1 @@
-heli_add_test(unit.sim.summary SOURCES test_summary.cpp LIBS heli_sim)
-heli_add_test(unit.sim.series_spill SOURCES test_series_spill.cpp LIBS heli_sim)
+heli_add_unit_tests(sim LIBS heli_sim UNITS summary series_spill)
