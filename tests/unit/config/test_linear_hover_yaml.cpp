@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/config/linear_hover_yaml.hpp"
 #include "heli/config/model_yaml.hpp"
 #include "heli/model/dynamics.hpp"
@@ -40,12 +41,7 @@ std::string error_of_variant(const std::string& from, const std::string& to) {
   const fs::path p =
       fs::temp_directory_path() / (std::string("heli_linear_hover_") + info->name() + ".yaml");
   std::ofstream(p) << text;
-  try {
-    load_linear_hover_params(p.string());
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<ConfigError>([&] { load_linear_hover_params(p.string()); });
 }
 
 /// d x_dot(row) / d x(col) of the nonlinear model at its hover trim.

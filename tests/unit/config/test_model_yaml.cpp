@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/config/model_yaml.hpp"
 #include "heli/config/yaml_reader.hpp"
 
@@ -33,12 +34,7 @@ std::string variant(const std::string& name, const std::string& from, const std:
 }
 
 std::string load_error(const std::string& file) {
-  try {
-    load_helicopter_params(file);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<ConfigError>([&] { load_helicopter_params(file); });
 }
 
 TEST(ModelYaml, GivenShippedXcellFile_WhenLoaded_ThenEqualsBuiltInParams) {

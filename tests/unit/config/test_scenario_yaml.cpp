@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "error_message.hpp"
 #include "heli/config/scenario_yaml.hpp"
 #include "heli/config/yaml_reader.hpp"
 
@@ -12,12 +13,7 @@ namespace {
 const std::string kScenarios = std::string(HELI_DEPLOY_DIR) + "/scenarios/";
 
 std::string error_of(const std::string& file) {
-  try {
-    load_scenario(file);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<ConfigError>([&] { load_scenario(file); });
 }
 
 // A copy of paper.yaml with one line replaced, written next to it so relative paths resolve.

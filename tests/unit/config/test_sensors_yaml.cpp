@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/config/sensors_yaml.hpp"
 #include "heli/config/yaml_reader.hpp"
 #include "heli/sensors/sensor_suite.hpp"
@@ -42,12 +43,7 @@ std::string file_text(const std::string& gyro_extra, const std::string& gyro_rat
 }
 
 std::string error_of(const std::string& file) {
-  try {
-    load_sensor_config(file, kBaseRate_hz);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<ConfigError>([&] { load_sensor_config(file, kBaseRate_hz); });
 }
 
 TEST(SensorsYaml, GivenShippedDefault_WhenLoaded_ThenValuesAsDocumentedAndSuiteConfigures) {

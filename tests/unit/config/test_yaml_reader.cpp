@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "config_error.hpp"
+#include "error_message.hpp"
 #include "heli/config/yaml_reader.hpp"
 
 namespace heli::config {
@@ -19,7 +19,7 @@ std::string temp_yaml(const std::string& name, const std::string& text) {
 }
 
 std::string error_of(const std::function<void()>& f) {
-  return config_error_of(f);
+  return test::error_message<ConfigError>(f);
 }
 
 TEST(YamlReader, GivenMissingFile_WhenLoaded_ThenErrorNamesFile) {

@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "config_error.hpp"
+#include "error_message.hpp"
 #include "heli/config/yaml_reader.hpp"
 #include "heli/config/yaml_source.hpp"
 
@@ -12,7 +12,7 @@ namespace heli::config {
 namespace {
 
 std::string error_of(const std::function<void()>& f) {
-  return config_error_of(f);
+  return test::error_message<ConfigError>(f);
 }
 
 std::string temp_yaml(const std::string& name, const std::string& text) {

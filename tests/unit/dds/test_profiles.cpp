@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/topics.hpp"
@@ -38,12 +39,7 @@ ParticipantOptions options(const std::string& profile, std::optional<int> domain
 }
 
 std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { f(); });
 }
 
 TEST(Profiles, GivenProfilesFile_WhenLoadedTwice_ThenNoError) {

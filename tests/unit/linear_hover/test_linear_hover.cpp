@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/linear_hover/linear_hover.hpp"
 
 namespace heli::linear_hover {
@@ -39,12 +40,7 @@ Params sample_params() {
 }
 
 std::string error_of(const Params& p) {
-  try {
-    validate(p);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<std::invalid_argument>([&] { validate(p); });
 }
 
 /// State after `seconds` of holding `u` from the trim.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/model/params.hpp"
 
 namespace heli::model {
@@ -13,12 +14,7 @@ namespace {
 
 // Runs validate() and returns its message ("" if it did not throw).
 std::string validation_message(const HelicopterParams& p) {
-  try {
-    validate(p);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<std::invalid_argument>([&] { validate(p); });
 }
 
 TEST(Params, GivenXcell60_WhenValidated_ThenAccepted) {

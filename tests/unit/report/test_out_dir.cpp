@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/report/out_dir.hpp"
 
 namespace heli::report {
@@ -22,12 +23,7 @@ void touch(const fs::path& p) {
 }
 
 std::string error_of(const std::string& dir) {
-  try {
-    ensure_writable_dir(dir);
-  } catch (const OutputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<OutputError>([&] { ensure_writable_dir(dir); });
 }
 
 TEST(OutDir, GivenMissingNestedFolder_WhenEnsured_ThenCreatedAndLeftEmpty) {

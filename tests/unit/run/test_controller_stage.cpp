@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "error_message.hpp"
 #include "heli/control/presets.hpp"
 #include "heli/run/controller_stage.hpp"
 #include "run_fixture.hpp"
@@ -22,12 +23,8 @@ sensors::SensorSample measured(const math::Euler& e) {
 
 std::string configure_error(const run::RunInputs& in) {
   run::ControllerStage stage;
-  try {
-    stage.configure(in, run::make_timing(in.scenario));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<std::invalid_argument>(
+      [&] { stage.configure(in, run::make_timing(in.scenario)); });
 }
 
 TEST(ControllerStage, GivenConfigured_WhenNotYetUpdated_ThenCommandsTheNominalTrim) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "error_message.hpp"
 #include "heli/runtime/options.hpp"
 
 namespace heli::runtime {
@@ -22,12 +23,7 @@ const std::string kScenario = std::string(HELI_DEPLOY_DIR) + "/scenarios/paper.y
 const std::string kPresetDir = std::string(HELI_DEPLOY_DIR) + "/config/controller";
 
 std::string message_of(ServiceOptions o) {
-  try {
-    resolve(o);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<std::invalid_argument>([&] { resolve(o); });
 }
 
 /// Parses `args` as a service's command line into fresh options (and resolves them).

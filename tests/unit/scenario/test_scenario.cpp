@@ -1,17 +1,13 @@
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "heli/scenario/scenario.hpp"
 
 namespace heli::scenario {
 namespace {
 
 std::string error_of(const Scenario& s) {
-  try {
-    validate(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<std::invalid_argument>([&] { validate(s); });
 }
 
 TEST(Scenario, GivenDefaults_WhenValidated_ThenAccepted) {

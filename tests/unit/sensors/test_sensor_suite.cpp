@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "error_message.hpp"
 #include "heli/sensors/sensor_suite.hpp"
 
 namespace heli::sensors {
@@ -36,12 +37,7 @@ SensorConfig noisy_config() {
 }
 
 std::string validation_message(const SensorConfig& c) {
-  try {
-    validate(c, kBaseRate_hz);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<std::invalid_argument>([&] { validate(c, kBaseRate_hz); });
 }
 
 TEST(SensorSuite, GivenIdealConfig_WhenUpdated_ThenOutputsEqualTruthAndAreFreshEveryStep) {
