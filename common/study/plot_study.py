@@ -32,6 +32,13 @@ def wrap_deg(a):
     return (a + 180.0) % 360.0 - 180.0
 
 
+def save(fig, out, name, title):
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+
+
 def load_series(study, cell, controller):
     path = os.path.join(study, "series", cell, f"{controller}.csv")
     if not os.path.exists(path):
@@ -65,10 +72,8 @@ def step_responses(study, stats, out):
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="upper right", ncol=5, fontsize=8)
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle(f"Step responses, cell '{cell}' (run 0 of each controller; axes clipped)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "step_responses.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "step_responses.png",
+         f"Step responses, cell '{cell}' (run 0 of each controller; axes clipped)")
 
 
 def eso_estimates(study, stats, out):
@@ -96,10 +101,8 @@ def eso_estimates(study, stats, out):
         ax.legend(loc="upper right", fontsize=7)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
-    fig.suptitle(f"ESO of '{adrc}' in '{cell}': z1, z2 against the truth, z3 the total disturbance")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "eso_estimates.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "eso_estimates.png",
+         f"ESO of '{adrc}' in '{cell}': z1, z2 against the truth, z3 the total disturbance")
 
 
 def disturbance_rejection(study, stats, out):
@@ -133,10 +136,8 @@ def disturbance_rejection(study, stats, out):
         ax.grid(True, alpha=0.3)
     axes[0].set_ylabel("attitude error [deg]")
     axes[0].legend(fontsize=8)
-    fig.suptitle(f"Body-torque step rejection, cell '{cell}' (run 0; grey: the 0.5 deg band; axes clipped)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "disturbance_rejection.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "disturbance_rejection.png",
+         f"Body-torque step rejection, cell '{cell}' (run 0; grey: the 0.5 deg band; axes clipped)")
 
 
 def robustness(stats, out):
@@ -171,15 +172,14 @@ def robustness(stats, out):
         for ax in axes.flat:
             ax.grid(True, alpha=0.3)
         axes[0][0].legend(fontsize=8)
-        fig.suptitle(f"Sweep '{group}': mean ± std over the runs of each value")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, f"robustness_{group}.png"), dpi=110)
-        plt.close(fig)
+        save(fig, out, f"robustness_{group}.png",
+             f"Sweep '{group}': mean ± std over the runs of each value")
 
 
 def main():
     if len(sys.argv) != 2:
-        raise SystemExit(__doc__)
+        raise SystemExit(__doc__,
+             f"Sweep '{group}': mean ± std over the runs of each value")
     study = sys.argv[1]
     with open(os.path.join(study, "stats.json")) as f:
         stats = json.load(f)

@@ -321,6 +321,14 @@ def no_data(ax, text):
     ax.set_yticks([])
 
 
+def no_data_figure(out_path):
+    """A figure that says it has nothing to show, for a bench.json without the runs it needs."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    no_data(ax, "no baseline or realtime system runs in bench.json")
+    fig.savefig(out_path, dpi=DPI)
+    plt.close(fig)
+
+
 # ---------------------------------------------------------------- curves
 
 def ccdf_from_samples(x):
@@ -497,11 +505,7 @@ def plot_hist(data, out_path):
     label = labels_for(data.baselines + data.system)
     style = {q[0]: q for q in QUANTITIES}
     if not rates:
-        fig, ax = plt.subplots(figsize=(8, 4))
-        no_data(ax, "no baseline or realtime system runs in bench.json")
-        fig.savefig(out_path, dpi=DPI)
-        plt.close(fig)
-        return
+        return no_data_figure(out_path)
     rate = rates[-1]
     series = latency_series(data, rate)
     transports = transports_of(runs)
@@ -578,11 +582,7 @@ def plot_jitter(data, out_path):
         if any(same_rate(r["rate_hz"], rate) and run_summary(r, "plant_period") for r in rt):
             rows.append((rate, "period"))
     if not rows:
-        fig, ax = plt.subplots(figsize=(8, 4))
-        no_data(ax, "no baseline or realtime system runs in bench.json")
-        fig.savefig(out_path, dpi=DPI)
-        plt.close(fig)
-        return
+        return no_data_figure(out_path)
     ncols = len(transports)
     fig, axes = plt.subplots(len(rows), ncols, squeeze=False,
                              figsize=(4.3 * ncols + 0.6, 2.4 * len(rows) + 1.0))
