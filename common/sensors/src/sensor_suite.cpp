@@ -114,29 +114,27 @@ SensorSample SensorSuite::update(const SensorTruth& truth) noexcept {
   s.t_s = truth.t_s;
   s.seq = step_;
 
-  const SensorChannel::Output g = channels_[static_cast<std::size_t>(Channel::kGyro)].update(
-      step_, truth.t_s, truth.rates_body_radps);
-  s.gyro_radps = g.value;
-  s.gyro_fresh = g.fresh;
-  s.gyro_dropped = g.dropped;
-  s.gyro_sample_t_s = g.sample_t_s;
-
-  const SensorChannel::Output a = channels_[static_cast<std::size_t>(Channel::kAccel)].update(
-      step_, truth.t_s, truth.specific_force_body_mps2);
-  s.accel_mps2 = a.value;
-  s.accel_fresh = a.fresh;
-  s.accel_dropped = a.dropped;
-  s.accel_sample_t_s = a.sample_t_s;
-
-  const Vec3 euler_vec(truth.euler.roll_rad, truth.euler.pitch_rad, truth.euler.yaw_rad);
-  const SensorChannel::Output e =
-      channels_[static_cast<std::size_t>(Channel::kAttitude)].update(step_, truth.t_s, euler_vec);
-  s.attitude.roll_rad = e.value[0];
-  s.attitude.pitch_rad = e.value[1];
-  s.attitude.yaw_rad = e.value[2];
-  s.attitude_fresh = e.fresh;
-  s.attitude_dropped = e.dropped;
-  s.attitude_sample_t_s = e.sample_t_s;
+  // Each channel's output lands in its four fields of the sample: value, fresh, dropped, time.
+  const auto sample = [&](Channel c, const Vec3& true_value, Vec3& value, bool& fresh,
+                          bool& dropped, double& sample_t_s) {
+    const SensorChannel::Output o =
+        channels_[static_cast<std::size_t>(c)].update(step_, truth.t_s, true_value);
+    value = o.value;
+    fresh = o.fresh;
+    dropped = o.dropped;
+    sample_t_s = o.sample_t_s;
+  };
+  sample(Channel::kGyro, truth.rates_body_radps, s.gyro_radps, s.gyro_fresh, s.gyro_dropped,
+         s.gyro_sample_t_s);
+  sample(Channel::kAccel, truth.specific_force_body_mps2, s.accel_mps2, s.accel_fresh,
+         s.accel_dropped, s.accel_sample_t_s);
+  const Vec3 true_euler(truth.euler.roll_rad, truth.euler.pitch_rad, truth.euler.yaw_rad);
+  Vec3 euler;
+  sample(Channel::kAttitude, true_euler, euler, s.attitude_fresh, s.attitude_dropped,
+         s.attitude_sample_t_s);
+  s.attitude.roll_rad = euler[0];
+  s.attitude.pitch_rad = euler[1];
+  s.attitude.yaw_rad = euler[2];
 
   ++step_;
   return s;

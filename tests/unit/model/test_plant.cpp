@@ -55,13 +55,20 @@ TEST(Plant, GivenTumblingFreeBody_WhenStepped_ThenQuaternionNormIsOneAfterEveryS
   EXPECT_TRUE(plant.finite());
 }
 
-TEST(Plant, GivenOutOfRangeCommand_WhenStepped_ThenServoSettlesAtTheLimit) {
-  // GIVEN the trimmed plant and a lateral cyclic far past the limit
+/// The X-Cell plant reset to its hover trim.
+class TrimmedPlant : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    plant.configure(p);
+    plant.reset(t.state);
+  }
   const HelicopterParams p = xcell60_params();
   const TrimResult t = trim_hover(p);
   Plant plant;
-  plant.configure(p);
-  plant.reset(t.state);
+};
+
+TEST_F(TrimmedPlant, GivenOutOfRangeCommand_WhenStepped_ThenServoSettlesAtTheLimit) {
+  // GIVEN the trimmed plant and a lateral cyclic far past the limit
   ActuatorCommand u = t.command;
   u.lat_cyclic_rad = 5.0;
   // WHEN stepped 0.3 s
@@ -71,13 +78,8 @@ TEST(Plant, GivenOutOfRangeCommand_WhenStepped_ThenServoSettlesAtTheLimit) {
   EXPECT_GT(rates(plant.state()).x(), 0.0);
 }
 
-TEST(Plant, GivenExternalYawTorque_WhenStepped_ThenYawRateBuildsInTorqueDirection) {
+TEST_F(TrimmedPlant, GivenExternalYawTorque_WhenStepped_ThenYawRateBuildsInTorqueDirection) {
   // GIVEN trimmed hover and a +2 N·m yaw torque for 0.1 s
-  const HelicopterParams p = xcell60_params();
-  const TrimResult t = trim_hover(p);
-  Plant plant;
-  plant.configure(p);
-  plant.reset(t.state);
   Environment env;
   env.torque_body_nm = Vec3(0.0, 0.0, 2.0);
   // WHEN stepped THEN r grows positive, below the undamped value torque/Izz * t
