@@ -151,14 +151,19 @@ TEST(ControlYaml, GivenValueRejectedByValidate_WhenLoaded_ThenFileAndFieldNamed)
   expect_config_error(write_temp("omega.yaml", text), kH, {"omega.yaml", "roll.eso.omega0", "0.5"});
 }
 
+/// Each channel's input lag [s] (roll, pitch, yaw).
+void expect_input_lags(const control::AdrcParams& p, double roll_s, double pitch_s, double yaw_s) {
+  EXPECT_DOUBLE_EQ(p.roll.input_lag_s, roll_s);
+  EXPECT_DOUBLE_EQ(p.pitch.input_lag_s, pitch_s);
+  EXPECT_DOUBLE_EQ(p.yaw.input_lag_s, yaw_s);
+}
+
 TEST(ControlYaml, GivenShippedTunedYaml_WhenLoaded_ThenRateCompensationAndInputLagsSet) {
   // GIVEN deploy/config/controller/tuned.yaml  WHEN loaded at 1000 Hz
   const control::AdrcParams p = load_adrc_preset(kDir + "tuned.yaml", kH);
   // THEN the rotor-rate compensation is on and the lags are rotor + servo (cyclic), servo (yaw)
   EXPECT_TRUE(p.rotor_rate_compensation);
-  EXPECT_DOUBLE_EQ(p.roll.input_lag_s, 0.125);
-  EXPECT_DOUBLE_EQ(p.pitch.input_lag_s, 0.125);
-  EXPECT_DOUBLE_EQ(p.yaw.input_lag_s, 0.025);
+  expect_input_lags(p, 0.125, 0.125, 0.025);
   EXPECT_TRUE(p.roll.reference_feedforward);
 }
 
@@ -167,17 +172,14 @@ TEST(ControlYaml, GivenShippedPaperYaml_WhenLoaded_ThenNoRateCompensationAndNoLa
   const control::AdrcParams p = load_adrc_preset(kDir + "paper.yaml", kH);
   // THEN eq 23/24 as written: no rate compensation, no input lag on any channel
   EXPECT_FALSE(p.rotor_rate_compensation);
-  EXPECT_DOUBLE_EQ(p.roll.input_lag_s, 0.0);
-  EXPECT_DOUBLE_EQ(p.pitch.input_lag_s, 0.0);
-  EXPECT_DOUBLE_EQ(p.yaw.input_lag_s, 0.0);
+  expect_input_lags(p, 0.0, 0.0, 0.0);
 }
 
 TEST(ControlYaml, GivenNewKeysOmittedOrSet_WhenLoaded_ThenDefaultsAndValuesMapped) {
   // GIVEN the file without the new keys  WHEN loaded  THEN false and 0 (the paper's structure)
   const control::AdrcParams d = load_adrc_preset(write_temp("defaults.yaml", kValid), kH);
   EXPECT_FALSE(d.rotor_rate_compensation);
-  EXPECT_DOUBLE_EQ(d.roll.input_lag_s, 0.0);
-  EXPECT_DOUBLE_EQ(d.yaw.input_lag_s, 0.0);
+  expect_input_lags(d, 0.0, 0.0, 0.0);
   // GIVEN rotor_rate_compensation: true and input_lag_s: 0.05 on pitch only
   std::string text = kValid;
   text.replace(text.find("roll:"), 5, "rotor_rate_compensation: true\nroll:");
@@ -185,9 +187,7 @@ TEST(ControlYaml, GivenNewKeysOmittedOrSet_WhenLoaded_ThenDefaultsAndValuesMappe
   const control::AdrcParams p = load_adrc_preset(write_temp("newkeys.yaml", text), kH);
   // THEN both land in the right place, the other channels keep 0
   EXPECT_TRUE(p.rotor_rate_compensation);
-  EXPECT_DOUBLE_EQ(p.pitch.input_lag_s, 0.05);
-  EXPECT_DOUBLE_EQ(p.roll.input_lag_s, 0.0);
-  EXPECT_DOUBLE_EQ(p.yaw.input_lag_s, 0.0);
+  expect_input_lags(p, 0.0, 0.05, 0.0);
 }
 
 TEST(ControlYaml, GivenUnknownTopLevelKeyNextToRateCompensation_WhenLoaded_ThenConfigErrorNamesIt) {

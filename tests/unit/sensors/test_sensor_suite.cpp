@@ -36,14 +36,20 @@ SensorConfig noisy_config() {
   return c;
 }
 
+/// A suite configured with `c` at the base rate.
+SensorSuite configured(const SensorConfig& c) {
+  SensorSuite suite;
+  suite.configure(c, kBaseRate_hz);
+  return suite;
+}
+
 std::string validation_message(const SensorConfig& c) {
   return test::error_message<std::invalid_argument>([&] { validate(c, kBaseRate_hz); });
 }
 
 TEST(SensorSuite, GivenIdealConfig_WhenUpdated_ThenOutputsEqualTruthAndAreFreshEveryStep) {
   // GIVEN ideal sensors at the base rate
-  SensorSuite suite;
-  suite.configure(ideal_sensor_config(kBaseRate_hz), kBaseRate_hz);
+  SensorSuite suite = configured(ideal_sensor_config(kBaseRate_hz));
   for (std::uint64_t k = 0; k < 50U; ++k) {
     // WHEN one step is taken
     const SensorTruth truth = ramp_truth(k);
@@ -65,8 +71,7 @@ TEST(SensorSuite, Given250HzGyroOn1kHzBase_WhenUpdated_ThenFreshEveryFourthStepA
   // GIVEN a 250 Hz gyro, other channels at 1 kHz
   SensorConfig c = ideal_sensor_config(kBaseRate_hz);
   c.gyro.rate_hz = 250.0;
-  SensorSuite suite;
-  suite.configure(c, kBaseRate_hz);
+  SensorSuite suite = configured(c);
   Vec3 last_sampled = Vec3::Zero();
   for (std::uint64_t k = 0; k < 40U; ++k) {
     // WHEN stepped
@@ -86,8 +91,7 @@ TEST(SensorSuite, GivenDelayOf3Steps_WhenRampTruth_ThenOutputIsTruthThreeStepsEa
   SensorConfig c = ideal_sensor_config(kBaseRate_hz);
   c.gyro.delay_s = 0.003;
   c.attitude.delay_s = 0.002;
-  SensorSuite suite;
-  suite.configure(c, kBaseRate_hz);
+  SensorSuite suite = configured(c);
   EXPECT_EQ(suite.channel(Channel::kGyro).delay_steps(), 3U);
   for (std::uint64_t k = 0; k < 30U; ++k) {
     // WHEN stepped with a ramp
@@ -114,8 +118,7 @@ TEST(SensorSuite, GivenDelayAndDecimation_WhenUpdated_ThenFreshFlagsShiftedByDel
   SensorConfig c = ideal_sensor_config(kBaseRate_hz);
   c.attitude.rate_hz = 200.0;
   c.attitude.delay_s = 0.002;
-  SensorSuite suite;
-  suite.configure(c, kBaseRate_hz);
+  SensorSuite suite = configured(c);
   for (std::uint64_t k = 0; k < 40U; ++k) {
     // WHEN stepped
     const SensorSample s = suite.update(ramp_truth(k));
@@ -134,8 +137,7 @@ TEST(SensorSuite, GivenDropoutProbability_WhenManySteps_ThenLostFractionWithinBi
   constexpr std::uint64_t kSteps = 100000;
   SensorConfig c = ideal_sensor_config(kBaseRate_hz);
   c.accel.dropout_probability = kP;
-  SensorSuite suite;
-  suite.configure(c, kBaseRate_hz);
+  SensorSuite suite = configured(c);
   // WHEN 100k steps are run
   std::uint64_t dropped_flags = 0;
   std::uint64_t fresh_flags = 0;
@@ -228,8 +230,7 @@ TEST(SensorSuite, GivenYawNearPi_WhenNoiseAdded_ThenYawWrappedIntoMinusPiPi) {
   // GIVEN attitude noise of 1e-3 rad and a true yaw 1e-4 rad below +pi
   SensorConfig c = ideal_sensor_config(kBaseRate_hz);
   c.attitude.noise.white_noise_std = 1e-3;
-  SensorSuite suite;
-  suite.configure(c, kBaseRate_hz);
+  SensorSuite suite = configured(c);
   SensorTruth truth;
   truth.euler.yaw_rad = heli::math::kPi - 1e-4;
   truth.euler.roll_rad = -heli::math::kPi + 1e-4;
@@ -255,8 +256,7 @@ TEST(SensorSuite, GivenNoisyGyro_WhenHoverTruth_ThenNoiseStdMatchesConfig) {
   SensorConfig c = noisy_config();
   c.gyro.noise.bias_initial_std = 0.0;
   c.gyro.noise.bias_random_walk_std = 0.0;
-  SensorSuite suite;
-  suite.configure(c, kBaseRate_hz);
+  SensorSuite suite = configured(c);
   // WHEN 100k steps at zero rates are sampled
   double ss = 0.0;
   constexpr int kN = 100000;
