@@ -28,7 +28,7 @@ void BM_AdrcThreeChannelStep(benchmark::State& state) {
     const double t = 1e-3 * static_cast<double>(i);
     measured[i] = {0.01 * std::sin(t), 0.01 * std::cos(t), 0.0};
   }
-  heli::control::AdrcInput input;
+  heli::control::ControllerInput input;
   input.dt_s = in.controller.h_s();
   input.reference.roll_rad = 0.1;
   std::size_t i = 0;

@@ -21,6 +21,7 @@
 #include "heli/model/dynamics.hpp"
 #include "heli/model/plant.hpp"
 #include "heli/model/trim.hpp"
+#include "heli/run/controller_stage.hpp"
 #include "micro_inputs.hpp"
 #include "plant_statePubSubTypes.h"
 #include "sensor_samplePubSubTypes.h"
@@ -54,7 +55,7 @@ LoopSamples make_loop_samples() {
 
   LoopSamples s;
   auto& [plant_state, sensor_sample, command, reference, telemetry, heartbeat] = s;
-  heli::control::AdrcInput input;
+  heli::control::ControllerInput input;
   input.reference = trim.attitude;
   input.reference.roll_rad += 10.0 * heli::math::kRadPerDeg;
   input.dt_s = in.controller.h_s();
@@ -74,8 +75,8 @@ LoopSamples make_loop_samples() {
     const heli::sensors::SensorSample measured = heli::dds::from_msg(sensor_sample);
     input.measured = measured.attitude;
     input.measured_rates_radps = measured.gyro_radps;
-    const heli::control::AdrcOutput out = adrc.update(input);
-    heli::dds::to_msg(out, step, command);
+    const heli::control::ControllerOutput out = adrc.update(input);
+    heli::dds::to_msg(heli::run::to_command(out), step, heli::dds::command_flags(out), command);
     heli::dds::to_msg(out, measured.t_s, telemetry);
     heli::dds::to_msg(input.reference, measured.t_s, reference);
     reference.step(step);

@@ -62,7 +62,7 @@ void ControllerApp::answer(std::uint64_t k) noexcept {
     }
   }
   const control::ControllerOutput& output = controller_.output();
-  dds::to_msg(output, k, command_msg_);
+  dds::to_msg(run::to_command(output), k, dds::command_flags(output), command_msg_);
   command_msg_.sim_time_s(sample_.sim_time_s());
   command_msg_.sensor_stamp_ns(sample_.stamp_ns());  // the plant's sensor -> actuator latency
   dds::stamp(command_msg_, ++command_seq_);

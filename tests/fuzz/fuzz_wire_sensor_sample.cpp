@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const heli::control::ControllerOutput o =
         heli::fuzz::fly_once(heli::math::Euler{}, s.attitude, s.gyro_radps);
     heli::msg::ActuatorCommand cmd;
-    heli::dds::to_msg(o, s.seq, cmd);
+    heli::dds::to_msg(heli::run::to_command(o), s.seq, heli::dds::command_flags(o), cmd);
   });
   return 0;
 }

@@ -37,7 +37,7 @@ void ThreeChannelAdrc::reset(const Euler& measured) noexcept {
   channels_[1].reset(measured.pitch_rad);
   channels_[2].reset(measured.yaw_rad);
   yaw_.reset(measured.yaw_rad);
-  last_output_ = AdrcOutput{};
+  last_output_ = ControllerOutput{};
   last_output_.u_rad = model_.trim_input_rad;
   last_output_.collective_rad = model_.trim_collective_rad;
   for (std::size_t i = 0; i < 3; ++i) last_output_.channel[i] = channels_[i].telemetry();
@@ -45,14 +45,14 @@ void ThreeChannelAdrc::reset(const Euler& measured) noexcept {
   last_output_.saturated = false;
 }
 
-AdrcOutput ThreeChannelAdrc::reject() noexcept {
+ControllerOutput ThreeChannelAdrc::reject() noexcept {
   ++rejected_;
-  AdrcOutput out = last_output_;
+  ControllerOutput out = last_output_;
   out.input_valid = false;
   return out;
 }
 
-AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
+ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
   const double h = params_.h_s;
   if (!finite(in.reference) || !finite(in.measured) || !step_acceptable(in.dt_s, h) ||
       (params_.rotor_rate_compensation && !in.measured_rates_radps.allFinite())) {
@@ -93,7 +93,7 @@ AdrcOutput ThreeChannelAdrc::update(const AdrcInput& in) noexcept {
   const Vec3 u_sat = u_cmd.cwiseMax(limits_.min_rad).cwiseMin(limits_.max_rad);
   const Vec3 u_applied = g * (u_sat - model_.trim_input_rad - u_rate);
 
-  AdrcOutput out;
+  ControllerOutput out;
   out.saturated = (u_sat.array() != u_cmd.array()).any();
   for (std::size_t i = 0; i < 3; ++i) {
     const int ii = static_cast<int>(i);

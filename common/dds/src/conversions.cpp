@@ -202,12 +202,9 @@ void to_msg(const model::ActuatorCommand& u, std::uint64_t step, std::uint8_t fl
   out.flags(flags);
 }
 
-void to_msg(const control::AdrcOutput& o, std::uint64_t step, msg::ActuatorCommand& out) noexcept {
-  // u_rad is in the paper's input order [theta_t (pedal), theta_z (lon), theta_h (lat)] (eq 24).
-  const model::ActuatorCommand u{o.collective_rad, o.u_rad[1], o.u_rad[2], o.u_rad[0]};
-  const auto flags = static_cast<std::uint8_t>(bit_if(!o.input_valid, kCommandFlagInputRejected) |
-                                               bit_if(o.saturated, kCommandFlagSaturated));
-  to_msg(u, step, flags, out);
+std::uint8_t command_flags(const control::ControllerOutput& o) noexcept {
+  return static_cast<std::uint8_t>(bit_if(!o.input_valid, kCommandFlagInputRejected) |
+                                   bit_if(o.saturated, kCommandFlagSaturated));
 }
 
 model::ActuatorCommand from_msg(const msg::ActuatorCommand& m) noexcept {
@@ -217,7 +214,7 @@ model::ActuatorCommand from_msg(const msg::ActuatorCommand& m) noexcept {
 
 // --- ControllerTelemetry -------------------------------------------------------------------------
 
-void to_msg(const control::AdrcOutput& o, double sim_time_s,
+void to_msg(const control::ControllerOutput& o, double sim_time_s,
             msg::ControllerTelemetry& out) noexcept {
   out.sim_time_s(sim_time_s);
   for (std::size_t i = 0; i < 3; ++i) {

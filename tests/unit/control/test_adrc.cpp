@@ -45,8 +45,8 @@ struct Plant {
   Euler measured() const { return Euler{angle(0), angle(1), heli::math::wrap_pi(angle(2))}; }
 };
 
-AdrcInput input(const Euler& ref, const Euler& meas) {
-  AdrcInput in;
+ControllerInput input(const Euler& ref, const Euler& meas) {
+  ControllerInput in;
   in.reference = ref;
   in.measured = meas;
   in.dt_s = kH;
@@ -61,7 +61,7 @@ TEST(ThreeChannelAdrc, GivenKnownPlant_WhenSteppedOnAllAxes_ThenConverges) {
   plant.model = test_model();
   adrc.reset(plant.measured());
   const Euler ref{0.2, -0.1, 0.5};
-  AdrcOutput out;
+  ControllerOutput out;
   // WHEN stepped for 5 s
   for (int k = 0; k < 5000; ++k) {
     out = adrc.update(input(ref, plant.measured()));
@@ -98,7 +98,7 @@ TEST(ThreeChannelAdrc, GivenTightLimits_WhenSaturated_ThenEsoSeesAppliedAndNoWin
   double pitch_max = 0.0;
   // WHEN stepped to pitch 1 rad for 6 s
   for (int k = 0; k < 6000; ++k) {
-    const AdrcOutput out = adrc.update(input(Euler{0.0, 1.0, 0.0}, plant.measured()));
+    const ControllerOutput out = adrc.update(input(Euler{0.0, 1.0, 0.0}, plant.measured()));
     if (out.saturated && k > 300) {
       ++saturated_steps;
       max_z3_err_sat = std::max(max_z3_err_sat, std::fabs(out.channel[1].z3 - plant.d(1)));
@@ -124,7 +124,7 @@ TEST(ThreeChannelAdrc, GivenNanMeasurement_WhenUpdated_ThenOutputHeldAndStateUnt
   Plant plant;
   plant.model = test_model();
   const Euler ref{0.1, 0.05, -0.2};
-  AdrcOutput last;
+  ControllerOutput last;
   for (int k = 0; k < 200; ++k) {
     last = a.update(input(ref, plant.measured()));
     b.update(input(ref, plant.measured()));
@@ -133,14 +133,14 @@ TEST(ThreeChannelAdrc, GivenNanMeasurement_WhenUpdated_ThenOutputHeldAndStateUnt
   // WHEN controller a gets a NaN roll measurement
   Euler bad = plant.measured();
   bad.roll_rad = std::nan("");
-  const AdrcOutput held = a.update(input(ref, bad));
+  const ControllerOutput held = a.update(input(ref, bad));
   // THEN it holds the last output, flags it, counts it
   EXPECT_FALSE(held.input_valid);
   EXPECT_EQ(held.u_rad, last.u_rad);
   EXPECT_EQ(a.rejected_inputs(), 1U);
   // AND the next valid input continues exactly as if the NaN had never arrived
-  const AdrcOutput next_a = a.update(input(ref, plant.measured()));
-  const AdrcOutput next_b = b.update(input(ref, plant.measured()));
+  const ControllerOutput next_a = a.update(input(ref, plant.measured()));
+  const ControllerOutput next_b = b.update(input(ref, plant.measured()));
   EXPECT_TRUE(next_a.input_valid);
   EXPECT_EQ(next_a.u_rad, next_b.u_rad);
   EXPECT_DOUBLE_EQ(next_a.channel[0].z3, next_b.channel[0].z3);
@@ -155,7 +155,7 @@ TEST(ThreeChannelAdrc, GivenBadDt_WhenUpdated_ThenRejected) {
   // GIVEN a configured controller
   ThreeChannelAdrc adrc;
   adrc.configure(tuned_like(), test_model(), wide_limits());
-  AdrcInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
+  ControllerInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
   // WHEN dt = 0, dt < 0, dt = 10 h, NaN
   for (double dt : {0.0, -kH, 10.0 * kH, std::nan("")}) {
     in.dt_s = dt;
@@ -180,7 +180,7 @@ TEST(ThreeChannelAdrc, GivenConfigured_WhenUpdated_ThenNoHeapAllocation) {
   // WHEN 2000 updates run (valid and rejected inputs)
   const std::int64_t before = heli::probe::process_allocation_count();
   for (int k = 0; k < 2000; ++k) {
-    const AdrcOutput out = adrc.update(input(ref, k % 500 == 7 ? bad : plant.measured()));
+    const ControllerOutput out = adrc.update(input(ref, k % 500 == 7 ? bad : plant.measured()));
     plant.step(out.u_rad);
   }
   const std::int64_t after = heli::probe::process_allocation_count();
@@ -208,7 +208,7 @@ TEST(ThreeChannelAdrc, GivenYawCrossingPi_WhenTracked_ThenShortWayAndNoJumpInU) 
   bool crossed = false;
   // WHEN tracked for 5 s (the measurement jumps from +pi to -pi on the way)
   for (int k = 0; k < 5000; ++k) {
-    const AdrcOutput out = adrc.update(input(ref, plant.measured()));
+    const ControllerOutput out = adrc.update(input(ref, plant.measured()));
     if (k > 0) max_du = std::max(max_du, (out.u_rad - u_prev).cwiseAbs().maxCoeff());
     u_prev = out.u_rad;
     plant.step(out.u_rad);
@@ -295,10 +295,10 @@ TEST(ThreeChannelAdrc, GivenRateCompensation_WhenOnlyRollRateMeasured_ThenLatDif
   with.configure(with_rate_compensation(true), rate_model(0.025), wide_limits());
   without.configure(with_rate_compensation(false), rate_model(0.025), wide_limits());
   // WHEN both see reference = measurement = level, at rest, except a measured p = 0.5 rad/s
-  AdrcInput in = input(Euler{}, Euler{});
+  ControllerInput in = input(Euler{}, Euler{});
   in.measured_rates_radps = Vec3(0.5, 0.0, 0.0);
-  const AdrcOutput a = with.update(in);
-  const AdrcOutput b = without.update(in);
+  const ControllerOutput a = with.update(in);
+  const ControllerOutput b = without.update(in);
   // THEN (first update: the channels' U and acceleration estimates are 0, so the lead adds
   //      nothing) the output differs by R * [0.5, 0, 0]: lat by R(2,0) * 0.5
   ASSERT_TRUE(a.input_valid);
@@ -330,10 +330,10 @@ TEST(ThreeChannelAdrc, GivenRateCompensationWithLead_WhenTracking_ThenRateTermUs
   for (int k = 0; k < 300; ++k) {
     const double t = k * kH;
     const Euler meas{0.1 + 0.02 * t, 0.05 - 0.01 * t, 0.03 * t};
-    AdrcInput in = input(ref, meas);
+    ControllerInput in = input(ref, meas);
     in.measured_rates_radps = Vec3(0.2 + std::sin(10.0 * t), -0.1, 0.3 * std::cos(5.0 * t));
-    const AdrcOutput a = with.update(in);
-    const AdrcOutput b = without.update(in);
+    const ControllerOutput a = with.update(in);
+    const ControllerOutput b = without.update(in);
     ASSERT_TRUE(a.input_valid && b.input_valid) << "k " << k;
     ASSERT_FALSE(a.saturated || b.saturated) << "k " << k;
     // The channels' acceleration estimates (no input lag): z3 + b0 U, from the telemetry.
@@ -363,24 +363,24 @@ TEST(ThreeChannelAdrc, GivenRateCompensation_WhenRateIsNan_ThenRejectedAndHeld) 
   a.configure(with_rate_compensation(true), rate_model(0.025), wide_limits());
   b.configure(with_rate_compensation(true), rate_model(0.025), wide_limits());
   const Euler ref{0.1, 0.0, 0.0};
-  AdrcInput in = input(ref, Euler{});
+  ControllerInput in = input(ref, Euler{});
   in.measured_rates_radps = Vec3(0.1, -0.2, 0.05);
-  AdrcOutput last;
+  ControllerOutput last;
   for (int k = 0; k < 100; ++k) {
     last = a.update(in);
     b.update(in);
   }
   // WHEN a gets a NaN pitch rate
-  AdrcInput bad = in;
+  ControllerInput bad = in;
   bad.measured_rates_radps(1) = std::nan("");
-  const AdrcOutput held = a.update(bad);
+  const ControllerOutput held = a.update(bad);
   // THEN it is rejected, counted, the last output held
   EXPECT_FALSE(held.input_valid);
   EXPECT_EQ(a.rejected_inputs(), 1U);
   EXPECT_EQ(held.u_rad, last.u_rad);
   // AND the next valid input continues as if the NaN had never arrived
-  const AdrcOutput next_a = a.update(in);
-  const AdrcOutput next_b = b.update(in);
+  const ControllerOutput next_a = a.update(in);
+  const ControllerOutput next_b = b.update(in);
   EXPECT_TRUE(next_a.input_valid);
   EXPECT_EQ(next_a.u_rad, next_b.u_rad);
   EXPECT_DOUBLE_EQ(next_a.channel[0].z3, next_b.channel[0].z3);
@@ -390,10 +390,10 @@ TEST(ThreeChannelAdrc, GivenNoRateCompensation_WhenRateIsNan_ThenIgnored) {
   // GIVEN a controller without compensation (the rates are unused)
   ThreeChannelAdrc adrc;
   adrc.configure(with_rate_compensation(false), rate_model(0.025), wide_limits());
-  AdrcInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
+  ControllerInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
   // WHEN the rates are NaN / inf
   in.measured_rates_radps = Vec3(std::nan(""), std::numeric_limits<double>::infinity(), 0.0);
-  const AdrcOutput out = adrc.update(in);
+  const ControllerOutput out = adrc.update(in);
   // THEN the input is accepted, nothing counted, and the output is finite
   EXPECT_TRUE(out.input_valid);
   EXPECT_EQ(adrc.rejected_inputs(), 0U);
@@ -437,12 +437,12 @@ TEST(ThreeChannelAdrc, GivenRateCompensation_WhenUpdated_ThenNoHeapAllocation) {
   p.yaw.input_lag_s = 0.025;
   ThreeChannelAdrc adrc;
   adrc.configure(p, rate_model(0.025), wide_limits());
-  AdrcInput in = input(Euler{0.1, -0.05, 0.2}, Euler{0.02, 0.01, 0.0});
+  ControllerInput in = input(Euler{0.1, -0.05, 0.2}, Euler{0.02, 0.01, 0.0});
   in.measured_rates_radps = Vec3(0.3, -0.2, 0.1);
   // WHEN 1000 updates run, every 100th with a NaN rate (rejected)
   const std::int64_t before = heli::probe::process_allocation_count();
   for (int k = 0; k < 1000; ++k) {
-    AdrcInput step = in;
+    ControllerInput step = in;
     if (k % 100 == 3) step.measured_rates_radps(0) = std::nan("");
     (void)adrc.update(step);
   }

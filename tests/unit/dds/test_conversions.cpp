@@ -154,9 +154,9 @@ TEST(Conversions, GivenActuatorCommand_WhenRoundTripped_ThenExactAndOrdered) {
   EXPECT_EQ(m.flags(), kCommandFlagFailsafeHold);
 }
 
-TEST(Conversions, GivenAdrcOutput_WhenConverted_ThenPaperOrderMappedAndFlagsSet) {
+TEST(Conversions, GivenControllerOutput_WhenConverted_ThenFlagsSetAndTelemetryExact) {
   // GIVEN an ADRC output (u in the paper's order [pedal, lon, lat]), rejected and saturated
-  control::AdrcOutput o;
+  control::ControllerOutput o;
   o.u_rad = math::Vec3(0.3, -0.1, 0.2);
   o.collective_rad = 0.15;
   o.input_valid = false;
@@ -165,18 +165,13 @@ TEST(Conversions, GivenAdrcOutput_WhenConverted_ThenPaperOrderMappedAndFlagsSet)
     const double k = static_cast<double>(i + 1);
     o.channel[i] = control::ChannelTelemetry{k, 2 * k, 3 * k, 4 * k, 5 * k, 6 * k, 7 * k};
   }
-  // WHEN converted to a command and to telemetry
-  msg::ActuatorCommand c;
-  to_msg(o, 77, c);
+  // WHEN its command flags are taken and it is converted to telemetry
+  const std::uint8_t flags = command_flags(o);
   msg::ControllerTelemetry t;
   to_msg(o, 0.75, t);
   const auto back = telemetry_from_msg(t);
-  // THEN pedal lands last, lon/lat in the middle; both flags are set; telemetry is exact
-  EXPECT_EQ(c.blade_pitch_rad()[0], 0.15);
-  EXPECT_EQ(c.blade_pitch_rad()[1], -0.1);
-  EXPECT_EQ(c.blade_pitch_rad()[2], 0.2);
-  EXPECT_EQ(c.blade_pitch_rad()[3], 0.3);
-  EXPECT_EQ(c.flags(), kCommandFlagInputRejected | kCommandFlagSaturated);
+  // THEN both flags are set; telemetry is exact
+  EXPECT_EQ(flags, kCommandFlagInputRejected | kCommandFlagSaturated);
   EXPECT_EQ(t.sim_time_s(), 0.75);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(back[i].v1, o.channel[i].v1);
@@ -376,7 +371,7 @@ TEST(Validate, GivenReferenceOrTelemetryBad_WhenValidated_ThenRefused) {
   msg::AttitudeReference r;
   to_msg(math::Euler{0.0, 0.0, 3.5}, 0.0, r);
   msg::ControllerTelemetry t;
-  to_msg(control::AdrcOutput{}, 0.0, t);
+  to_msg(control::ControllerOutput{}, 0.0, t);
   EXPECT_TRUE(validate(t).ok());
   t.eso_z3()[1] = kNan;
   // WHEN validated  THEN refused

@@ -21,9 +21,6 @@
 
 namespace heli::control {
 
-using AdrcInput = ControllerInput;
-using AdrcOutput = ControllerOutput;
-
 struct AdrcParams {
   std::string preset_name{"unnamed"};
   double h_s{0.001};  ///< controller step [s] the gains are designed for
@@ -49,7 +46,7 @@ class ThreeChannelAdrc final : public AttitudeController {
   /// One controller step. Rejects (holds the last valid output, input_valid = false, counts,
   /// changes no state) non-finite reference or measured angles, dt_s <= 0 or outside
   /// kDtRelTolerance of h_s, and attitudes where G is singular (pitch near +-90 deg).
-  AdrcOutput update(const AdrcInput& in) noexcept override;
+  ControllerOutput update(const ControllerInput& in) noexcept override;
 
   std::uint64_t rejected_inputs() const noexcept override { return rejected_; }
   const std::string& preset_name() const noexcept override { return params_.preset_name; }
@@ -60,7 +57,7 @@ class ThreeChannelAdrc final : public AttitudeController {
   double unwrapped_yaw_rad() const noexcept { return yaw_.value(); }
 
  private:
-  AdrcOutput reject() noexcept;
+  ControllerOutput reject() noexcept;
 
   AdrcParams params_{};
   NominalModel model_{};
@@ -68,7 +65,7 @@ class ThreeChannelAdrc final : public AttitudeController {
   Mat3 moment_map_inv_{Mat3::Identity()};  // B^-1 diag(I), so G^-1 = moment_map_inv_ * E
   InputLimits limits_{};
   std::array<AdrcChannel, 3> channels_{};
-  AdrcOutput last_output_{};
+  ControllerOutput last_output_{};
   ContinuousYaw yaw_{};
   std::uint64_t rejected_{0};
 };

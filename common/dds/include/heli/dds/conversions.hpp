@@ -60,19 +60,21 @@ sensors::SensorTruth truth_from_msg(const msg::PlantState& m) noexcept;
 void to_msg(const sensors::SensorSample& s, msg::SensorSample& out) noexcept;
 sensors::SensorSample from_msg(const msg::SensorSample& m) noexcept;
 
-// --- ActuatorCommand <-> model::ActuatorCommand; from control::AdrcOutput ----------------------
+// --- ActuatorCommand <-> model::ActuatorCommand ------------------------------------------------
 
 /// blade_pitch_rad = [collective, lon, lat, pedal]; flags as given (kCommandFlag* bits).
 void to_msg(const model::ActuatorCommand& u, std::uint64_t step, std::uint8_t flags,
             msg::ActuatorCommand& out) noexcept;
-/// The ADRC's output (u_rad = [pedal, lon, lat], paper eq 24, plus the trim collective) as a
-/// command; flags bit 0 from !input_valid, bit 1 from saturated.
-void to_msg(const control::AdrcOutput& o, std::uint64_t step, msg::ActuatorCommand& out) noexcept;
+/// The command flags of a controller's output: bit 0 from !input_valid, bit 1 from saturated.
+/// (Its blade pitches become a model::ActuatorCommand with run::to_command, the one place that
+/// knows the controller's input order.)
+std::uint8_t command_flags(const control::ControllerOutput& o) noexcept;
 model::ActuatorCommand from_msg(const msg::ActuatorCommand& m) noexcept;
 
-// --- ControllerTelemetry from control::AdrcOutput -----------------------------------------------
+// --- ControllerTelemetry from control::ControllerOutput
+// -----------------------------------------------
 
-void to_msg(const control::AdrcOutput& o, double sim_time_s,
+void to_msg(const control::ControllerOutput& o, double sim_time_s,
             msg::ControllerTelemetry& out) noexcept;
 /// The channel telemetry [roll, pitch, yaw] of a ControllerTelemetry.
 std::array<control::ChannelTelemetry, 3> telemetry_from_msg(
