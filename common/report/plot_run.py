@@ -51,7 +51,7 @@ def plot_tracking(d, s, out):
     for ax, ch in zip(axes, CHANNELS):
         ref = d[f"ref_{ch}_rad"] * DEG
         ax.plot(t, ref, "k--", lw=1.0, label="reference")
-        ax.plot(t, unwrap_like(d[f"td_v1_{ch}_rad"] * DEG, ref), color="tab:orange", lw=1.0,
+        ax.plot(t, unwrap_like(d[f"ref_shaped_{ch}_rad"] * DEG, ref), color="tab:orange", lw=1.0,
                 label="TD v1")
         ax.plot(t, unwrap_like(d[f"measured_{ch}_rad"] * DEG, ref), color="0.7", lw=0.6,
                 label="measured (AHRS)")
@@ -99,18 +99,18 @@ def plot_eso(d, s, out, ch):
     fig, axes = plt.subplots(3, 1, figsize=(10, 7), sharex=True)
     t = d["t_s"]
     angle = d[f"angle_{ch}_rad"] * DEG
-    z1 = unwrap_like(d[f"eso_z1_{ch}_rad"] * DEG, angle)
+    z1 = unwrap_like(d[f"angle_est_{ch}_rad"] * DEG, angle)
     axes[0].plot(t, angle, color="tab:blue", lw=1.4, label="true angle")
     axes[0].plot(t, z1, color="tab:orange", lw=0.9, label="ESO z1")
     axes[0].set_ylabel("angle [deg]")
     axes[1].plot(t, d[f"euler_rate_{ch}_radps"] * DEG, color="tab:blue", lw=1.4,
                  label="true Euler rate")
-    axes[1].plot(t, d[f"eso_z2_{ch}_radps"] * DEG, color="tab:orange", lw=0.9, label="ESO z2")
+    axes[1].plot(t, d[f"rate_est_{ch}_radps"] * DEG, color="tab:orange", lw=0.9, label="ESO z2")
     axes[1].set_ylabel("rate [deg/s]")
     axes[2].plot(t, z1 - angle, color="tab:red", lw=0.8, label="z1 - angle")
     axes[2].set_ylabel("estimation\nerror [deg]")
     ax3 = axes[2].twinx()
-    ax3.plot(t, d[f"eso_z3_{ch}_radps2"], color="tab:green", lw=0.8, alpha=0.7,
+    ax3.plot(t, d[f"disturbance_est_{ch}_radps2"], color="tab:green", lw=0.8, alpha=0.7,
              label="z3 (total disturbance)")
     ax3.set_ylabel("z3 [rad/s²]", color="tab:green")
     for ax in axes:

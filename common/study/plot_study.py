@@ -86,15 +86,15 @@ def eso_estimates(study, stats, out):
     t = d["t_s"]
     for row, ch in enumerate(CHANNELS):
         ref, ang = angle_on_ref(d, ch)
-        z1 = ref + wrap_deg(d[f"z1_{ch}"] * DEG - ref)
+        z1 = ref + wrap_deg(d[f"angle_est_{ch}"] * DEG - ref)
         axes[row][0].plot(t, ang, color="k", lw=1.0, label="true angle")
         axes[row][0].plot(t, z1, color="tab:orange", lw=0.8, label="z1")
         axes[row][0].set_ylabel(f"{ch} [deg]")
         # The estimate first, the truth on top: z2 carries the sensor noise the ESO passes on.
-        axes[row][1].plot(t, d[f"z2_{ch}"] * DEG, color="tab:orange", lw=0.6, label="z2")
+        axes[row][1].plot(t, d[f"rate_est_{ch}"] * DEG, color="tab:orange", lw=0.6, label="z2")
         axes[row][1].plot(t, d[f"euler_rate_{ch}"] * DEG, color="k", lw=1.0, label="true rate")
         axes[row][1].set_ylabel(f"{ch} rate [deg/s]")
-        axes[row][2].plot(t, d[f"z3_{ch}"], color="tab:purple", lw=0.8, label="z3")
+        axes[row][2].plot(t, d[f"disturbance_est_{ch}"], color="tab:purple", lw=0.8, label="z3")
         axes[row][2].set_ylabel(f"{ch} z3 [rad/s^2]")
     for ax in axes.flat:
         ax.grid(True, alpha=0.3)

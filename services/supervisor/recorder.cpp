@@ -214,11 +214,11 @@ bool Recorder::on_telemetry(const msg::ControllerTelemetry& m) noexcept {
   sim::Row& r = at(k).row;
   const auto ch = dds::telemetry_from_msg(m);
   for (std::size_t c = 0; c < 3; ++c) {
-    r.td_v1[c] = ch[c].v1;
-    r.td_v2[c] = ch[c].v2;
-    r.z1[c] = ch[c].z1;
-    r.z2[c] = ch[c].z2;
-    r.z3[c] = ch[c].z3;
+    r.ref_shaped[c] = ch[c].ref_shaped;
+    r.ref_shaped_rate[c] = ch[c].ref_shaped_rate;
+    r.angle_est[c] = ch[c].angle_est;
+    r.rate_est[c] = ch[c].rate_est;
+    r.disturbance_est[c] = ch[c].disturbance_est;
     r.u0[c] = ch[c].u0;
     r.u[c] = ch[c].u;
   }

@@ -76,7 +76,7 @@ inline msg::AttitudeReference valid_sample<msg::AttitudeReference>() {
 template <>
 inline msg::ControllerTelemetry valid_sample<msg::ControllerTelemetry>() {
   control::ControllerOutput o;
-  o.channel[0].v1 = kRollRad;
+  o.channel[0].ref_shaped = kRollRad;
   msg::ControllerTelemetry m;
   dds::to_msg(o, kSimTimeS, m);
   m.step(kStep);

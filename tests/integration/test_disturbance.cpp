@@ -44,7 +44,7 @@ TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEsoEstimatesTheTorqueAs
   const auto& rows = loop.rows();
   auto mean_z3 = [&](std::size_t from, std::size_t to) {
     double sum = 0.0;
-    for (std::size_t i = from; i < to; ++i) sum += rows[i].z3[0];
+    for (std::size_t i = from; i < to; ++i) sum += rows[i].disturbance_est[0];
     return sum / static_cast<double>(to - from);
   };
   const double shift = mean_z3(3000, 3900) - mean_z3(300, 900);

@@ -268,8 +268,8 @@ TEST(LoopLockstep, GivenThreeServicesInLockstep_WhenRunToTheEnd_ThenEveryStepEqu
       EXPECT_EQ(commands[k]->blade_pitch_rad()[i], row.command[i]) << "step " << k;
     }
     for (std::size_t i = 0; i < 3; ++i) {
-      EXPECT_EQ(telemetry[k]->eso_z1()[i], row.z1[i]) << "step " << k;
-      EXPECT_EQ(telemetry[k]->eso_z3()[i], row.z3[i]) << "step " << k;
+      EXPECT_EQ(telemetry[k]->angle_est()[i], row.angle_est[i]) << "step " << k;
+      EXPECT_EQ(telemetry[k]->disturbance_est()[i], row.disturbance_est[i]) << "step " << k;
       EXPECT_EQ(telemetry[k]->u()[i], row.u[i]) << "step " << k;
     }
     if (HasFailure()) break;  // one step's report is enough

@@ -99,7 +99,8 @@ ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
     const int ii = static_cast<int>(i);
     channels_[i].observe_applied(u_applied(ii));
     out.channel[i] = channels_[i].telemetry();
-    if (std::fabs(out.channel[i].u0 - out.channel[i].z3) / channels_[i].params().eso.b0 >
+    if (std::fabs(out.channel[i].u0 - out.channel[i].disturbance_est) /
+            channels_[i].params().eso.b0 >
         channels_[i].params().u_limit) {
       out.saturated = true;
     }

@@ -116,8 +116,8 @@ void CascadedPid::reset(const Euler& measured) noexcept {
   last_output_.collective_rad = model_.trim_collective_rad;
   const std::array<double, 3> angles{measured.roll_rad, measured.pitch_rad, measured.yaw_rad};
   for (std::size_t a = 0; a < 3; ++a) {
-    last_output_.channel[a].v1 = angles[a];
-    last_output_.channel[a].z1 = angles[a];
+    last_output_.channel[a].ref_shaped = angles[a];
+    last_output_.channel[a].angle_est = angles[a];
   }
   last_output_.input_valid = false;
 }
@@ -180,11 +180,11 @@ ControllerOutput CascadedPid::update(const ControllerInput& in) noexcept {
   for (std::size_t a = 0; a < 3; ++a) {
     const int ai = static_cast<int>(a);
     ChannelTelemetry& t = result.channel[a];
-    t.v1 = ref[a];
-    t.v2 = euler_rate_sp(ai);
-    t.z1 = meas[a];
-    t.z2 = euler_rate(ai);
-    t.z3 = 0.0;
+    t.ref_shaped = ref[a];
+    t.ref_shaped_rate = euler_rate_sp(ai);
+    t.angle_est = meas[a];
+    t.rate_est = euler_rate(ai);
+    t.disturbance_est = 0.0;
     t.u0 = acc_cmd(ai);
     t.u = acc_applied(ai);
   }

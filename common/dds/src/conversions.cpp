@@ -219,11 +219,11 @@ void to_msg(const control::ControllerOutput& o, double sim_time_s,
   out.sim_time_s(sim_time_s);
   for (std::size_t i = 0; i < 3; ++i) {
     const control::ChannelTelemetry& c = o.channel[i];
-    out.td_v1()[i] = c.v1;
-    out.td_v2()[i] = c.v2;
-    out.eso_z1()[i] = c.z1;
-    out.eso_z2()[i] = c.z2;
-    out.eso_z3()[i] = c.z3;
+    out.ref_shaped()[i] = c.ref_shaped;
+    out.ref_shaped_rate()[i] = c.ref_shaped_rate;
+    out.angle_est()[i] = c.angle_est;
+    out.rate_est()[i] = c.rate_est;
+    out.disturbance_est()[i] = c.disturbance_est;
     out.u0()[i] = c.u0;
     out.u()[i] = c.u;
   }
@@ -233,8 +233,9 @@ std::array<control::ChannelTelemetry, 3> telemetry_from_msg(
     const msg::ControllerTelemetry& m) noexcept {
   std::array<control::ChannelTelemetry, 3> t{};
   for (std::size_t i = 0; i < 3; ++i) {
-    t[i] = control::ChannelTelemetry{m.td_v1()[i],  m.td_v2()[i], m.eso_z1()[i], m.eso_z2()[i],
-                                     m.eso_z3()[i], m.u0()[i],    m.u()[i]};
+    t[i] = control::ChannelTelemetry{m.ref_shaped()[i], m.ref_shaped_rate()[i], m.angle_est()[i],
+                                     m.rate_est()[i],   m.disturbance_est()[i], m.u0()[i],
+                                     m.u()[i]};
   }
   return t;
 }
@@ -349,11 +350,11 @@ Validation validate(const msg::AttitudeReference& m) noexcept {
 Validation validate(const msg::ControllerTelemetry& m) noexcept {
   Checker c;
   c.header(m);
-  c.finite(m.td_v1(), "td_v1");
-  c.finite(m.td_v2(), "td_v2");
-  c.finite(m.eso_z1(), "eso_z1");
-  c.finite(m.eso_z2(), "eso_z2");
-  c.finite(m.eso_z3(), "eso_z3");
+  c.finite(m.ref_shaped(), "ref_shaped");
+  c.finite(m.ref_shaped_rate(), "ref_shaped_rate");
+  c.finite(m.angle_est(), "angle_est");
+  c.finite(m.rate_est(), "rate_est");
+  c.finite(m.disturbance_est(), "disturbance_est");
   c.finite(m.u0(), "u0");
   c.finite(m.u(), "u");
   return c.result();

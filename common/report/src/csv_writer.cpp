@@ -30,15 +30,15 @@ std::size_t put(char* buf, std::size_t n, std::size_t at, const char* fmt, Args.
 std::vector<std::string> csv_columns() {
   std::vector<std::string> c{"t_s"};
   add3(c, "ref", "rad");
-  add3(c, "td_v1", "rad");
-  add3(c, "td_v2", "radps");
+  add3(c, "ref_shaped", "rad");
+  add3(c, "ref_shaped_rate", "radps");
   add3(c, "angle", "rad");
   add3(c, "euler_rate", "radps");
   add3(c, "body_rate", "radps");  // p, q, r under the roll/pitch/yaw names
   add3(c, "measured", "rad");
-  add3(c, "eso_z1", "rad");
-  add3(c, "eso_z2", "radps");
-  add3(c, "eso_z3", "radps2");
+  add3(c, "angle_est", "rad");
+  add3(c, "rate_est", "radps");
+  add3(c, "disturbance_est", "radps2");
   add3(c, "u0", "radps2");
   add3(c, "u", "radps2");
   for (const char* i : kInputs) c.push_back(std::string("cmd_") + i + "_rad");
@@ -56,9 +56,9 @@ std::string csv_header_line() {
 
 std::size_t format_csv_row(const sim::Row& r, char* buf, std::size_t n) noexcept {
   std::size_t at = put(buf, n, 0, "%.6f", r.t_s);
-  for (const sim::Vec3a* v :
-       {&r.reference, &r.td_v1, &r.td_v2, &r.angle, &r.euler_rate, &r.body_rate, &r.measured, &r.z1,
-        &r.z2, &r.z3, &r.u0, &r.u, &r.disturbance_torque}) {
+  for (const sim::Vec3a* v : {&r.reference, &r.ref_shaped, &r.ref_shaped_rate, &r.angle,
+                              &r.euler_rate, &r.body_rate, &r.measured, &r.angle_est, &r.rate_est,
+                              &r.disturbance_est, &r.u0, &r.u, &r.disturbance_torque}) {
     if (v == &r.disturbance_torque) {
       for (double x : r.command) at = put(buf, n, at, ",%.9g", x);
       for (double x : r.servo) at = put(buf, n, at, ",%.9g", x);

@@ -83,11 +83,11 @@ void ClosedLoop::record(const math::Euler& reference) noexcept {
   const math::Vec3 er = math::euler_rate_matrix(e.roll_rad, e.pitch_rad) * w;
   for (std::size_t c = 0; c < 3; ++c) {
     const auto& ch = out.channel[c];
-    r.td_v1[c] = ch.v1;
-    r.td_v2[c] = ch.v2;
-    r.z1[c] = ch.z1;
-    r.z2[c] = ch.z2;
-    r.z3[c] = ch.z3;
+    r.ref_shaped[c] = ch.ref_shaped;
+    r.ref_shaped_rate[c] = ch.ref_shaped_rate;
+    r.angle_est[c] = ch.angle_est;
+    r.rate_est[c] = ch.rate_est;
+    r.disturbance_est[c] = ch.disturbance_est;
     r.u0[c] = ch.u0;
     r.u[c] = ch.u;
     r.euler_rate[c] = er[static_cast<Eigen::Index>(c)];

@@ -86,8 +86,8 @@ MetricSample metric_sample(const Row& r) noexcept {
   m.t_s = r.t_s;
   for (std::size_t c = 0; c < 3; ++c) {
     m.err[c] = math::wrap_pi(r.angle[c] - r.reference[c]);
-    m.eso_err[c] = math::wrap_pi(r.z1[c] - r.angle[c]);
-    m.td_err[c] = math::wrap_pi(r.angle[c] - r.td_v1[c]);
+    m.eso_err[c] = math::wrap_pi(r.angle_est[c] - r.angle[c]);
+    m.td_err[c] = math::wrap_pi(r.angle[c] - r.ref_shaped[c]);
   }
   return m;
 }

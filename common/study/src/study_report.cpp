@@ -319,15 +319,16 @@ void write_series(const std::string& dir, const StudyPlan& plan,
       std::ofstream f = open_or_throw(path);
       f.precision(9);
       f << "t_s";
-      for (const char* q : {"ref", "angle", "measured", "z1", "z2", "z3", "euler_rate", "u"}) {
+      for (const char* q : {"ref", "angle", "measured", "angle_est", "rate_est", "disturbance_est",
+                            "euler_rate", "u"}) {
         for (const char* ch : scenario::kChannelNames) f << ',' << q << '_' << ch;
       }
       f << ",cmd_lon_cyclic_rad,cmd_lat_cyclic_rad,cmd_pedal_rad,dist_x_nm,dist_y_nm,dist_z_nm\n";
       for (std::size_t i = 0; i < rows.size(); i += kSeriesStride) {
         const sim::Row& r = rows[i];
         f << r.t_s;
-        for (const sim::Vec3a* v :
-             {&r.reference, &r.angle, &r.measured, &r.z1, &r.z2, &r.z3, &r.euler_rate, &r.u}) {
+        for (const sim::Vec3a* v : {&r.reference, &r.angle, &r.measured, &r.angle_est, &r.rate_est,
+                                    &r.disturbance_est, &r.euler_rate, &r.u}) {
           for (double x : *v) f << ',' << x;
         }
         f << ',' << r.command[1] << ',' << r.command[2] << ',' << r.command[3];

@@ -73,7 +73,8 @@ TEST(ThreeChannelAdrc, GivenKnownPlant_WhenSteppedOnAllAxes_ThenConverges) {
   EXPECT_NEAR(plant.angle(1), -0.1, 1e-3);
   EXPECT_NEAR(plant.angle(2), 0.5, 1e-3);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(out.channel[static_cast<std::size_t>(i)].z3, plant.d(i), 0.05) << "axis " << i;
+    EXPECT_NEAR(out.channel[static_cast<std::size_t>(i)].disturbance_est, plant.d(i), 0.05)
+        << "axis " << i;
   }
   EXPECT_DOUBLE_EQ(out.collective_rad, 0.09);
   EXPECT_FALSE(out.saturated);
@@ -101,7 +102,8 @@ TEST(ThreeChannelAdrc, GivenTightLimits_WhenSaturated_ThenEsoSeesAppliedAndNoWin
     const ControllerOutput out = adrc.update(input(Euler{0.0, 1.0, 0.0}, plant.measured()));
     if (out.saturated && k > 300) {
       ++saturated_steps;
-      max_z3_err_sat = std::max(max_z3_err_sat, std::fabs(out.channel[1].z3 - plant.d(1)));
+      max_z3_err_sat =
+          std::max(max_z3_err_sat, std::fabs(out.channel[1].disturbance_est - plant.d(1)));
     }
     plant.step(out.u_rad);
     pitch_max = std::max(pitch_max, plant.angle(1));
@@ -143,7 +145,7 @@ TEST(ThreeChannelAdrc, GivenNanMeasurement_WhenUpdated_ThenOutputHeldAndStateUnt
   const ControllerOutput next_b = b.update(input(ref, plant.measured()));
   EXPECT_TRUE(next_a.input_valid);
   EXPECT_EQ(next_a.u_rad, next_b.u_rad);
-  EXPECT_DOUBLE_EQ(next_a.channel[0].z3, next_b.channel[0].z3);
+  EXPECT_DOUBLE_EQ(next_a.channel[0].disturbance_est, next_b.channel[0].disturbance_est);
   // AND a NaN reference is rejected too
   Euler bad_ref = ref;
   bad_ref.yaw_rad = std::nan("");
@@ -340,7 +342,7 @@ TEST(ThreeChannelAdrc, GivenRateCompensationWithLead_WhenTracking_ThenRateTermUs
     Vec3 eta_ddot;
     for (int i = 0; i < 3; ++i) {
       const ChannelTelemetry& c = a.channel[static_cast<std::size_t>(i)];
-      eta_ddot(i) = c.z3 + c.u;  // b0 = 1 in tuned_like()
+      eta_ddot(i) = c.disturbance_est + c.u;  // b0 = 1 in tuned_like()
     }
     const Mat3 w = heli::math::euler_rate_matrix(meas.roll_rad, meas.pitch_rad);
     const Vec3 lead_part = kLeadS * (w.inverse() * eta_ddot);
@@ -349,7 +351,7 @@ TEST(ThreeChannelAdrc, GivenRateCompensationWithLead_WhenTracking_ThenRateTermUs
     max_err = std::max(max_err, (a.u_rad - b.u_rad - expected).cwiseAbs().maxCoeff());
     max_lead_part = std::max(max_lead_part, (r * lead_part).cwiseAbs().maxCoeff());
     // AND the channels are unaffected by the compensation (the ESO sees G (u - trim - u_rate))
-    EXPECT_NEAR(a.channel[0].z3, b.channel[0].z3, 1e-9) << "k " << k;
+    EXPECT_NEAR(a.channel[0].disturbance_est, b.channel[0].disturbance_est, 1e-9) << "k " << k;
   }
   EXPECT_LT(max_err, 1e-9);
   EXPECT_GT(max_lead_part, 1e-4);  // the lead did contribute, so the check above tests it
@@ -383,7 +385,7 @@ TEST(ThreeChannelAdrc, GivenRateCompensation_WhenRateIsNan_ThenRejectedAndHeld) 
   const ControllerOutput next_b = b.update(in);
   EXPECT_TRUE(next_a.input_valid);
   EXPECT_EQ(next_a.u_rad, next_b.u_rad);
-  EXPECT_DOUBLE_EQ(next_a.channel[0].z3, next_b.channel[0].z3);
+  EXPECT_DOUBLE_EQ(next_a.channel[0].disturbance_est, next_b.channel[0].disturbance_est);
 }
 
 TEST(ThreeChannelAdrc, GivenNoRateCompensation_WhenRateIsNan_ThenIgnored) {

@@ -42,7 +42,7 @@ StepResult run_step(const ChannelParams& p, double step_rad) {
     out.y_max = std::max(out.y_max, plant.y);
   }
   out.y_final = plant.y;
-  out.z3_final = ch.telemetry().z3;
+  out.z3_final = ch.telemetry().disturbance_est;
   return out;
 }
 
@@ -104,7 +104,7 @@ double run_saturated(bool report_applied, double* z3_err_during_sat) {
     if (report_applied) ch.observe_applied(u);
     if (u != u_cmd && k > 200) {
       *z3_err_during_sat =
-          std::max(*z3_err_during_sat, std::fabs(ch.telemetry().z3 - kDisturbance));
+          std::max(*z3_err_during_sat, std::fabs(ch.telemetry().disturbance_est - kDisturbance));
     }
     plant.step(u);
     y_max = std::max(y_max, plant.y);

@@ -224,8 +224,8 @@ TEST(CascadedPid, GivenLevelAttitude_WhenRollErrorStep_ThenLateralCyclicIsHandCo
   EXPECT_NEAR(out.u_rad(2), test_model().trim_input_rad(2) + expected, 1e-15);
   EXPECT_DOUBLE_EQ(out.u_rad(1), test_model().trim_input_rad(1));
   EXPECT_DOUBLE_EQ(out.u_rad(0), test_model().trim_input_rad(0));
-  EXPECT_DOUBLE_EQ(out.channel[0].v2, 0.4);
-  EXPECT_DOUBLE_EQ(out.channel[0].z3, 0.0);
+  EXPECT_DOUBLE_EQ(out.channel[0].ref_shaped_rate, 0.4);
+  EXPECT_DOUBLE_EQ(out.channel[0].disturbance_est, 0.0);
   EXPECT_DOUBLE_EQ(out.collective_rad, 0.09);
 }
 
@@ -265,7 +265,7 @@ TEST(CascadedPid, GivenLargeAngleError_WhenUpdated_ThenBodyRateSetpointClampedTo
   const ControllerOutput out = pid.update(input(Euler{1.5, 0.0, 0.0}, Euler{}, Vec3::Zero()));
   // THEN the rate setpoint is held at 3 rad/s: the lateral cyclic moves by kff * 3
   EXPECT_NEAR(out.u_rad(2) - test_model().trim_input_rad(2), 0.01 * 3.0, 1e-15);
-  EXPECT_DOUBLE_EQ(out.channel[0].v2, 6.0);  // the Euler-rate demand before the clamp
+  EXPECT_DOUBLE_EQ(out.channel[0].ref_shaped_rate, 6.0);  // the Euler-rate demand before the clamp
 }
 
 TEST(CascadedPid, GivenNegativeYawMomentPerPedal_WhenYawErrorPositive_ThenPedalDecreases) {
@@ -290,7 +290,7 @@ TEST(CascadedPid, GivenYawAcrossPi_WhenErrorComputed_ThenShortWayRound) {
   const ControllerOutput out =
       pid.update(input(Euler{0.0, 0.0, 179.0 * deg}, Euler{0.0, 0.0, -179.0 * deg}, Vec3::Zero()));
   // THEN the Euler-rate setpoint is angle_p * (-2 deg), not +358 deg
-  EXPECT_NEAR(out.channel[2].v2, 4.0 * -2.0 * deg, 1e-9);
+  EXPECT_NEAR(out.channel[2].ref_shaped_rate, 4.0 * -2.0 * deg, 1e-9);
 }
 
 TEST(CascadedPid, GivenKnownPlantWithDisturbance_WhenSteppedOnAllAxes_ThenIntegratorRemovesIt) {

@@ -174,11 +174,11 @@ TEST(Conversions, GivenControllerOutput_WhenConverted_ThenFlagsSetAndTelemetryEx
   EXPECT_EQ(flags, kCommandFlagInputRejected | kCommandFlagSaturated);
   EXPECT_EQ(t.sim_time_s(), 0.75);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(back[i].v1, o.channel[i].v1);
-    EXPECT_EQ(back[i].v2, o.channel[i].v2);
-    EXPECT_EQ(back[i].z1, o.channel[i].z1);
-    EXPECT_EQ(back[i].z2, o.channel[i].z2);
-    EXPECT_EQ(back[i].z3, o.channel[i].z3);
+    EXPECT_EQ(back[i].ref_shaped, o.channel[i].ref_shaped);
+    EXPECT_EQ(back[i].ref_shaped_rate, o.channel[i].ref_shaped_rate);
+    EXPECT_EQ(back[i].angle_est, o.channel[i].angle_est);
+    EXPECT_EQ(back[i].rate_est, o.channel[i].rate_est);
+    EXPECT_EQ(back[i].disturbance_est, o.channel[i].disturbance_est);
     EXPECT_EQ(back[i].u0, o.channel[i].u0);
     EXPECT_EQ(back[i].u, o.channel[i].u);
   }
@@ -373,10 +373,10 @@ TEST(Validate, GivenReferenceOrTelemetryBad_WhenValidated_ThenRefused) {
   msg::ControllerTelemetry t;
   to_msg(control::ControllerOutput{}, 0.0, t);
   EXPECT_TRUE(validate(t).ok());
-  t.eso_z3()[1] = kNan;
+  t.disturbance_est()[1] = kNan;
   // WHEN validated  THEN refused
   expect_reject(validate(r), Reject::kAngleOutOfRange, "euler_rad");
-  expect_reject(validate(t), Reject::kNonFinite, "eso_z3");
+  expect_reject(validate(t), Reject::kNonFinite, "disturbance_est");
 }
 
 TEST(Validate, GivenReferenceLookAhead_WhenValidated_ThenCheckedLikeTheReference) {

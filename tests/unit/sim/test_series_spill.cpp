@@ -35,8 +35,8 @@ std::vector<Row> wiggly_rows(const scenario::Scenario& sc) {
       r.angle[c] = target * (1.0 - std::exp(-t / 0.1) * std::cos(20.0 * t)) +
                    1e-4 * std::sin(1e3 * r.t_s + static_cast<double>(c)) +
                    (r.t_s > 3.0 && r.t_s < 3.5 ? 0.01 : 0.0);
-      r.z1[c] = r.angle[c] + 1e-5 * std::cos(77.0 * r.t_s);
-      r.td_v1[c] = target;
+      r.angle_est[c] = r.angle[c] + 1e-5 * std::cos(77.0 * r.t_s);
+      r.ref_shaped[c] = target;
     }
     rows.push_back(r);
   }

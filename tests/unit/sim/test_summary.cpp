@@ -34,8 +34,8 @@ std::vector<Row> first_order_rows(const scenario::Scenario& sc, const math::Eule
     for (std::size_t c = 0; c < 3; ++c) {
       const double target = sc.references[c].value(r.t_s);
       r.angle[c] = math::wrap_pi(base[c] + y[c]);
-      r.z1[c] = r.angle[c];
-      r.td_v1[c] = r.reference[c];
+      r.angle_est[c] = r.angle[c];
+      r.ref_shaped[c] = r.reference[c];
       y[c] += kDt / kTau * (target - y[c]);
     }
     rows.push_back(r);

@@ -15,10 +15,11 @@
 // 20 Hz D filter). I clamped to +-i_limit and frozen while the actuator is saturated in the
 // direction the error pushes (PX4's saturation-flag anti-windup).
 //
-// Telemetry (ChannelTelemetry): v1 the reference [rad], v2 the Euler-rate setpoint [rad/s],
-// z1 the measured angle [rad], z2 the measured Euler rate [rad/s], z3 = 0 (no estimate), u0 and
-// u the angular acceleration [rad/s^2] the nominal model predicts from the deflection before
-// and after the actuator limits (G (u - u_trim), eq 24's G), so plots compare like with like.
+// Telemetry (ChannelTelemetry): ref_shaped the reference [rad], ref_shaped_rate the Euler-rate
+// setpoint [rad/s], angle_est the measured angle [rad], rate_est the measured Euler rate
+// [rad/s], disturbance_est = 0 (no estimate), u0 and u the angular acceleration [rad/s^2] the
+// nominal model predicts from the deflection before and after the actuator limits (G (u - u_trim),
+// eq 24's G), so plots compare like with like.
 #include <array>
 #include <cstdint>
 #include <string>

@@ -56,15 +56,17 @@ struct ControllerInput {
   double dt_s{0.0};             ///< time since the previous update [s]
 };
 
-/// One channel's internal signals, for recording and plots. The ADRC meaning is given; a
-/// controller without a TD or an ESO states in its header what it puts here instead.
+/// One channel's internal signals, for recording and plots, named for what they mean to any
+/// controller. The ADRC's sources are given (TD v1, v2; ESO z1, z2, z3; NLSEF U0); a controller
+/// without a TD or an ESO states in its header what it puts here instead.
 struct ChannelTelemetry {
-  double v1{0.0};  ///< TD reference [rad]
-  double v2{0.0};  ///< TD reference rate [rad/s]
-  double z1{0.0};  ///< ESO angle estimate [rad]
-  double z2{0.0};  ///< ESO rate estimate [rad/s]
-  double z3{0.0};  ///< ESO total-disturbance estimate [rad/s^2]
-  double u0{0.0};  ///< NLSEF output, plus the TD acceleration if reference_feedforward [rad/s^2]
+  double ref_shaped{0.0};       ///< the reference the channel tracks (ADRC: TD v1) [rad]
+  double ref_shaped_rate{0.0};  ///< its rate (ADRC: TD v2) [rad/s]
+  double angle_est{0.0};        ///< the controller's angle estimate (ADRC: ESO z1) [rad]
+  double rate_est{0.0};         ///< its rate estimate (ADRC: ESO z2) [rad/s]
+  double disturbance_est{0.0};  ///< total-disturbance estimate (ADRC: ESO z3) [rad/s^2]
+  double u0{0.0};  ///< feedback law output (ADRC: NLSEF U0, plus the TD acceleration if
+                   ///< reference_feedforward) [rad/s^2]
   double u{0.0};   ///< channel command after the u_limit clamp [rad/s^2]
 };
 

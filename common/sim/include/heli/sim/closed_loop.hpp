@@ -25,13 +25,14 @@ using Vec3a = std::array<double, 3>;  ///< roll, pitch, yaw (or x, y, z)
 /// One recorded sample. Angles [rad], rates [rad/s], blade pitch [rad], torque [N·m].
 struct Row {
   double t_s{0.0};
-  Vec3a reference{};                ///< commanded attitude (trim + scenario)
-  Vec3a td_v1{}, td_v2{};           ///< TD outputs [rad], [rad/s]
-  Vec3a angle{};                    ///< true Euler angles
-  Vec3a euler_rate{};               ///< true Euler-angle rates W(phi, theta) * omega [rad/s]
-  Vec3a body_rate{};                ///< true body rates p, q, r [rad/s]
-  Vec3a measured{};                 ///< AHRS attitude fed to the controller
-  Vec3a z1{}, z2{}, z3{};           ///< ESO states [rad], [rad/s], [rad/s^2]
+  Vec3a reference{};                      ///< commanded attitude (trim + scenario)
+  Vec3a ref_shaped{}, ref_shaped_rate{};  ///< tracked reference [rad] and rate [rad/s] (TD)
+  Vec3a angle{};                          ///< true Euler angles
+  Vec3a euler_rate{};                     ///< true Euler-angle rates W(phi, theta) * omega [rad/s]
+  Vec3a body_rate{};                      ///< true body rates p, q, r [rad/s]
+  Vec3a measured{};                       ///< AHRS attitude fed to the controller
+  Vec3a angle_est{}, rate_est{};    ///< the controller's estimates [rad], [rad/s] (ESO z1, z2)
+  Vec3a disturbance_est{};          ///< total-disturbance estimate [rad/s^2] (ESO z3)
   Vec3a u0{}, u{};                  ///< U0 and U = clamp((U0 - z3) / b0) [rad/s^2]
   std::array<double, 4> command{};  ///< collective, lon, lat, pedal commanded [rad]
   std::array<double, 4> servo{};    ///< the same, actual servo positions [rad]
