@@ -4,19 +4,18 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 
+#include "heli/util/exit_codes.hpp"
+
 namespace heli::tools {
 
-/// Exit code for a command line that could not be parsed (README: 1 bad input).
-constexpr int kExitBadCommandLine = 1;
-
 /// Parses argv into `app`. Returns the code to exit with at once (0 after --help / --version,
-/// kExitBadCommandLine after a parse error, whose message CLI11 has printed naming the option),
+/// kExitConfig after a parse error, whose message CLI11 has printed naming the option),
 /// or nothing to go on.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : kExitBadCommandLine;
+    return app.exit(e) == 0 ? 0 : kExitConfig;
   }
   return std::nullopt;
 }

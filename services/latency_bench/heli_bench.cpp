@@ -38,6 +38,7 @@
 #include "heli/runtime/pacer.hpp"
 #include "heli/runtime/process.hpp"
 #include "heli/runtime/security_material.hpp"
+#include "heli/util/exit_codes.hpp"
 #include "machine_load.hpp"
 #include "ping_pong.hpp"
 #include "system_runs.hpp"
@@ -52,10 +53,6 @@ using heli::bench::PingRecord;
 using heli::bench::SystemTransport;
 using heli::bench::Transport;
 
-constexpr int kExitOk = 0;
-constexpr int kExitConfig = 1;
-constexpr int kExitRuntime = 2;
-constexpr int kExitOutput = 4;
 /// Per-run duration [s] of the full and the --quick matrix.
 constexpr double kFullDurationS = 10.0;
 constexpr double kQuickDurationS = 1.0;
@@ -195,7 +192,7 @@ std::optional<int> parse(int argc, char** argv, BenchOptions& o) {
     o.domain = heli::dds::resolve_domain_id(domain_option, "--domain");
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "heli-bench: %s\n", e.what());
-    return kExitConfig;
+    return heli::kExitConfig;
   }
   if (!o.role.empty()) return std::nullopt;  // an echo process: checked by run_echo()
   if (o.duration_s == 0.0) o.duration_s = o.quick ? kQuickDurationS : kFullDurationS;
@@ -203,12 +200,12 @@ std::optional<int> parse(int argc, char** argv, BenchOptions& o) {
     o.rates = o.quick ? std::vector<double>{1000.0} : std::vector<double>{100, 500, 1000};
   if (!(o.duration_s > 0.0 && std::isfinite(o.duration_s))) {
     std::fprintf(stderr, "heli-bench: --duration: got %g, accepted: > 0 [s]\n", o.duration_s);
-    return kExitConfig;
+    return heli::kExitConfig;
   }
   for (double r : o.rates) {
     if (!(r > 0.0 && r <= 100000.0)) {
       std::fprintf(stderr, "heli-bench: --o.rates: got %g, accepted: 0 < rate <= 100000 [Hz]\n", r);
-      return kExitConfig;
+      return heli::kExitConfig;
     }
   }
   for (const Transport& t : kTransports) {
@@ -221,7 +218,7 @@ std::optional<int> parse(int argc, char** argv, BenchOptions& o) {
                      [&](const Transport& t) { return name == t.name; })) {
       std::fprintf(stderr, "heli-bench: --transports: got '%s', accepted: %s\n", name.c_str(),
                    transport_names().c_str());
-      return kExitConfig;
+      return heli::kExitConfig;
     }
   }
   return std::nullopt;
@@ -264,11 +261,11 @@ int run_echo(const BenchOptions& o) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heli-bench echo: %s\n", e.what());
-    return kExitRuntime;
+    return heli::kExitRuntime;
   }
   std::fprintf(stderr, "heli-bench: --role: got '%s', accepted: udp-echo, dds-echo\n",
                o.role.c_str());
-  return kExitConfig;
+  return heli::kExitConfig;
 }
 
 /// The system matrix: realtime at every rate with a bench scenario, lockstep at 1000 Hz.
@@ -403,7 +400,7 @@ int main(int argc, char** argv) {
                     "latency_hist.png", "jitter.png", "udp_socket_*hz.csv", "dds_*hz.csv"});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heli-bench: --out: %s\n", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
   nlohmann::json report;
   report["tool"] = "heli-bench";
@@ -415,7 +412,7 @@ int main(int argc, char** argv) {
     heli::runtime::set_rt_priority(o.rt_priority);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heli-bench: %s\n", e.what());
-    return kExitConfig;
+    return heli::kExitConfig;
   }
   report["baselines"] = nlohmann::json::array();
   report["system"] = nlohmann::json::array();
@@ -433,7 +430,7 @@ int main(int argc, char** argv) {
   sys_setup.rt_priority = o.rt_priority;
   if (o.wants("system") && !fs::is_regular_file(sys_setup.launch_exe)) {
     std::fprintf(stderr, "heli-bench: --bin-dir: %s has no heli-launch\n", bins.c_str());
-    return kExitConfig;
+    return heli::kExitConfig;
   }
   try {
     for (const Transport* t : o.transports) {
@@ -443,13 +440,13 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heli-bench: %s\n", e.what());
-    return kExitRuntime;
+    return heli::kExitRuntime;
   }
   const heli::bench::Load load(o.load_threads);
   const std::size_t total =
       (want_baselines ? o.transports.size() * o.rates.size() : 0) + system_runs.size();
   std::size_t n = 0;
-  int rc = kExitOk;
+  int rc = heli::kExitOk;
   for (double rate : o.rates) {
     for (const Transport* t : o.transports) {
       if (!want_baselines) break;
@@ -457,7 +454,7 @@ int main(int argc, char** argv) {
       if (fig) {
         report["baselines"].push_back(*fig);
       } else {
-        rc = kExitRuntime;
+        rc = heli::kExitRuntime;
       }
     }
   }
@@ -466,7 +463,7 @@ int main(int argc, char** argv) {
     if (e) {
       report["system"].push_back(*e);
     } else {
-      rc = kExitRuntime;
+      rc = heli::kExitRuntime;
     }
   }
   heli::bench::add_ratios(report["system"], report["baselines"]);
@@ -480,7 +477,7 @@ int main(int argc, char** argv) {
     heli::bench::write_bench_md(fs::path(o.out_dir) / "bench.md", report);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heli-bench: %s\n", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
   if (!o.no_plots) plot(o.out_dir);
   std::printf("results in %s/ (bench.json, bench.md, <run>.csv, system/<run>/)\n",

@@ -20,14 +20,11 @@
 #include "heli/report/stream.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "heli/sim/summary.hpp"
+#include "heli/util/exit_codes.hpp"
 #include "progress.hpp"
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitConfig = 1;    // bad input: a file, a field, a value
-constexpr int kExitCriteria = 3;  // the run diverged or missed the scenario's pass criteria
-constexpr int kExitOutput = 4;    // results could not be written
 constexpr const char* kLogFile = "heli-sim.log";
 
 /// Rows waiting for the writer thread [-] (~1.6 MB): the simulation runs faster than rows are
@@ -89,7 +86,7 @@ std::optional<int> parse(int argc, char** argv, SimOptions& o) {
   if (sensor_seed < 0) {
     std::fprintf(stderr, "heli-sim: --sensor-seed: got %lld, accepted: 0 to %lld\n", sensor_seed,
                  std::numeric_limits<long long>::max());
-    return kExitConfig;
+    return heli::kExitConfig;
   }
   if (app.count("--sensor-seed") > 0) o.sensor_seed = static_cast<std::uint64_t>(sensor_seed);
   return std::nullopt;
@@ -172,7 +169,7 @@ int main(int argc, char** argv) {
         "heli-sim", (std::filesystem::path(o.out_dir) / kLogFile).string(), o.quiet);
   } catch (const std::exception& e) {  // OutputError, or spdlog's when the log cannot be opened
     std::fprintf(stderr, "heli-sim: --out: %s\n", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
 
   const std::filesystem::path out(o.out_dir);
@@ -183,7 +180,7 @@ int main(int argc, char** argv) {
     rows = std::make_unique<heli::report::TimeseriesSink>(out.string(), kRingRows);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
   StreamedRows streamed(*rows, writer);
   writer.add(*rows);
@@ -192,13 +189,13 @@ int main(int argc, char** argv) {
     // Nothing flew: the recording's file (opened before, so the loop holds no rows) goes too.
     std::error_code ec;
     std::filesystem::remove(out / "timeseries.csv", ec);
-    return kExitConfig;
+    return heli::kExitConfig;
   }
   const double wall = fly(loop, writer, o.quiet);
   if (const std::string err = writer.finish(); !err.empty()) {
     log->error("{} (stopped at t = {:.3f} s; the rows before are in timeseries.csv)", err,
                loop.timing().time_s(loop.steps_done()));
-    return kExitOutput;
+    return heli::kExitOutput;
   }
   heli::sim::RunSummary summary;
   try {
@@ -213,7 +210,7 @@ int main(int argc, char** argv) {
                              heli::report::summary_to_json(summary));
   } catch (const std::exception& e) {
     log->error("{}", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
   log_results(*log, summary);
   if (!o.no_plots) {
@@ -222,5 +219,5 @@ int main(int argc, char** argv) {
   }
   log->info("results in {}/ ({}, {})", out.string(),
             heli::report::existing_files(out.string(), heli::report::run_result_files()), kLogFile);
-  return summary.pass ? kExitOk : kExitCriteria;
+  return summary.pass ? heli::kExitOk : heli::kExitFailsafe;
 }

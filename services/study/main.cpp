@@ -18,13 +18,10 @@
 #include "heli/study/plan_yaml.hpp"
 #include "heli/study/study.hpp"
 #include "heli/study/study_report.hpp"
+#include "heli/util/exit_codes.hpp"
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitConfig = 1;      // bad input: a file, a field, a value
-constexpr int kExitRun = 2;         // a run could not be configured (named in the log)
-constexpr int kExitOutput = 4;      // results could not be written
 constexpr int kProgressSteps = 10;  // log lines over a study: every 10 %
 constexpr const char* kLogFile = "heli-study.log";
 
@@ -109,7 +106,7 @@ int main(int argc, char** argv) {
     log = heli::tools::make_cli_logger("heli-study", (out / kLogFile).string(), o.quiet);
   } catch (const std::exception& e) {  // OutputError, filesystem_error, or spdlog's
     std::fprintf(stderr, "heli-study: --out: %s\n", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
 
   heli::study::StudyPlan plan;
@@ -120,7 +117,7 @@ int main(int argc, char** argv) {
     prepared = heli::study::prepare_all(plan);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
-    return kExitConfig;
+    return heli::kExitConfig;
   }
   const std::vector<heli::study::RunSpec> specs = heli::study::expand(plan);
   std::string command = "build/bin/heli-study";
@@ -145,7 +142,7 @@ int main(int argc, char** argv) {
         });
   } catch (const std::exception& e) {
     log->error("{}", e.what());
-    return kExitRun;
+    return heli::kExitRuntime;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::size_t diverged = 0;
@@ -165,7 +162,7 @@ int main(int argc, char** argv) {
     heli::study::write_series((out / "series").string(), plan, examples);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
   std::vector<std::string> figures;
   if (!o.no_plots) {
@@ -181,15 +178,15 @@ int main(int argc, char** argv) {
     log->info("report: {}", (out / "report.md").string());
   } catch (const std::exception& e) {
     log->error("{}", e.what());
-    return kExitOutput;
+    return heli::kExitOutput;
   }
   if (!o.publish.empty()) {
     try {
       publish_report(out, o.publish, plan, stats, info, figures, *log);
     } catch (const std::exception& e) {
       log->error("--publish {}: {}", o.publish, e.what());
-      return kExitOutput;
+      return heli::kExitOutput;
     }
   }
-  return kExitOk;
+  return heli::kExitOk;
 }

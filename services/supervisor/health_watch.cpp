@@ -7,14 +7,6 @@
 #include "heli/dds/topics.hpp"
 
 namespace heli::supervisor {
-namespace {
-
-double seconds_since(HealthWatch::Clock::time_point t) {
-  return std::chrono::duration<double>(HealthWatch::Clock::now() - t).count();
-}
-
-}  // namespace
-
 HealthWatch::HealthWatch(dds::Participant& p, dds::WaitSet& ws, spdlog::logger& log,
                          HeartbeatLog& heartbeats, double silence_s)
     : log_(log), heartbeats_(heartbeats), silence_s_(silence_s) {

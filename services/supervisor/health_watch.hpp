@@ -27,6 +27,11 @@ namespace heli::supervisor {
 /// misses its 5 ms deadline 200 times a second, one line each would drown the log.
 constexpr double kDeadlineLogIntervalS = 1.0;
 
+/// Seconds [s] on the steady clock since `t`.
+inline double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
 class HealthWatch {
  public:
   using Clock = std::chrono::steady_clock;

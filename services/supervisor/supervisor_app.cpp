@@ -35,10 +35,6 @@ std::string stop_cause() {
          "): a peer process died holding a shared-memory lock";
 }
 
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
 }  // namespace
 
 void Supervisor::setup() {

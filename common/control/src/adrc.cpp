@@ -1,6 +1,7 @@
 #include "heli/control/adrc.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "validate_util.hpp"
@@ -14,10 +15,17 @@ void validate(const AdrcParams& p) {
 }
 
 void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, const InputLimits& l) {
-  validate(p);
+  detail::require_positive("h_s", p.h_s);
   validate(m);
   validate(l);
   require_trim_inside(m, l);
+  // Each channel validates its own parameters as it takes them (once: the ESO's pole check
+  // solves an eigenproblem); copies first, so a rejected channel leaves this controller as it was.
+  std::array<AdrcChannel, 3> channels = channels_;
+  channels[0].configure(p.roll, p.h_s, "roll");
+  channels[1].configure(p.pitch, p.h_s, "pitch");
+  channels[2].configure(p.yaw, p.h_s, "yaw");
+  channels_ = channels;
   params_ = p;
   model_ = m;
   limits_ = l;
@@ -25,9 +33,6 @@ void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, con
   // computed once, so a step costs two 3x3 products instead of a general inverse.
   moment_map_ = m.inertia_kgm2.cwiseInverse().asDiagonal() * m.control_moment_nm_per_rad;
   moment_map_inv_ = m.control_moment_nm_per_rad.inverse() * m.inertia_kgm2.asDiagonal();
-  channels_[0].configure(p.roll, p.h_s);
-  channels_[1].configure(p.pitch, p.h_s);
-  channels_[2].configure(p.yaw, p.h_s);
   rejected_ = 0;
   reset(Euler{});
 }

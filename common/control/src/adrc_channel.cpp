@@ -16,8 +16,8 @@ void validate(const ChannelParams& p, double h_s, const std::string& path) {
   detail::require_non_negative(join(path, "input_lag_s"), p.input_lag_s);
 }
 
-void AdrcChannel::configure(const ChannelParams& p, double h_s) {
-  validate(p, h_s);
+void AdrcChannel::configure(const ChannelParams& p, double h_s, const std::string& path) {
+  validate(p, h_s, path);
   params_ = p;
   lag_h_s_ = -1.0;  // the cached lag coefficient belongs to the old parameters
   td_.configure(p.td);

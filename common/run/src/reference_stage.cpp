@@ -5,9 +5,13 @@
 namespace heli::run {
 
 void ReferenceStage::configure(const RunInputs& inputs, const RunTiming& timing) {
+  configure(inputs, timing, hover_trim(inputs).attitude);
+}
+
+void ReferenceStage::configure(const RunInputs& inputs, const RunTiming& timing,
+                               const math::Euler& trim_attitude) {
   timing_ = timing;
-  references_ =
-      scenario::ReferenceGenerator(inputs.scenario.references, hover_trim(inputs).attitude);
+  references_ = scenario::ReferenceGenerator(inputs.scenario.references, trim_attitude);
 }
 
 }  // namespace heli::run

@@ -29,7 +29,7 @@ void ClosedLoop::configure(const run::RunInputs& inputs) {
   plant_.configure(inputs_, timing_);
   controller_.configure(inputs_, timing_);
   sensors_.configure(inputs_, timing_);
-  references_.configure(inputs_, timing_);
+  references_.configure(inputs_, timing_, plant_.trim().attitude);
   command_ = plant_.trim().command;
   step_ = 0;
   status_ = RunStatus::kRunning;

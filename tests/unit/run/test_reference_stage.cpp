@@ -39,5 +39,24 @@ TEST(ReferenceStage, GivenStepK_WhenAsked_ThenEqualsTheGeneratorAtKTimesDt) {
   EXPECT_TRUE(moved);
 }
 
+TEST(ReferenceStage, GivenAPlantStagesTrim_WhenConfiguredWithIt_ThenTheSameReferences) {
+  // GIVEN a plant stage configured from the paper inputs (it trims the true plant)
+  const run::RunInputs in = paper_inputs();
+  const run::RunTiming timing = run::make_timing(in.scenario);
+  run::PlantStage plant;
+  plant.configure(in, timing);
+  // WHEN one reference stage trims on its own and another takes the plant stage's attitude
+  run::ReferenceStage own;
+  own.configure(in, timing);
+  run::ReferenceStage given;
+  given.configure(in, timing, plant.trim().attitude);
+  // THEN both give bit-identical references over the run (heli-sim trims once)
+  for (std::uint64_t k = 0; k <= timing.total_steps; k += 97) {
+    EXPECT_EQ(own.at_step(k).roll_rad, given.at_step(k).roll_rad) << "k " << k;
+    EXPECT_EQ(own.at_step(k).pitch_rad, given.at_step(k).pitch_rad) << "k " << k;
+    EXPECT_EQ(own.at_step(k).yaw_rad, given.at_step(k).yaw_rad) << "k " << k;
+  }
+}
+
 }  // namespace
 }  // namespace heli::test

@@ -45,8 +45,9 @@ void validate(const ChannelParams& p, double h_s, const std::string& path = "cha
 
 class AdrcChannel {
  public:
-  /// Validates (may throw std::invalid_argument) and stores the parameters; resets to y0 = 0.
-  void configure(const ChannelParams& p, double h_s);
+  /// Validates `p` (may throw std::invalid_argument naming `path`, e.g. "roll.eso.omega0") and
+  /// stores it; resets to y0 = 0.
+  void configure(const ChannelParams& p, double h_s, const std::string& path = "channel");
   /// TD and ESO start at the measured value y0 [rad] at rest; no pending ESO step.
   void reset(double y0) noexcept;
   /// One controller step: returns U(k) [rad/s^2], clamped to +-u_limit.

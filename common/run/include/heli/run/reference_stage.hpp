@@ -14,6 +14,10 @@ class ReferenceStage {
  public:
   /// Trims the true plant (run::hover_trim) for the reference's origin. May throw.
   void configure(const RunInputs& inputs, const RunTiming& timing);
+  /// The same with the trim attitude [rad] of a PlantStage configured from the same inputs
+  /// (one process flying both roles trims once).
+  void configure(const RunInputs& inputs, const RunTiming& timing,
+                 const math::Euler& trim_attitude);
   /// The commanded attitude of plant step k [rad]. noexcept, no allocation.
   math::Euler at_step(std::uint64_t k) const noexcept { return references_.at(timing_.time_s(k)); }
   const scenario::ReferenceGenerator& generator() const noexcept { return references_; }

@@ -11,6 +11,7 @@
 #include "heli/dds/participant.hpp"
 #include "heli/dds/topics.hpp"
 #include "heli/run/run_inputs.hpp"
+#include "heli/util/exit_codes.hpp"
 
 // CLI11 is only forward-declared: its header costs seconds per translation unit (much more
 // under the sanitizers), and only the parsers need it.
@@ -20,14 +21,13 @@ class App;
 
 namespace heli::runtime {
 
-/// Exit codes shared by the services (heli-sim uses the same meaning for 0, 1, 3, 4).
-constexpr int kExitOk = 0;        ///< clean stop (mode=stop or SIGINT/SIGTERM)
-constexpr int kExitConfig = 1;    ///< bad command line or input file (the message names the field)
-constexpr int kExitRuntime = 2;   ///< DDS or another run-time failure
-constexpr int kExitFailsafe = 3;  ///< the run was stopped by a failsafe or missed its criteria
-constexpr int kExitOutput = 4;    ///< results could not be written
-/// A service lost the supervisor's heartbeat (liveliness or silence) and stopped on its own.
-constexpr int kExitSupervisorLost = 5;
+// The exit codes (heli/util/exit_codes.hpp), under the names the services use.
+using heli::kExitConfig;
+using heli::kExitFailsafe;
+using heli::kExitOk;
+using heli::kExitOutput;
+using heli::kExitRuntime;
+using heli::kExitSupervisorLost;
 
 /// ServiceOptions::domain_id before resolve(): --domain was not on the line.
 constexpr int kDomainNotGiven = -1;
