@@ -51,6 +51,17 @@ struct ControllerCounters {
 
 class ControllerApp {
  public:
+  static constexpr const char* kName = "heli-controller";
+  static constexpr const char* kIdentity = "controller";  ///< DDS-Security certificate name
+  /// --help text.
+  static constexpr const char* kHelp =
+      "heli-controller: the three-channel ADRC attitude controller (TD, ESO, NLSEF per channel,\n"
+      "decoupled by G(x)^-1, paper eqs 20-24) as a DDS service. Reads heli/sensor_sample\n"
+      "(gyro [rad/s], attitude [rad]) and heli/attitude_reference [rad], publishes\n"
+      "heli/actuator_command (blade pitch [rad]) and heli/controller_telemetry. Uses only the\n"
+      "nominal helicopter file (+ the scenario's mismatch); the ADRC starts from its first\n"
+      "measured attitude. Realtime failsafe: no valid sample for 5 deadlines -> nominal trim.";
+
   /// Configures the controller role from `inputs` (throws std::invalid_argument when the preset
   /// does not fit the scenario or a component refuses its parameters).
   ControllerApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,

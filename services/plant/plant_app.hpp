@@ -52,6 +52,17 @@ struct PlantCounters {
 
 class PlantApp {
  public:
+  static constexpr const char* kName = "heli-plant";
+  static constexpr const char* kIdentity = "plant";  ///< DDS-Security certificate name
+  /// --help text.
+  static constexpr const char* kHelp =
+      "heli-plant: the 'true' helicopter (6-DOF rigid body, flapping, servos; RK4 at the\n"
+      "scenario's plant_rate_hz [Hz]) under the scenario's disturbances, as a DDS service.\n"
+      "Publishes heli/plant_state (SI units: m, m/s, rad, rad/s, N·m), applies\n"
+      "heli/actuator_command (blade pitch [rad]). Starts in state ready and steps only after\n"
+      "mode=run from the supervisor; lockstep steps k only when the command for step k came,\n"
+      "realtime runs on steady_clock at plant_rate_hz.";
+
   /// Configures the plant role from `inputs`. Throws on bad inputs.
   PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
            const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);

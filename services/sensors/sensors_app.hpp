@@ -31,6 +31,15 @@ struct SensorsCounters {
 
 class SensorsApp {
  public:
+  static constexpr const char* kName = "heli-sensors";
+  static constexpr const char* kIdentity = "sensors";  ///< DDS-Security certificate name
+  /// --help text.
+  static constexpr const char* kHelp =
+      "heli-sensors: the IMU (gyro [rad/s], accelerometer [m/s^2]) and AHRS (ZYX Euler [rad])\n"
+      "emulation of the scenario's sensor file (noise, bias, decimation, delay, dropouts) as a\n"
+      "DDS service. Samples each heli/plant_state once and publishes heli/sensor_sample with\n"
+      "the same step; starts in state ready and samples only after mode=run.";
+
   /// Configures the sensors role from `inputs`. Throws on bad inputs.
   SensorsApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
              const run::RunInputs& inputs, std::shared_ptr<spdlog::logger> log);

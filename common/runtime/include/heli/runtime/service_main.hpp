@@ -52,10 +52,11 @@ struct ServiceSpec {
 /// and give kExitConfig for std::invalid_argument (configuration), else kExitRuntime.
 int service_main(int argc, char** argv, const ServiceSpec& spec, const ServiceBody& body);
 
-/// The whole main() of a loop service whose App is built from (participant, wait set, options,
-/// run inputs, log) and flies with run().
+/// The whole main() of a loop service whose App names itself (kName, kIdentity, kHelp), is
+/// built from (participant, wait set, options, run inputs, log) and flies with run().
 template <typename App>
-int service_main_of(int argc, char** argv, const ServiceSpec& spec) {
+int service_main_of(int argc, char** argv) {
+  const ServiceSpec spec{App::kName, App::kIdentity, App::kHelp};
   return service_main(argc, argv, spec, [](ServiceContext& c) {
     App app(c.participant, c.wait_set, c.options, c.inputs, c.log);
     return app.run();
