@@ -192,8 +192,11 @@ def run(out_dir):
     return subprocess.run([PYTHON, SCRIPT, out_dir], capture_output=True, text=True, timeout=300)
 
 
-def load_module():
-    spec = importlib.util.spec_from_file_location("plot_bench", SCRIPT)
+def load_module(path=None):
+    """plot_bench.py, or `path` (its bench_data.py beside it), imported as a module."""
+    path = path or SCRIPT
+    name = os.path.splitext(os.path.basename(path))[0]
+    spec = importlib.util.spec_from_file_location(name, path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
@@ -292,11 +295,11 @@ class PlotBench(unittest.TestCase):
 
 
 class Helpers(unittest.TestCase):
-    """The script's sample handling, imported as a module."""
+    """The script's sample handling (bench_data.py beside it), imported as a module."""
 
     @classmethod
     def setUpClass(cls):
-        cls.pb = load_module()
+        cls.pb = load_module(os.path.join(os.path.dirname(SCRIPT), "bench_data.py"))
 
     def test_lost_ping_left_out_of_one_way(self):
         with tempfile.TemporaryDirectory() as out:
