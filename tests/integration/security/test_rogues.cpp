@@ -18,6 +18,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -58,13 +59,19 @@ void start(Rogue& r, const std::string& domain, const fs::path& dir) {
 
 nlohmann::json finish(Rogue& r, const fs::path& dir) {
   EXPECT_EQ(wait_process(r.pid, std::chrono::seconds(60), std::chrono::seconds(5)), 0) << r.name;
+  // The report is the last line that starts with '{'. Fast DDS's own log (coloured, on stdout)
+  // may print before or after it: an access-control refusal is logged from its logging thread.
   const std::string text = slurp(dir / (r.name + ".json"));
-  const auto line = text.rfind('{');
-  if (line == std::string::npos) {
+  std::string report;
+  std::istringstream lines(text);
+  for (std::string l; std::getline(lines, l);) {
+    if (!l.empty() && l.front() == '{') report = l;
+  }
+  if (report.empty()) {
     ADD_FAILURE() << r.name << " printed no report: " << text;
     return nlohmann::json::object();
   }
-  return nlohmann::json::parse(text.substr(line));
+  return nlohmann::json::parse(report);
 }
 
 /// Every row both recordings hold is identical, and they hold most rows: what was flown is the
