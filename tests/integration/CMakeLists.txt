@@ -15,4 +15,6 @@ if(HELI_BUILD_SERVICES)
   add_dependencies(test_integration_tools_outputs heli-sim heli-launch heli-supervisor heli-study
                    heli-bench heli-plant heli-sensors heli-controller heli-plant-linear)
   heli_dds_sanitizer_env(integration.tools.outputs)  # it starts DDS services
+  # ... whose /dev/shm files another DDS test's before/after comparison must not see.
+  set_tests_properties(integration.tools.outputs PROPERTIES RESOURCE_LOCK heli_dev_shm)
 endif()
