@@ -24,6 +24,9 @@ const char* heartbeat_topic(dds::ServiceId id) noexcept {
 
 constexpr auto kServiceIdNames =
     util::enum_names<dds::ServiceId>("plant", "sensors", "controller", "supervisor");
+// A wire code added to heli/dds/codes.hpp without a name here fails to compile.
+static_assert(sizeof(kServiceIdNames.names) / sizeof(kServiceIdNames.names[0]) ==
+              dds::kServiceIdMax + 1U);
 
 const char* to_string(dds::ServiceId id) noexcept {
   return util::name_of(kServiceIdNames, id);
@@ -31,6 +34,9 @@ const char* to_string(dds::ServiceId id) noexcept {
 
 constexpr auto kServiceStateNames = util::enum_names<dds::ServiceState>(
     "starting", "ready", "running", "holding", "stopping", "armed");
+// A wire code added to heli/dds/codes.hpp without a name here fails to compile.
+static_assert(sizeof(kServiceStateNames.names) / sizeof(kServiceStateNames.names[0]) ==
+              dds::kServiceStateMax + 1U);
 
 const char* to_string(dds::ServiceState s) noexcept {
   return util::name_of(kServiceStateNames, s);

@@ -8,6 +8,8 @@
 namespace heli::runtime {
 
 constexpr auto kModeNames = util::enum_names<dds::Mode>("idle", "arm", "run", "hold", "stop");
+// A wire code added to heli/dds/codes.hpp without a name here fails to compile.
+static_assert(sizeof(kModeNames.names) / sizeof(kModeNames.names[0]) == dds::kModeMax + 1U);
 
 const char* to_string(dds::Mode m) noexcept {
   return util::name_of(kModeNames, m);

@@ -34,6 +34,9 @@ std::string deploy_dir() {
 }
 
 constexpr auto kClockModeNames = util::enum_names<dds::ClockMode>("realtime", "lockstep");
+// A wire code added to heli/dds/codes.hpp without a name here fails to compile.
+static_assert(sizeof(kClockModeNames.names) / sizeof(kClockModeNames.names[0]) ==
+              dds::kClockModeMax + 1U);
 
 const char* to_string(dds::ClockMode c) noexcept {
   return util::name_of(kClockModeNames, c);
