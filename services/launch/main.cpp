@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
   app.add_option("--plant", o.plant,
                  "the plant process: heli-plant (default), heli-plant-linear (independent linear\n"
-                 "hover model, realtime only) or the path of a hardware bridge serving\n"
+                 "hover model) or the path of a hardware bridge serving\n"
                  "docs/hil-contract.md");
   app.footer(
       "Exit code: the supervisor's if non-zero (3: failsafe, divergence or missed criterion),\n"

@@ -173,7 +173,7 @@ int PlantApp::run_lockstep() {
   tick_period(last_pub_ns);
   model::ActuatorCommand u;
   for (;;) {
-    loop_.wait(kRetransmitTimeoutS - seconds_since(last_pub_ns, dds::steady_now_ns()));
+    loop_.wait(dds::kLockstepRetransmitS - seconds_since(last_pub_ns, dds::steady_now_ns()));
     if (!service_lifecycle()) break;
     ++loop_.counters().loop_count;
     probe_.iteration();
@@ -182,7 +182,7 @@ int PlantApp::run_lockstep() {
       publish_state();
       last_pub_ns = dds::steady_now_ns();
       tick_period(last_pub_ns);
-    } else if (seconds_since(last_pub_ns, dds::steady_now_ns()) >= kRetransmitTimeoutS) {
+    } else if (seconds_since(last_pub_ns, dds::steady_now_ns()) >= dds::kLockstepRetransmitS) {
       publish_state();  // lost on the way (best effort) or not yet answered: send it again
       last_pub_ns = dds::steady_now_ns();
       if (!done_) ++counters_.retransmits;

@@ -2,7 +2,7 @@
 // heli-plant: the plant role (run::PlantStage) as a DDS service. Publishes PlantState(k) for the
 // state x_k (k = 0: the hover trim), applies ActuatorCommands and steps the stage once per k.
 //   lockstep: steps k only once the ActuatorCommand with step == k arrived; re-publishes
-//             PlantState(k) when none came within kRetransmitTimeoutS.
+//             PlantState(k) when none came within dds::kLockstepRetransmitS.
 //   realtime: a Pacer at plant_rate_hz; between ticks the plant waits on the wait-set and takes
 //             commands as they arrive (their arrival time ends the hop), each tick applies the
 //             newest valid command.
@@ -29,10 +29,6 @@
 #include "plant_statePubSubTypes.h"
 
 namespace heli::services {
-
-/// Lockstep: PlantState(k) is sent again when no command for step k came within this [s]
-/// (the loop topics are best effort: a lost sample must not stall the run).
-constexpr double kRetransmitTimeoutS = 0.050;
 
 /// Realtime: command deadlines (max(2 periods, 5 ms) of the controller rate, as the command
 /// topic's deadline QoS) without a valid command after which the plant flags failsafe on its

@@ -60,7 +60,8 @@ void LinearPlantApp::publish_state() noexcept {
   loop_.counters().sim_time_s = state_msg_.sim_time_s();
 }
 
-void LinearPlantApp::take_commands() noexcept {
+bool LinearPlantApp::take_commands(bool lockstep) noexcept {
+  bool got = false;
   while (command_reader_.take_next(command_msg_)) {
     if (!dds::validate(command_msg_).ok()) {
       ++rejected_commands_;  // never flown (contract: counted and dropped)
@@ -70,10 +71,13 @@ void LinearPlantApp::take_commands() noexcept {
       loop_.counters().seq_gaps += command_msg_.seq() - last_command_seq_ - 1;
     }
     last_command_seq_ = command_msg_.seq();
+    if (lockstep && command_msg_.step() != k_) continue;  // an answer to a step already flown
     const auto& b = command_msg_.blade_pitch_rad();
     command_ << b[0], b[1], b[2], b[3];
     ++commands_applied_;
+    got = true;
   }
+  return got;
 }
 
 void LinearPlantApp::advance() noexcept {
@@ -108,19 +112,44 @@ int LinearPlantApp::run() {
   while (!loop_.run_commanded()) {
     loop_.wait();
     if (!lifecycle()) return stop(runtime::kExitOk);
-    while (command_reader_.take_next(command_msg_)) {
-      // nothing is flown before the run; taking keeps the wait-set idle
+    take_commands(false);  // nothing is flown before the run; taking keeps the wait-set idle
+    heartbeat();
+  }
+  loop_.set_state(dds::ServiceState::kRunning);
+  const bool lockstep = loop_.mode().clock() == dds::ClockMode::kLockstep;
+  loop_.log().info("plant-linear: running ({})", runtime::to_string(loop_.mode().clock()));
+  if (lockstep) {
+    run_lockstep();
+  } else {
+    run_realtime();
+  }
+  return stop(runtime::kExitOk);
+}
+
+void LinearPlantApp::run_lockstep() {
+  // A simulated plant may wait for the controller (docs/hil-contract.md); hardware cannot.
+  publish_state();
+  std::int64_t last_pub_ns = dds::steady_now_ns();
+  for (;;) {
+    const double since_s = static_cast<double>(dds::steady_now_ns() - last_pub_ns) * 1e-9;
+    loop_.wait(dds::kLockstepRetransmitS - since_s);
+    if (!lifecycle()) return;
+    ++loop_.counters().loop_count;
+    const bool answered = take_commands(true) && !done_;
+    const std::int64_t now_ns = dds::steady_now_ns();
+    if (answered) {
+      loop_.periods().tick(now_ns);
+      advance();
+    }
+    if (answered || static_cast<double>(now_ns - last_pub_ns) * 1e-9 >= dds::kLockstepRetransmitS) {
+      publish_state();  // the next step, or this one again when its command was lost
+      last_pub_ns = dds::steady_now_ns();
     }
     heartbeat();
   }
-  if (loop_.mode().clock() != dds::ClockMode::kRealtime) {
-    loop_.log().error(
-        "plant-linear: the supervisor runs {}, but this plant (like a hardware bridge) runs in "
-        "realtime only: start the run with --mode realtime",
-        runtime::to_string(loop_.mode().clock()));
-    return stop(runtime::kExitConfig);
-  }
-  loop_.set_state(dds::ServiceState::kRunning);
+}
+
+void LinearPlantApp::run_realtime() {
   runtime::Pacer pacer(timing_.plant_rate_hz);
   publish_state();
   pacer.start();
@@ -129,7 +158,7 @@ int LinearPlantApp::run() {
     if (!lifecycle()) break;
     ++loop_.counters().loop_count;
     loop_.periods().tick(dds::steady_now_ns());
-    take_commands();
+    take_commands(false);
     if (!done_) {
       advance();
       publish_state();
@@ -138,7 +167,6 @@ int LinearPlantApp::run() {
   }
   loop_.log().info("plant-linear: pacer {} ticks, {} missed, max lateness {:.1f} us", pacer.ticks(),
                    pacer.missed(), static_cast<double>(pacer.max_lateness_ns()) * 1e-3);
-  return stop(runtime::kExitOk);
 }
 
 int LinearPlantApp::stop(int code) noexcept {

@@ -2,9 +2,11 @@
 // heli-plant-linear: the plant contract of docs/hil-contract.md served by the linear hover model
 // instead of hardware. It is written as a bridge would be: it talks only through the IDL types
 // (msg::PlantState is filled field by field, no conversion from the nonlinear model's state),
-// runs on the steady clock at the scenario's plant rate, and does not support lockstep.
-//   Each tick: apply the newest valid ActuatorCommand (else the last one holds; before the first,
-//   the trim command), advance the model one RK4 step, publish PlantState(step).
+// and in realtime runs on the steady clock at the scenario's plant rate.
+//   Realtime, each tick: apply the newest valid ActuatorCommand (else the last one holds; before
+//   the first, the trim command), advance the model one RK4 step, publish PlantState(step).
+//   Lockstep (a simulated plant may; hardware cannot): after PlantState(k), wait for the command
+//   of step k, then step; PlantState(k) again after dds::kLockstepRetransmitS without it.
 // Scenario disturbances are not applied (a bench cannot apply them either); a warning says so.
 #include <spdlog/logger.h>
 
@@ -32,13 +34,15 @@ class LinearPlantApp {
                  const run::RunInputs& inputs, const linear_hover::Params& model,
                  std::shared_ptr<spdlog::logger> log);
 
-  /// Runs until mode=stop or a stop signal; returns the exit code (kExitConfig if the
-  /// supervisor asks for lockstep).
+  /// Runs until mode=stop or a stop signal, in the supervisor's clock mode; returns the exit
+  /// code.
   int run();
 
  private:
   bool lifecycle() noexcept;  // false: leave (stop)
-  void take_commands() noexcept;
+  bool take_commands(bool lockstep) noexcept;  // true: a command for this step was applied
+  void run_lockstep();
+  void run_realtime();
   void advance() noexcept;
   void publish_state() noexcept;
   void heartbeat() noexcept;

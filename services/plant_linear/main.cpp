@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
       "dynamics linearised about hover (first-order flapping and servos, its own parameter\n"
       "file) stepped with RK4 on steady_clock at the scenario's plant_rate_hz [Hz]. Publishes\n"
       "heli/plant_state (SI units, rad, rad/s), applies heli/actuator_command (blade pitch\n"
-      "[rad]). Realtime only; scenario disturbances are not applied. Use it in place of\n"
-      "heli-plant: heli-launch --plant heli-plant-linear --mode realtime ..."};
+      "[rad]). Realtime or lockstep, as the supervisor runs; scenario disturbances are not\n"
+      "applied. Use it in place of heli-plant: heli-launch --plant heli-plant-linear ..."};
   spec.extra_options = [&model_file](CLI::App& app) {
     app.add_option("--model", model_file,
                    "linear hover model YAML (default: $HELI_DEPLOY_DIR/config/helicopter/"

@@ -26,9 +26,9 @@ heli_add_test(integration.distributed.hil_linear_plant SOURCES test_hil_linear_p
               LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_integration_distributed_hil_linear_plant heli-launch heli-supervisor
                  heli-plant-linear heli-sensors heli-controller)
-# RUN_SERIAL: its realtime run is judged on tracking criteria, which need the loop to get its
-# CPU. A run starved by a compile beside the suite (a third of the steps without a command,
-# 857 deadline misses) missed the yaw settling criterion; no other test runs beside this one.
+# RUN_SERIAL: its realtime run must follow every step, which needs the loop to get its CPU. A
+# run starved by a compile beside the suite (a third of the steps without a command, 857 deadline
+# misses) missed the yaw settling criterion; no other test runs beside this one.
 set_tests_properties(integration.distributed.hil_linear_plant PROPERTIES RESOURCE_LOCK heli_dev_shm
                                                                        RUN_SERIAL TRUE)
 

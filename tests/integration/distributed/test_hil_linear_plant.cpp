@@ -1,17 +1,19 @@
 // integration.distributed.hil_linear_plant: the plant contract (docs/hil-contract.md) proven by
 // replacing the plant. heli-plant-linear (the linear hover model, written against the contract
-// like a hardware bridge, realtime only) runs with the unchanged heli-sensors, heli-controller
-// and heli-supervisor on deploy/scenarios/hil_linear.yaml (domains 142-144).
+// like a hardware bridge) runs with the unchanged heli-sensors, heli-controller and
+// heli-supervisor on deploy/scenarios/hil_linear.yaml (domains 142-144).
 //
-// A realtime run on a shared 2-core machine can be hit by scheduling hiccups, so the bounds here
-// are generous (every first step settles within 3 s, overshoot < 15 %, steady-state error
-// < 0.5 deg) and the scenario's tighter criteria (overshoot <= 10 %, settling <= 1.5 s roll and
-// pitch, 2 s yaw) may fail (exit 3) without failing the test. Measured on an idle machine: roll
-// 2.4 % / 0.93 s, pitch 2.2 % / 0.73 s, yaw 0.5 % / 0.64 s; under a parallel test load pitch
-// settling once took 1.74 s. Nothing here asserts on timing.
+// The scenario's criteria (overshoot <= 10 %, settling <= 1.5 s roll and pitch, 2 s yaw) are
+// judged on a lockstep run, where timing cannot move them. The realtime
+// run proves what a bridge lives by (its clock, the exit codes, every step followed, failsafe
+// holds released); how fast its steps settle depends on the machine (under AddressSanitizer on a
+// 2-core machine one pitch step once missed its 2 % band for 2.5 s), so it is not asserted.
+// Measured on an idle machine, realtime: roll 3.4 % / 0.63 s, pitch 1.9 % / 0.73 s, yaw 0.5 % /
+// 0.64 s; lockstep: 3.7 % / 0.63 s, 1.9 % / 0.73 s, 0.6 % / 0.64 s.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -41,8 +43,50 @@ class HilLinearPlant : public ::testing::Test {
   fs::path dir_;
 };
 
+// Every step of every channel in `s`, with the channel's name.
+template <typename F>
+void for_each_step(const nlohmann::json& s, F&& f) {
+  for (const char* ch : {"roll", "pitch", "yaw"}) {
+    for (const nlohmann::json& step : s.at(ch).at("steps")) f(std::string(ch), step);
+  }
+}
+
+TEST_F(HilLinearPlant, GivenLinearPlantInPlaceOfHeliPlant_WhenLockstepRun_ThenPassesItsCriteria) {
+  // GIVEN heli-launch with --plant heli-plant-linear, lockstep, the hil_linear scenario
+  const fs::path out = dir_ / "out";
+  // WHEN the run is launched
+  const int code = run_launch({"--plant", "heli-plant-linear", "--scenario", kScenario, "--mode",
+                               "lockstep", "--domain", "143", "--out", out.string(), "--no-plots"},
+                              dir_ / "launch.txt");
+  // THEN it passes the scenario's own criteria (exit 0, "pass": true) with the linear model as
+  // the plant ...
+  ASSERT_EQ(code, 0) << logs();
+  EXPECT_TRUE(contains(slurp(out / "plant.log"), "plant-linear: linear hover model")) << logs();
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(s.at("status"), "completed") << s.dump(2);
+  EXPECT_TRUE(s.at("pass").get<bool>()) << s.dump(2);
+  // ... and beyond the criteria, which look at each channel's first step: every step settles
+  // before the run ends and stays under its channel's overshoot criterion. (Later steps do not
+  // all settle within the criterion's time: the pitch steps push the roll channel, still within
+  // 0.2 deg of its second step, out of its 2 % band; the other channel's step is coupling.)
+  std::map<std::string, double> max_overshoot;
+  for (const nlohmann::json& c : s.at("criteria")) {
+    if (c.at("metric") == "overshoot_pct") {
+      max_overshoot[c.at("channel").get<std::string>()] = c.at("max").get<double>();
+    }
+  }
+  std::size_t judged = 0;
+  for_each_step(s, [&](const std::string& ch, const nlohmann::json& step) {
+    ++judged;
+    EXPECT_TRUE(step.at("settled").get<bool>()) << ch << " " << step.dump(2);
+    EXPECT_LE(step.at("overshoot_pct").get<double>(), max_overshoot.at(ch))
+        << ch << " " << step.dump(2);
+  });
+  EXPECT_EQ(judged, 5u) << "hil_linear.yaml has two roll, two pitch and one yaw step";
+}
+
 TEST_F(HilLinearPlant,
-       GivenLinearPlantInPlaceOfHeliPlant_WhenRealtimeRun_ThenTracksWithinCriteria) {
+       GivenLinearPlantInPlaceOfHeliPlant_WhenRealtimeRun_ThenContractHoldsAndEveryStepIsFollowed) {
   // GIVEN heli-launch with --plant heli-plant-linear, realtime, the hil_linear scenario
   const fs::path out = dir_ / "out";
   // WHEN the run is launched
@@ -60,19 +104,19 @@ TEST_F(HilLinearPlant,
   // ... the plant really was the linear model (not heli-plant) ...
   EXPECT_TRUE(contains(launch, "/heli-plant-linear)")) << logs();
   EXPECT_TRUE(contains(slurp(out / "plant.log"), "plant-linear: linear hover model")) << logs();
-  // ... and the recorded steps were tracked: every step of every channel measured and bounded
   ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
   const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(s.at("status"), "completed") << s.dump(2);
   EXPECT_EQ(code == 0, s.at("pass").get<bool>()) << s.dump(2);
-  for (const char* ch : {"roll", "pitch", "yaw"}) {
-    const nlohmann::json& c = s.at(ch);
-    ASSERT_TRUE(c.at("overshoot_pct").is_number()) << ch << " " << c.dump(2);
-    ASSERT_TRUE(c.at("settling_time_s").is_number()) << ch << " did not settle: " << c.dump(2);
-    EXPECT_LT(c.at("overshoot_pct").get<double>(), 15.0) << ch;
-    EXPECT_LT(c.at("settling_time_s").get<double>(), 3.0) << ch;
-    EXPECT_LT(c.at("steady_state_error_deg").get<double>(), 0.5) << ch;
-  }
+  // ... every step was followed: it rose to 90 % and ended its window near the reference. How
+  // fast it settled is the lockstep test's to judge: here it depends on the machine's timing.
+  std::size_t followed = 0;
+  for_each_step(s, [&](const std::string& ch, const nlohmann::json& step) {
+    ++followed;
+    EXPECT_TRUE(step.at("rise_time_s").is_number()) << ch << " " << step.dump(2);
+    EXPECT_LT(step.at("steady_state_error_deg").get<double>(), 0.5) << ch << " " << step.dump(2);
+  });
+  EXPECT_EQ(followed, 5u);
   // ... and the controller's failsafe hold, if a scheduling hiccup of a shared machine ever
   // starves it of sensor samples for 25 ms (a test building a container image next to it can),
   // was released every time it was entered: a count, not a timing.
@@ -89,21 +133,6 @@ TEST_F(HilLinearPlant,
   }
   EXPECT_EQ(entered, released) << logs();
   EXPECT_LE(entered, 3u) << "the linear plant starved the controller repeatedly\n" << logs();
-}
-
-TEST_F(HilLinearPlant, GivenLinearPlant_WhenLockstepRequested_ThenPlantRefusesNamingRealtime) {
-  // GIVEN the linear plant, which like a hardware bridge has no lockstep
-  const fs::path out = dir_ / "out";
-  // WHEN a lockstep run is launched
-  const int code = run_launch({"--plant", "heli-plant-linear", "--scenario", kScenario, "--mode",
-                               "lockstep", "--domain", "143", "--out", out.string(), "--no-plots"},
-                              dir_ / "launch.txt");
-  // THEN the run fails and the plant says why (exit 1, "realtime only")
-  EXPECT_NE(code, 0) << logs();
-  const std::string plant = slurp(out / "plant.log");
-  EXPECT_TRUE(contains(plant, "realtime only")) << logs();
-  EXPECT_TRUE(contains(plant, "heli-plant-linear: exit 1")) << logs();
-  EXPECT_TRUE(contains(slurp(out / "launch.log"), "plant exited with code 1")) << logs();
 }
 
 TEST_F(HilLinearPlant, GivenUnknownPlantProgram_WhenLaunched_ThenExit1NamingPlantAndNothingStarts) {

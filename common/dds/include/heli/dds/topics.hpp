@@ -59,6 +59,10 @@ constexpr double kMinDeadlineS = 0.005;
 /// a stall (docs/fastdds-notes.md §2: keep deadlines >= 2 periods).
 constexpr double kDeadlinePeriods = 2.0;
 
+/// Lockstep: a plant sends PlantState(k) again when no command for step k came within this [s]
+/// (the loop topics are best effort: a lost sample must not stall the run; docs/hil-contract.md).
+constexpr double kLockstepRetransmitS = 0.050;
+
 /// Deadline [s] for a topic published at rate_hz [Hz] (> 0): max(2 periods, 5 ms).
 constexpr double deadline_for_rate(double rate_hz) {
   return std::max(kDeadlinePeriods / rate_hz, kMinDeadlineS);
