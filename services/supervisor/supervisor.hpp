@@ -22,8 +22,8 @@
 #include "heli/run/reference_stage.hpp"
 #include "heli/run/run_inputs.hpp"
 #include "heli/run/timing.hpp"
-#include "heli/runtime/heartbeat.hpp"
 #include "heli/runtime/mode_follower.hpp"
+#include "heli/runtime/service_loop.hpp"
 #include "heli/sim/summary.hpp"
 #include "loop_endpoints.hpp"
 #include "recorder.hpp"
@@ -105,7 +105,7 @@ class Supervisor {
   std::unique_ptr<dds::WaitSet> ws_;
   std::unique_ptr<dds::StopSignals> signals_;
   std::unique_ptr<dds::Participant> participant_;
-  std::unique_ptr<runtime::HeartbeatPublisher> heartbeat_;
+  std::unique_ptr<runtime::ServiceCore> service_;  // heartbeat, loop periods, the wait
   std::unique_ptr<runtime::ModeWriter> mode_writer_;
   std::unique_ptr<RunStatusWriter> status_writer_;
   std::unique_ptr<LoopEndpoints> loop_;

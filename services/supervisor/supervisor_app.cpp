@@ -89,8 +89,8 @@ void Supervisor::setup() {
       "(identity '{}', {})",
       participant_->domain_id(), participant_->profile(), o_.common.profiles_file, popts.partition,
       dds::to_string(participant_->security_level()), popts.security.identity, popts.security.dir);
-  heartbeat_ =
-      std::make_unique<runtime::HeartbeatPublisher>(*participant_, dds::ServiceId::kSupervisor);
+  service_ = std::make_unique<runtime::ServiceCore>(*participant_, *ws_, o_.common,
+                                                    dds::ServiceId::kSupervisor, "supervisor", log_);
   mode_writer_ = std::make_unique<runtime::ModeWriter>(*participant_, dds::kTopicModeCommand,
                                                        dds::kQosLatched);
   status_writer_ =
@@ -104,15 +104,19 @@ void Supervisor::setup() {
                               loop_->sensor().counters());
   health_->add_deadline_topic(LoopTopic::kActuatorCommand, dds::kTopicActuatorCommand,
                               loop_->command().counters());
-  heartbeat_->set_state(dds::ServiceState::kReady);
-  heartbeat_->publish_now();
+  service_->set_state(dds::ServiceState::kReady);
 }
 
 void Supervisor::heartbeat_tick() {
-  runtime::HeartbeatCounters& c = heartbeat_->counters();
+  runtime::HeartbeatCounters& c = service_->counters();
   c.sim_time_s = timing_.time_s(recorder_->plant_step());
   c.loop_count += 1;
-  heartbeat_->publish_if_due(dds::steady_now_ns());
+  std::uint64_t invalid = 0;
+  for (std::size_t t = 0; t < kLoopTopicCount; ++t) {
+    invalid += recorder_->timing(static_cast<LoopTopic>(t)).invalid;
+  }
+  // Its readers' deadline misses are the loop's, reported per topic in summary.json.
+  service_->heartbeat(invalid, 0);
 }
 
 void Supervisor::publish_mode(dds::Mode m) {
@@ -146,7 +150,7 @@ bool Supervisor::serve_until(const std::function<bool()>& done, double timeout_s
     health_->poll();
     if (done()) return true;
     if (seconds_since(start) > timeout_s) return false;
-    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
+    if (service_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
       interrupted_ = true;
       return false;
     }
@@ -266,7 +270,7 @@ void Supervisor::run_loop() {
   health_->start_run();
   std::optional<Clock::time_point> end_seen;
   while (true) {
-    if (ws_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
+    if (service_->wait(kWaitSliceS) == dds::WaitResult::kStopped) {
       interrupted_ = true;
       // What has already arrived is part of the recording that write_outputs() keeps.
       drain_loop_topics();
@@ -274,6 +278,7 @@ void Supervisor::run_loop() {
       break;
     }
     probe_.iteration();
+    service_->periods().tick(dds::steady_now_ns());
     drain_loop_topics();
     health_->poll();
     health_->log_deadline_misses(/*flush=*/false);
@@ -336,8 +341,7 @@ bool Supervisor::output_failed() {
 
 void Supervisor::stop_services() {
   publish_mode(dds::Mode::kStop);
-  heartbeat_->set_state(dds::ServiceState::kStopping);
-  heartbeat_->publish_now();
+  service_->set_state(dds::ServiceState::kStopping);
   // The stop is latched and reliable; give it the time to be acknowledged before the participant
   // goes (a deleted writer delivers nothing more).
   mode_writer_->native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kStopAckS));
@@ -464,8 +468,7 @@ int Supervisor::run() {
     publish_status(dds::RunState::kAborted, dds::Failsafe::kStop);
     return interrupted_ ? runtime::kExitFailsafe : runtime::kExitRuntime;
   }
-  heartbeat_->set_state(dds::ServiceState::kRunning);
-  heartbeat_->publish_now();
+  service_->set_state(dds::ServiceState::kRunning);
   publish_status(dds::RunState::kRunning, dds::Failsafe::kNone);
   publish_mode(dds::Mode::kRun);
   run_loop();
