@@ -22,9 +22,8 @@ control::TdParams parse_td(const YamlNode& n, double h_s) {
 }
 
 control::EsoParams parse_eso(const YamlNode& n) {
-  const std::string type = n.choice("type", {"linear", "nonlinear"});
   control::EsoParams eso;
-  if (type == "linear") {
+  if (n.choice("type", control::kEsoTypeNames) == control::EsoType::kLinear) {
     n.expect_only({"type", "omega0", "beta1", "beta2", "beta3", "b0"});
     const double b0 = n.number_or("b0", 1.0);
     if (n.has("omega0")) {
@@ -54,12 +53,12 @@ control::EsoParams parse_eso(const YamlNode& n) {
 }
 
 control::NlsefParams parse_nlsef(const YamlNode& n) {
-  const std::string type = n.choice("type", {"linear", "fal", "fhan"});
+  const control::NlsefType type = n.choice("type", control::kNlsefTypeNames);
   control::NlsefParams p;
   p.literal_paper_sign = n.boolean_or("literal_paper_sign", false);
-  if (type == "linear") {
+  p.type = type;
+  if (type == control::NlsefType::kLinear) {
     n.expect_only({"type", "wc", "kp", "kd", "literal_paper_sign"});
-    p.type = control::NlsefType::kLinear;
     if (n.has("wc")) {
       if (n.has("kp") || n.has("kd")) n.fail("wc", "give either wc or kp/kd, not both");
       constexpr double kMaxWc = 1e4;  // [rad/s]
@@ -70,9 +69,8 @@ control::NlsefParams parse_nlsef(const YamlNode& n) {
       p.kp = n.number("kp");
       p.kd = n.number("kd");
     }
-  } else if (type == "fal") {
+  } else if (type == control::NlsefType::kFal) {
     n.expect_only({"type", "kp", "kd", "alpha1", "alpha2", "delta", "literal_paper_sign"});
-    p.type = control::NlsefType::kFal;
     p.kp = n.number("kp");
     p.kd = n.number("kd");
     p.alpha1 = n.number("alpha1");
@@ -80,7 +78,6 @@ control::NlsefParams parse_nlsef(const YamlNode& n) {
     p.delta = n.number("delta");
   } else {
     n.expect_only({"type", "r1", "h1_s", "c", "literal_paper_sign"});
-    p.type = control::NlsefType::kFhan;
     p.r1 = n.number("r1");
     p.h1_s = n.number("h1_s");
     p.c = n.number_or("c", 1.0);

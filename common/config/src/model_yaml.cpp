@@ -7,6 +7,10 @@
 namespace heli::config {
 namespace {
 
+constexpr auto kSpinNames =
+    util::enum_names<model::SpinDirection>("ccw_from_above", "cw_from_above");
+
+
 // Blade counts beyond this are not small helicopters; model::validate() has the same bound.
 constexpr long long kMaxBladeCount = 8;
 
@@ -49,9 +53,7 @@ model::MainRotorParams read_main_rotor(const YamlNode& n) {
   m.b_lat_rad_per_rad = n.number("b_lat_rad_per_rad");
   m.b_lon_rad_per_rad = n.number("b_lon_rad_per_rad");
   m.blowback_scale = n.number("blowback_scale");
-  m.spin = n.choice("spin", {"ccw_from_above", "cw_from_above"}) == "ccw_from_above"
-               ? model::SpinDirection::kCounterClockwiseFromAbove
-               : model::SpinDirection::kClockwiseFromAbove;
+  m.spin = n.choice("spin", kSpinNames);
   return m;
 }
 

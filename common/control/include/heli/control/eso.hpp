@@ -7,12 +7,16 @@
 // measurement y(k) and the control U(k) of the same step.
 #include <string>
 
+#include "heli/util/enum_names.hpp"
+
 namespace heli::control {
 
 enum class EsoType {
-  kNonlinear,  ///< paper eq 15/23: beta2 fal(e, 0.5, delta), beta3 fal(e, 0.25, delta)
   kLinear,     ///< Gao 2003: beta1 e, beta2 e, beta3 e
+  kNonlinear,  ///< paper eq 15/23: beta2 fal(e, 0.5, delta), beta3 fal(e, 0.25, delta)
 };
+/// The names of EsoType in configuration files (`eso.type`).
+inline constexpr auto kEsoTypeNames = util::enum_names<EsoType>("linear", "nonlinear");
 
 struct EsoParams {
   EsoType type{EsoType::kLinear};

@@ -9,6 +9,8 @@
 // literal_paper_sign = true reproduces the paper literally, only to demonstrate the divergence.
 #include <string>
 
+#include "heli/util/enum_names.hpp"
+
 namespace heli::control {
 
 enum class NlsefType {
@@ -16,6 +18,9 @@ enum class NlsefType {
   kFal,     ///< U0 = kp fal(e1, alpha1, delta) + kd fal(e2, alpha2, delta), 0 < alpha1 < 1 < alpha2
   kFhan,    ///< U0 = -fhan(e1, c e2, r1, h1), e = v - z (Han 2009; eq 18 with the stabilising sign)
 };
+
+/// The names of NlsefType in configuration files (`nlsef.type`).
+inline constexpr auto kNlsefTypeNames = util::enum_names<NlsefType>("linear", "fal", "fhan");
 
 struct NlsefParams {
   NlsefType type{NlsefType::kLinear};
