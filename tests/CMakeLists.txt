@@ -31,14 +31,34 @@ endfunction()
 # Header-only helpers shared by the tests (tests/support/: child processes, /dev/shm listing).
 set(HELI_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
+# One precompiled header for every test executable: GoogleTest, nlohmann-json, spdlog, Eigen and
+# the standard headers most tests include are parsed once per build instead of once per test
+# (their parsing was most of a small test's compile time). Every test gets the same libraries'
+# usage requirements and definitions as this target, so the one header is valid for all.
+set(HELI_TEST_COMMON_LIBS GTest::gtest nlohmann_json::nlohmann_json spdlog::spdlog Eigen3::Eigen)
+set(HELI_TEST_DEFINITIONS HELI_DEPLOY_DIR="${HELI_DEPLOY_DIR}" HELI_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+add_library(heli_test_pch STATIC ${HELI_TEST_SUPPORT_DIR}/precompiled.cpp)
+target_link_libraries(heli_test_pch PRIVATE ${HELI_TEST_COMMON_LIBS})
+target_compile_definitions(heli_test_pch PRIVATE ${HELI_TEST_DEFINITIONS})
+# Test code is compiled at -O1 whatever the build type (the libraries and programs under test
+# keep theirs): -O3 on GoogleTest's macros costs compile time and buys the suite nothing.
+set(HELI_TEST_OPTIMISATION -O1)
+target_compile_options(heli_test_pch PRIVATE ${HELI_TEST_OPTIMISATION})
+target_precompile_headers(heli_test_pch PRIVATE
+  <gtest/gtest.h> <nlohmann/json.hpp> <spdlog/spdlog.h> <Eigen/Dense>
+  <algorithm> <chrono> <cmath> <cstdint> <filesystem> <fstream> <functional> <limits> <map>
+  <memory> <optional> <set> <sstream> <stdexcept> <string> <thread> <vector>)
+heli_target_warnings(heli_test_pch)
+
 function(heli_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   string(REPLACE "." "_" exe "test_${name}")
   add_executable(${exe} ${T_SOURCES})
-  target_link_libraries(${exe} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${exe} PRIVATE ${T_LIBS} ${HELI_TEST_COMMON_LIBS} GTest::gtest_main)
   target_include_directories(${exe} PRIVATE ${HELI_TEST_SUPPORT_DIR})
-  target_compile_definitions(${exe} PRIVATE HELI_DEPLOY_DIR="${HELI_DEPLOY_DIR}"
-                                            HELI_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  target_compile_definitions(${exe} PRIVATE ${HELI_TEST_DEFINITIONS})
+  target_compile_options(${exe} PRIVATE ${HELI_TEST_OPTIMISATION})
+  target_precompile_headers(${exe} REUSE_FROM heli_test_pch)
   heli_target_warnings(${exe})
   set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_test(NAME ${name} COMMAND ${exe} --gtest_color=no)

@@ -30,10 +30,8 @@ struct ServiceContext {
 using ServiceBody = std::function<int(ServiceContext&)>;
 
 struct ServiceSpec {
-  ServiceSpec(std::string name_, std::string identity_, std::string description_)
-      : name(std::move(name_)),
-        identity(std::move(identity_)),
-        description(std::move(description_)) {}
+  ServiceSpec(std::string program, std::string certificate, std::string help)
+      : name(std::move(program)), identity(std::move(certificate)), description(std::move(help)) {}
 
   std::string name;         ///< program and logger name, e.g. "heli-plant"
   std::string identity;     ///< DDS-Security certificate name, e.g. "plant" (--identity overrides)
