@@ -39,7 +39,7 @@ class LinearPlantApp {
   int run();
 
  private:
-  bool lifecycle() noexcept;  // false: leave (stop)
+  bool lifecycle() noexcept;                   // false: leave (stop)
   bool take_commands(bool lockstep) noexcept;  // true: a command for this step was applied
   void run_lockstep();
   void run_realtime();

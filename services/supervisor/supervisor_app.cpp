@@ -89,8 +89,8 @@ void Supervisor::setup() {
       "(identity '{}', {})",
       participant_->domain_id(), participant_->profile(), o_.common.profiles_file, popts.partition,
       dds::to_string(participant_->security_level()), popts.security.identity, popts.security.dir);
-  service_ = std::make_unique<runtime::ServiceCore>(*participant_, *ws_, o_.common,
-                                                    dds::ServiceId::kSupervisor, "supervisor", log_);
+  service_ = std::make_unique<runtime::ServiceCore>(
+      *participant_, *ws_, o_.common, dds::ServiceId::kSupervisor, "supervisor", log_);
   mode_writer_ = std::make_unique<runtime::ModeWriter>(*participant_, dds::kTopicModeCommand,
                                                        dds::kQosLatched);
   status_writer_ =

@@ -10,7 +10,6 @@ namespace {
 constexpr auto kSpinNames =
     util::enum_names<model::SpinDirection>("ccw_from_above", "cw_from_above");
 
-
 // Blade counts beyond this are not small helicopters; model::validate() has the same bound.
 constexpr long long kMaxBladeCount = 8;
 
