@@ -59,8 +59,10 @@ def plot_tracking(d, s, out):
                 label="true angle")
         m = s.get(ch, {})
         txt = []
-        for key, fmt in (("rms_error_deg", "RMS err {:.2f}°"), ("overshoot_pct", "OS {:.1f} %"),
-                         ("settling_time_s", "ts {:.2f} s")):
+        for key, fmt in (("rms_error_deg", "RMS err {:.2f}°"),
+                         ("overshoot_pct", "worst OS {:.1f} %"),
+                         ("settling_time_s", "worst ts {:.2f} s"),
+                         ("coupling_pct", "coupling {:.1f} %")):
             if m.get(key) is not None:
                 txt.append(fmt.format(m[key]))
         ax.set_ylabel(f"{ch} {SYMBOL[ch]} [deg]")

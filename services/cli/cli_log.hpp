@@ -16,12 +16,17 @@ std::shared_ptr<spdlog::logger> make_cli_logger(const std::string& name,
 template <typename Criteria>
 void log_criteria(spdlog::logger& log, const Criteria& criteria) {
   for (const auto& cr : criteria) {
+    // The worst event's time, so a failing criterion says which step or disturbance broke it.
+    const std::string where =
+        cr.value.event.empty()
+            ? std::string()
+            : fmt::format(" ({} at {:.3f} s)", cr.value.event, cr.value.event_t_s);
     if (cr.pass) {
-      log.info("criterion {}.{} <= {}: {:.4g} pass", cr.criterion.channel, cr.criterion.metric,
-               cr.criterion.max, cr.value);
+      log.info("criterion {}.{} <= {}: {:.4g}{} pass", cr.criterion.channel, cr.criterion.metric,
+               cr.criterion.max, cr.value.value, where);
     } else {
-      log.warn("criterion {}.{} <= {}: {:.4g} FAIL", cr.criterion.channel, cr.criterion.metric,
-               cr.criterion.max, cr.value);
+      log.warn("criterion {}.{} <= {}: {:.4g}{} FAIL", cr.criterion.channel, cr.criterion.metric,
+               cr.criterion.max, cr.value.value, where);
     }
   }
 }

@@ -129,7 +129,7 @@ scenario::Scenario load_scenario(const std::string& file) {
       pc.metric =
           c.choice("metric", {"rms_error_deg", "max_error_deg", "overshoot_pct", "rise_time_s",
                               "settling_time_s", "steady_state_error_deg", "eso_rms_error_deg",
-                              "disturbance_peak_deg", "disturbance_recovery_s"});
+                              "disturbance_peak_deg", "disturbance_recovery_s", "coupling_pct"});
       pc.max = c.number("max");
       s.criteria.push_back(pc);
     }

@@ -49,10 +49,19 @@ nlohmann::json summary_to_json(const sim::RunSummary& s) {
     ch["max_error_deg"] = num(cs.max_error_deg);
     ch["td_rms_error_deg"] = num(cs.td_rms_error_deg);
     ch["eso_rms_error_deg"] = num(cs.eso_rms_error_deg);
+    // The worst step, and the time of the step it came from.
     for (const char* m :
          {"overshoot_pct", "rise_time_s", "settling_time_s", "steady_state_error_deg"}) {
-      ch[m] = num(sim::channel_metric(cs, m));
+      const sim::MetricValue v = sim::channel_metric(cs, m);
+      ch[m] = num(v.value);
+      ch["worst_step_t_s"][m] = num(v.event_t_s);
     }
+    const sim::MetricValue coupling = sim::channel_metric(cs, "coupling_pct");
+    ch["coupling_pct"] = num(coupling.value);
+    ch["coupling_event"] =
+        coupling.event.empty()
+            ? nlohmann::json()
+            : nlohmann::json{{"event", coupling.event}, {"t_s", num(coupling.event_t_s)}};
     ch["steps"] = nlohmann::json::array();
     for (const auto& st : cs.steps) ch["steps"].push_back(step_json(st));
     ch["disturbances"] = nlohmann::json::array();
@@ -64,15 +73,26 @@ nlohmann::json summary_to_json(const sim::RunSummary& s) {
                                     {"iae_deg_s", num(d.iae_deg_s)},
                                     {"recovered", d.recovered}});
     }
+    ch["couplings"] = nlohmann::json::array();
+    for (const auto& k : cs.couplings) {
+      ch["couplings"].push_back({{"t_s", k.t_s},
+                                 {"from", scenario::kChannelNames[k.from]},
+                                 {"amplitude_deg", k.amplitude_deg},
+                                 {"deviation_deg", num(k.deviation_deg)},
+                                 {"coupling_pct", num(k.coupling_pct)}});
+    }
     j[scenario::kChannelNames[c]] = ch;
   }
   j["criteria"] = nlohmann::json::array();
   for (const auto& cr : s.criteria) {
-    j["criteria"].push_back({{"channel", cr.criterion.channel},
-                             {"metric", cr.criterion.metric},
-                             {"max", cr.criterion.max},
-                             {"value", num(cr.value)},
-                             {"pass", cr.pass}});
+    j["criteria"].push_back(
+        {{"channel", cr.criterion.channel},
+         {"metric", cr.criterion.metric},
+         {"max", cr.criterion.max},
+         {"value", num(cr.value.value)},
+         {"event", cr.value.event.empty() ? nlohmann::json() : nlohmann::json(cr.value.event)},
+         {"event_t_s", num(cr.value.event_t_s)},
+         {"pass", cr.pass}});
   }
   j["pass"] = s.pass;
   return j;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <string>
 
 #include "heli/metrics/metrics.hpp"
 
@@ -13,48 +15,92 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSettlingBand = 0.02;  // the 2 % settling band
 constexpr double kSteadyWindowS = 0.5;
 
-// End of the window that starts at t0: just before the earliest event strictly after t0 (a
-// reference change of this channel or any disturbance start), so the sample at the event
-// itself belongs to the next window; `half_dt` is half the recording interval [s].
-double next_event(double t0, const std::vector<double>& changes,
-                  const std::vector<scenario::DisturbanceSpec>& dist, double t_end,
+// Just before a reference is sampled at a jump: its value before the jump [s].
+constexpr double kBeforeS = 1e-9;
+// A reference change across kBeforeS smaller than this is no jump [rad]: a ramp or sine of any
+// slope below 1000 rad/s moves less.
+constexpr double kMinJumpRad = 1e-6;
+
+// End of the window that starts at t0: just before the earliest time strictly after t0 in any
+// of `events`, so the sample at the event itself belongs to the next window; `half_dt` is half
+// the recording interval [s].
+double window_end(double t0, std::initializer_list<const std::vector<double>*> events, double t_end,
                   double half_dt) {
   double next = t_end + half_dt;
-  for (double tc : changes) {
-    if (tc > t0 + 1e-9) next = std::min(next, tc);
-  }
-  for (const auto& d : dist) {
-    if (d.t_start_s > t0 + 1e-9) next = std::min(next, d.t_start_s);
+  for (const std::vector<double>* times : events) {
+    for (double t : *times) {
+      if (t > t0 + kBeforeS) next = std::min(next, t);
+    }
   }
   return next - half_dt;
 }
 
+// The times at which a reference jumps (steps, doublet edges), not where it only bends.
+std::vector<double> jump_times(const scenario::ChannelReference& ref) {
+  std::vector<double> out;
+  for (double t : ref.change_times()) {
+    if (std::fabs(ref.value(t) - ref.value(t - kBeforeS)) > kMinJumpRad) out.push_back(t);
+  }
+  return out;
+}
+
+// The worst value of `field` over `events` (largest; NaN, where a figure does not exist, is
+// worse than any) with the time `start` of its event.
+template <typename Event, typename Value, typename Start>
+MetricValue worst_of(const std::vector<Event>& events, Value value, Start start,
+                     const std::string& name) {
+  MetricValue w;
+  for (const Event& e : events) {
+    const double v = value(e);
+    if (std::isnan(v)) return {kNaN, start(e), name};
+    if (std::isnan(w.value) || v > w.value) w = {v, start(e), name};
+  }
+  return w;
+}
+
 }  // namespace
 
-double channel_metric(const ChannelSummary& c, const std::string& metric) {
-  if (metric == "rms_error_deg") return c.rms_error_deg;
-  if (metric == "max_error_deg") return c.max_error_deg;
-  if (metric == "eso_rms_error_deg") return c.eso_rms_error_deg;
-  if (metric == "overshoot_pct") return c.has_step ? c.first_step.overshoot_pct : kNaN;
-  if (metric == "rise_time_s") return c.has_step ? c.first_step.rise_time_s : kNaN;
-  if (metric == "settling_time_s") return c.has_step ? c.first_step.settling_time_s : kNaN;
-  if (metric == "steady_state_error_deg") {
-    return c.has_step ? c.first_step.steady_state_error_deg : kNaN;
+MetricValue channel_metric(const ChannelSummary& c, const std::string& metric) {
+  const auto whole_run = [](double v) { return MetricValue{v, kNaN, ""}; };
+  if (metric == "rms_error_deg") return whole_run(c.rms_error_deg);
+  if (metric == "max_error_deg") return whole_run(c.max_error_deg);
+  if (metric == "eso_rms_error_deg") return whole_run(c.eso_rms_error_deg);
+  const auto step_start = [](const StepResult& s) { return s.t_step_s; };
+  const auto step_worst = [&](double StepResult::*field) {
+    return worst_of(
+        c.steps, [field](const StepResult& s) { return s.*field; }, step_start, "step");
+  };
+  if (metric == "overshoot_pct") return step_worst(&StepResult::overshoot_pct);
+  if (metric == "rise_time_s") return step_worst(&StepResult::rise_time_s);
+  if (metric == "settling_time_s") return step_worst(&StepResult::settling_time_s);
+  if (metric == "steady_state_error_deg") return step_worst(&StepResult::steady_state_error_deg);
+  const auto dist_start = [](const DisturbanceResult& d) { return d.t_start_s; };
+  if (metric == "disturbance_peak_deg") {
+    return worst_of(
+        c.disturbances, [](const DisturbanceResult& d) { return d.peak_deviation_deg; }, dist_start,
+        "disturbance");
   }
-  if (metric == "disturbance_peak_deg" || metric == "disturbance_recovery_s") {
-    if (c.disturbances.empty()) return kNaN;
-    double worst = 0.0;
-    for (const auto& d : c.disturbances) {
-      const double v =
-          metric == "disturbance_peak_deg"
-              ? d.peak_deviation_deg
-              : (d.recovered ? d.recovery_time_s : std::numeric_limits<double>::infinity());
-      if (std::isnan(v)) return kNaN;  // an unmeasured disturbance makes the worst unknown
-      worst = std::max(worst, v);
+  if (metric == "disturbance_recovery_s") {
+    return worst_of(
+        c.disturbances,
+        [](const DisturbanceResult& d) {
+          return d.recovered ? d.recovery_time_s : std::numeric_limits<double>::infinity();
+        },
+        dist_start, "disturbance");
+  }
+  if (metric == "coupling_pct") {
+    MetricValue w = worst_of(
+        c.couplings, [](const CouplingResult& k) { return k.coupling_pct; },
+        [](const CouplingResult& k) { return k.t_s; }, "coupling");
+    for (const CouplingResult& k : c.couplings) {
+      if (k.t_s == w.event_t_s && (std::isnan(w.value) || k.coupling_pct == w.value)) {
+        w.event = "coupling from " + std::string(scenario::kChannelNames[k.from]);
+        break;
+      }
     }
-    return worst;
+    return w;
   }
-  return kNaN;
+  return {};
 }
 
 namespace {
@@ -139,8 +185,25 @@ struct ChannelAccumulators {
     metrics::DisturbanceAccumulator acc;
     metrics::IaeAccumulator iae;
   };
+  struct Coupling {
+    double t_s, amplitude_rad;
+    std::size_t from;
+    double t_end_s;
+    bool have_base{false};
+    double base{0.0}, max_dev{0.0};
+    // The error at the jump's first sample is the base: what the channel was doing already.
+    void add(double t, double err) noexcept {
+      if (t < t_s - kBeforeS || t > t_end_s) return;
+      if (!have_base) {
+        have_base = true;
+        base = err;
+      }
+      max_dev = std::max(max_dev, std::fabs(err - base));
+    }
+  };
   std::vector<Step> steps;
   std::vector<Disturbance> disturbances;
+  std::vector<Coupling> couplings;
 };
 
 }  // namespace
@@ -165,27 +228,53 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
   const double half_dt = series.count > 1 ? 0.5 * (series.t_second_s - series.t_first_s) : 0.0;
   std::array<ChannelAccumulators, scenario::kChannelCount> acc;
   if (series.count > 0) {
+    std::array<std::vector<double>, scenario::kChannelCount> jumps;
+    for (std::size_t c = 0; c < scenario::kChannelCount; ++c)
+      jumps[c] = jump_times(sc.references[c]);
+    std::vector<double> dist_starts;
+    for (const auto& d : sc.disturbances) dist_starts.push_back(d.t_start_s);
     for (std::size_t c = 0; c < scenario::kChannelCount; ++c) {
       const scenario::ChannelReference& ref = sc.references[c];
       const std::vector<double> changes = ref.change_times();
+      // Other channels' jumps end this channel's windows: what follows is their coupling.
+      std::vector<double> other_jumps;
+      for (std::size_t o = 0; o < scenario::kChannelCount; ++o) {
+        if (o != c) other_jumps.insert(other_jumps.end(), jumps[o].begin(), jumps[o].end());
+      }
+      const auto end_of = [&](double t0) {
+        return window_end(t0, {&changes, &dist_starts, &other_jumps}, t_end, half_dt);
+      };
       for (const auto& seg : ref.segments) {
         if (seg.type != scenario::SignalType::kStep || seg.t_start_s >= t_end) continue;
-        const double t1 = next_event(seg.t_start_s, changes, sc.disturbances, t_end, half_dt);
-        const double y0 = ref.value(seg.t_start_s - 1e-9);
+        const double y0 = ref.value(seg.t_start_s - kBeforeS);
         const double y1 = ref.value(seg.t_start_s);
         acc[c].steps.push_back(
             {&ref, seg.t_start_s, y0, y1,
-             metrics::StepAccumulator(seg.t_start_s, y0, y1, t1, kSettlingBand, kSteadyWindowS)});
+             metrics::StepAccumulator(seg.t_start_s, y0, y1, end_of(seg.t_start_s), kSettlingBand,
+                                      kSteadyWindowS)});
       }
       for (const auto& d : sc.disturbances) {
         if (d.kind != scenario::DisturbanceKind::kTorque) continue;
         const double torque = d.vector[static_cast<Eigen::Index>(c)];
         if (torque == 0.0 || d.t_start_s >= t_end) continue;
-        const double t1 = next_event(d.t_start_s, changes, sc.disturbances, t_end, half_dt);
+        const double t1 = end_of(d.t_start_s);
         acc[c].disturbances.push_back(
             {d.t_start_s, torque,
              metrics::DisturbanceAccumulator(d.t_start_s, t1, sc.recovery_tolerance_rad),
              metrics::IaeAccumulator(d.t_start_s, t1)});
+      }
+      for (std::size_t o = 0; o < scenario::kChannelCount; ++o) {
+        if (o == c) continue;
+        const scenario::ChannelReference& other = sc.references[o];
+        for (double tj : jumps[o]) {
+          if (tj >= t_end) continue;
+          // Until the next jump of any channel (this one's included), change of this channel's
+          // reference or disturbance.
+          const double t1 =
+              window_end(tj, {&changes, &dist_starts, &other_jumps, &jumps[c]}, t_end, half_dt);
+          acc[c].couplings.push_back(
+              {tj, other.value(tj) - other.value(tj - kBeforeS), o, t1, false, 0.0, 0.0});
+        }
       }
     }
     series.replay([&acc](const MetricSample& m) {
@@ -200,6 +289,7 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
           d.acc.add(m.t_s, m.err[c]);
           d.iae.add(m.t_s, m.err[c]);
         }
+        for (auto& k : a.couplings) k.add(m.t_s, m.err[c]);
       }
     });
   }
@@ -238,6 +328,15 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
       r.iae_deg_s = math::rad_to_deg(d.iae.result());
       cs.disturbances.push_back(r);
     }
+    for (const auto& k : a.couplings) {
+      CouplingResult r;
+      r.t_s = k.t_s;
+      r.from = k.from;
+      r.amplitude_deg = math::rad_to_deg(k.amplitude_rad);
+      r.deviation_deg = k.have_base ? math::rad_to_deg(k.max_dev) : kNaN;
+      r.coupling_pct = k.have_base ? 100.0 * k.max_dev / std::fabs(k.amplitude_rad) : kNaN;
+      cs.couplings.push_back(r);
+    }
   }
 
   out.pass = outcome.status == RunStatus::kCompleted;
@@ -247,9 +346,9 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
         scenario::kChannelNames.begin());
     CriterionResult cr;
     cr.criterion = pc;
-    cr.value = idx < scenario::kChannelCount ? channel_metric(out.channels[idx], pc.metric) : kNaN;
+    if (idx < scenario::kChannelCount) cr.value = channel_metric(out.channels[idx], pc.metric);
     // NaN (metric not applicable, e.g. never settled) fails: a criterion must be measurable.
-    cr.pass = std::isfinite(cr.value) && cr.value <= pc.max;
+    cr.pass = std::isfinite(cr.value.value) && cr.value.value <= pc.max;
     out.pass = out.pass && cr.pass;
     out.criteria.push_back(cr);
   }

@@ -13,7 +13,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -65,22 +64,16 @@ TEST_F(HilLinearPlant, GivenLinearPlantInPlaceOfHeliPlant_WhenLockstepRun_ThenPa
   const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(s.at("status"), "completed") << s.dump(2);
   EXPECT_TRUE(s.at("pass").get<bool>()) << s.dump(2);
-  // ... and beyond the criteria, which look at each channel's first step: every step settles
-  // before the run ends and stays under its channel's overshoot criterion. (Later steps do not
-  // all settle within the criterion's time: the pitch steps push the roll channel, still within
-  // 0.2 deg of its second step, out of its 2 % band; the other channel's step is coupling.)
-  std::map<std::string, double> max_overshoot;
+  // ... judged on every step: each criterion names the step its value came from, and every
+  // step settled before the run ended.
   for (const nlohmann::json& c : s.at("criteria")) {
-    if (c.at("metric") == "overshoot_pct") {
-      max_overshoot[c.at("channel").get<std::string>()] = c.at("max").get<double>();
-    }
+    EXPECT_EQ(c.at("event"), "step") << c.dump();
+    EXPECT_TRUE(c.at("event_t_s").is_number()) << c.dump();
   }
   std::size_t judged = 0;
   for_each_step(s, [&](const std::string& ch, const nlohmann::json& step) {
     ++judged;
     EXPECT_TRUE(step.at("settled").get<bool>()) << ch << " " << step.dump(2);
-    EXPECT_LE(step.at("overshoot_pct").get<double>(), max_overshoot.at(ch))
-        << ch << " " << step.dump(2);
   });
   EXPECT_EQ(judged, 5u) << "hil_linear.yaml has two roll, two pitch and one yaw step";
 }

@@ -2,7 +2,10 @@
 // yaw across +-180 deg, disturbances per axis, criteria and run status.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "heli/sim/summary.hpp"
 
@@ -20,8 +23,11 @@ scenario::ReferenceSegment step(double t0, double amp_rad) {
   return s;
 }
 
-// Rows where every channel follows a first-order lag of its own reference (trim + scenario).
-std::vector<Row> first_order_rows(const scenario::Scenario& sc, const math::Euler& trim) {
+// Rows where every channel follows a first-order lag of its own reference (trim + scenario),
+// with time constant tau_s(t) [s].
+std::vector<Row> first_order_rows(
+    const scenario::Scenario& sc, const math::Euler& trim,
+    double (*tau_s)(double) = [](double) { return kTau; }) {
   std::vector<Row> rows;
   const scenario::ReferenceGenerator gen(sc.references, trim);
   double y[3] = {0.0, 0.0, 0.0};  // response relative to trim
@@ -36,11 +42,21 @@ std::vector<Row> first_order_rows(const scenario::Scenario& sc, const math::Eule
       r.angle[c] = math::wrap_pi(base[c] + y[c]);
       r.angle_est[c] = r.angle[c];
       r.ref_shaped[c] = r.reference[c];
-      y[c] += kDt / kTau * (target - y[c]);
+      y[c] += kDt / tau_s(r.t_s) * (target - y[c]);
     }
     rows.push_back(r);
   }
   return rows;
+}
+
+// 10 deg roll steps at 1 s and back at 3 s, 6 s long, with these criteria.
+scenario::Scenario two_roll_steps(std::vector<scenario::PassCriterion> criteria) {
+  scenario::Scenario sc;
+  sc.duration_s = 6.0;
+  sc.references[0].segments = {step(1.0, 10.0 * math::kRadPerDeg),
+                               step(3.0, -10.0 * math::kRadPerDeg)};
+  sc.criteria = std::move(criteria);
+  return sc;
 }
 
 RunOutcome completed(std::size_t rows) {
@@ -126,7 +142,7 @@ TEST(Summary, GivenCriteria_WhenSummarised_ThenUnmeasurableFailsAndPassNeedsAll)
   ASSERT_EQ(s.criteria.size(), 2u);
   EXPECT_TRUE(s.criteria[0].pass);   // 0.78 s <= 1.0 s
   EXPECT_FALSE(s.criteria[1].pass);  // yaw has no step: NaN is not a pass
-  EXPECT_TRUE(std::isnan(s.criteria[1].value));
+  EXPECT_TRUE(std::isnan(s.criteria[1].value.value));
   EXPECT_FALSE(s.pass);
 }
 
@@ -150,9 +166,106 @@ TEST(Summary, GivenDisturbanceWithEmptyWindow_WhenCriterionChecked_ThenNaNAndFai
   const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
   // THEN the unmeasured peak is NaN and the criterion fails instead of passing with 0
   ASSERT_EQ(s.criteria.size(), 1u);
-  EXPECT_TRUE(std::isnan(s.criteria[0].value));
+  EXPECT_TRUE(std::isnan(s.criteria[0].value.value));
   EXPECT_FALSE(s.criteria[0].pass);
   EXPECT_FALSE(s.pass);
+}
+
+TEST(Summary, GivenSecondStepSlower_WhenCriterionChecked_ThenWorstStepJudgedAndNamed) {
+  // GIVEN two roll steps, the first answered with tau = 0.2 s (settles in 0.78 s), the second
+  // with tau = 0.5 s (settles in 0.5 ln 50 = 1.96 s), and a 1 s settling criterion
+  const scenario::Scenario sc =
+      two_roll_steps({{"roll", "settling_time_s", 1.0}, {"roll", "overshoot_pct", 1.0}});
+  const auto rows =
+      first_order_rows(sc, math::Euler{}, [](double t) { return t < 3.0 ? kTau : 0.5; });
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN the criterion sees the second step, names it, and fails although the first passes
+  const ChannelSummary& roll = s.channels[0];
+  ASSERT_EQ(roll.steps.size(), 2u);
+  EXPECT_LE(roll.first_step.settling_time_s, 1.0);
+  ASSERT_EQ(s.criteria.size(), 2u);
+  EXPECT_NEAR(s.criteria[0].value.value, 0.5 * std::log(50.0), 2 * kDt);
+  EXPECT_DOUBLE_EQ(s.criteria[0].value.event_t_s, 3.0);
+  EXPECT_EQ(s.criteria[0].value.event, "step");
+  EXPECT_FALSE(s.criteria[0].pass);
+  EXPECT_TRUE(s.criteria[1].pass);  // neither step overshoots
+  EXPECT_FALSE(s.pass);
+}
+
+TEST(Summary, GivenStepNeverSettling_WhenCriterionChecked_ThenThatStepFailsIt) {
+  // GIVEN two roll steps, the second one's response frozen 1 deg short of the target
+  const scenario::Scenario sc = two_roll_steps({{"roll", "settling_time_s", 5.0}});
+  auto rows = first_order_rows(sc, math::Euler{});
+  for (auto& r : rows) {
+    if (r.t_s >= 3.5) r.angle[0] = 1.0 * math::kRadPerDeg;
+  }
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN the unsettled step makes the worst settling NaN: the criterion fails, naming 3 s
+  ASSERT_EQ(s.criteria.size(), 1u);
+  EXPECT_TRUE(std::isnan(s.criteria[0].value.value));
+  EXPECT_DOUBLE_EQ(s.criteria[0].value.event_t_s, 3.0);
+  EXPECT_FALSE(s.criteria[0].pass);
+}
+
+TEST(Summary, GivenPitchStepPushingRoll_WhenSummarised_ThenCouplingFoundWithItsEvent) {
+  // GIVEN a roll step at 1 s, then a 10 deg pitch step at 3 s during which roll swings 0.3 deg
+  // off its reference (a triangle peaking at 3.4 s) and comes back
+  scenario::Scenario sc;
+  sc.duration_s = 5.0;
+  sc.references[0].segments = {step(1.0, 10.0 * math::kRadPerDeg)};
+  sc.references[1].segments = {step(3.0, 10.0 * math::kRadPerDeg)};
+  sc.criteria = {{"roll", "coupling_pct", 2.0}, {"pitch", "coupling_pct", 2.0}};
+  auto rows = first_order_rows(sc, math::Euler{});
+  for (auto& r : rows) {
+    const double bump = std::max(0.0, 1.0 - std::fabs(r.t_s - 3.4) / 0.2);
+    r.angle[0] += 0.3 * math::kRadPerDeg * bump;
+  }
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN roll's coupling from the pitch step is 0.3 / 10 = 3 % and fails a 2 % criterion,
+  // named by its event; pitch felt nothing of the roll step ...
+  const ChannelSummary& roll = s.channels[0];
+  ASSERT_EQ(roll.couplings.size(), 1u);
+  EXPECT_EQ(roll.couplings[0].from, 1u);
+  EXPECT_DOUBLE_EQ(roll.couplings[0].t_s, 3.0);
+  EXPECT_NEAR(roll.couplings[0].coupling_pct, 3.0, 0.01);
+  ASSERT_EQ(s.criteria.size(), 2u);
+  EXPECT_NEAR(s.criteria[0].value.value, 3.0, 0.01);
+  EXPECT_EQ(s.criteria[0].value.event, "coupling from pitch");
+  EXPECT_DOUBLE_EQ(s.criteria[0].value.event_t_s, 3.0);
+  EXPECT_FALSE(s.criteria[0].pass);
+  EXPECT_NEAR(s.criteria[1].value.value, 0.0, 1e-9);
+  EXPECT_TRUE(s.criteria[1].pass);
+  // ... and the roll step's own window ended at the pitch step: its settling is its own
+  EXPECT_TRUE(roll.first_step.settled);
+  EXPECT_NEAR(roll.first_step.settling_time_s, kTau * std::log(50.0), 2 * kDt);
+}
+
+TEST(Summary, GivenOtherChannelRamp_WhenSummarised_ThenStepWindowRunsThrough) {
+  // GIVEN a roll step at 1 s and a yaw ramp from 2 s, roll leaving its band at 3 s
+  scenario::Scenario sc;
+  sc.duration_s = 5.0;
+  sc.references[0].segments = {step(1.0, 10.0 * math::kRadPerDeg)};
+  scenario::ReferenceSegment ramp;
+  ramp.type = scenario::SignalType::kRamp;
+  ramp.t_start_s = 2.0;
+  ramp.amplitude_rad = 20.0 * math::kRadPerDeg;
+  ramp.duration_s = 2.0;
+  sc.references[2].segments = {ramp};
+  auto rows = first_order_rows(sc, math::Euler{});
+  for (auto& r : rows) {
+    if (r.t_s >= 3.0 && r.t_s < 3.5) r.angle[0] += 0.5 * math::kRadPerDeg;
+  }
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN a ramp is no jump: the roll step is judged through it and settles only after 3.5 s,
+  // and no coupling is recorded
+  const ChannelSummary& roll = s.channels[0];
+  ASSERT_TRUE(roll.first_step.settled);
+  EXPECT_GT(roll.first_step.settling_time_s, 2.4);
+  EXPECT_TRUE(roll.couplings.empty());
 }
 
 TEST(Summary, GivenDivergedRun_WhenSummarised_ThenNotAPassAndReasonKept) {

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,20 +35,41 @@ struct DisturbanceResult {
   bool recovered{false};
 };
 
+/// Another channel's reference jump as this channel felt it: how far this channel's tracking
+/// error moved from its value at the jump, until the next event (any reference jump, a change of
+/// this channel's own reference, a disturbance, the end of the run).
+struct CouplingResult {
+  double t_s{0.0};            ///< when the other channel's reference jumped [s]
+  std::size_t from{0};        ///< the channel that jumped (index into kChannelNames)
+  double amplitude_deg{0.0};  ///< its jump [deg]
+  double deviation_deg{0.0};  ///< this channel's largest error change in the window [deg]
+  double coupling_pct{0.0};   ///< |deviation| as % of |amplitude| [%]
+};
+
 struct ChannelSummary {
   double rms_error_deg{0.0};  ///< true angle vs reference, whole run
   double max_error_deg{0.0};
   double td_rms_error_deg{0.0};   ///< true angle vs TD output v1 (what the loop is asked to follow)
   double eso_rms_error_deg{0.0};  ///< ESO z1 vs true angle, whole run
-  bool has_step{false};           ///< the figures below are the channel's first step
+  bool has_step{false};           ///< the channel has a step; first_step is its first one
   StepResult first_step;
-  std::vector<StepResult> steps;
+  std::vector<StepResult> steps;  ///< every step, each until the next event (see summarise)
   std::vector<DisturbanceResult> disturbances;
+  std::vector<CouplingResult> couplings;  ///< one per reference jump of another channel
+};
+
+/// A channel's value of one metric and the event it came from: for the step, disturbance and
+/// coupling metrics the worst over all of the channel's steps, disturbances or couplings.
+struct MetricValue {
+  double value{std::numeric_limits<double>::quiet_NaN()};
+  /// When the worst event began [s]; NaN for whole-run metrics (rms, max, ESO error).
+  double event_t_s{std::numeric_limits<double>::quiet_NaN()};
+  std::string event;  ///< "step", "disturbance", "coupling from pitch", ...; "" for whole-run
 };
 
 struct CriterionResult {
   scenario::PassCriterion criterion;
-  double value{0.0};
+  MetricValue value;
   bool pass{false};
 };
 
@@ -98,6 +120,10 @@ struct SeriesView {
 
 /// Computes the summary from a recording: the rows and the scenario that produced them. Any
 /// recorder (heli-sim, or a supervisor recording topics) can call it.
+/// Each step and disturbance is measured until the next event that is not its own doing: a
+/// change of its channel's reference, a disturbance, or a jump of another channel's reference
+/// (whose effect is that channel's coupling, measured apart). Steps that start at the same time
+/// on several channels share their windows; another channel's ramp or sine does not end one.
 RunSummary summarise(const scenario::Scenario& scenario, const std::string& preset,
                      const std::vector<Row>& rows, const RunOutcome& outcome);
 
@@ -111,7 +137,12 @@ RunSummary summarise(const ClosedLoop& loop, double wall_time_s);
 /// ... whose rows went to a RowSink that kept them as `series`.
 RunSummary summarise(const ClosedLoop& loop, const SeriesView& series, double wall_time_s);
 
-/// The value of a per-channel metric by its summary.json name; NaN if not applicable.
-double channel_metric(const ChannelSummary& c, const std::string& metric);
+/// The value of a per-channel metric by its summary.json name, with the event it came from.
+/// Step metrics (overshoot_pct, rise_time_s, settling_time_s, steady_state_error_deg) are the
+/// worst over every step of the channel; a step where one does not exist (never rose, never
+/// settled) is the worst of all (value NaN, which fails any criterion). disturbance_peak_deg,
+/// disturbance_recovery_s (infinite if one never recovered) and coupling_pct likewise over every
+/// disturbance or coupling. NaN with no event when the channel has none.
+MetricValue channel_metric(const ChannelSummary& c, const std::string& metric);
 
 }  // namespace heli::sim
