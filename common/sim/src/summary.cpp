@@ -267,7 +267,12 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
         if (o == c) continue;
         const scenario::ChannelReference& other = sc.references[o];
         for (double tj : jumps[o]) {
-          if (tj >= t_end) continue;
+          // A jump together with a change of this channel's own reference is no coupling: the
+          // two responses cannot be told apart, and this channel's steps are judged there.
+          const bool own_change = std::any_of(changes.begin(), changes.end(), [tj](double t) {
+            return std::fabs(t - tj) <= kBeforeS;
+          });
+          if (tj >= t_end || own_change) continue;
           // Until the next jump of any channel (this one's included), change of this channel's
           // reference or disturbance.
           const double t1 =

@@ -268,6 +268,25 @@ TEST(Summary, GivenOtherChannelRamp_WhenSummarised_ThenStepWindowRunsThrough) {
   EXPECT_TRUE(roll.couplings.empty());
 }
 
+TEST(Summary, GivenSimultaneousSteps_WhenSummarised_ThenNoCouplingBetweenThem) {
+  // GIVEN roll and pitch stepping together at 1 s, pitch alone at 3 s
+  scenario::Scenario sc;
+  sc.duration_s = 5.0;
+  sc.references[0].segments = {step(1.0, 10.0 * math::kRadPerDeg)};
+  sc.references[1].segments = {step(1.0, 10.0 * math::kRadPerDeg),
+                               step(3.0, -10.0 * math::kRadPerDeg)};
+  const auto rows = first_order_rows(sc, math::Euler{});
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN roll's own step at 1 s is not pitch's coupling (only the 3 s jump is one), and pitch
+  // records none from roll
+  ASSERT_EQ(s.channels[0].couplings.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.channels[0].couplings[0].t_s, 3.0);
+  EXPECT_NEAR(s.channels[0].couplings[0].coupling_pct, 0.0, 0.01);  // its own tail: 0.004 %
+  EXPECT_TRUE(s.channels[1].couplings.empty());
+  EXPECT_EQ(s.channels[2].couplings.size(), 3u);  // yaw: roll and pitch at 1 s, pitch at 3 s
+}
+
 TEST(Summary, GivenDivergedRun_WhenSummarised_ThenNotAPassAndReasonKept) {
   scenario::Scenario sc;
   sc.duration_s = 2.0;

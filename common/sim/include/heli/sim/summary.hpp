@@ -37,7 +37,9 @@ struct DisturbanceResult {
 
 /// Another channel's reference jump as this channel felt it: how far this channel's tracking
 /// error moved from its value at the jump, until the next event (any reference jump, a change of
-/// this channel's own reference, a disturbance, the end of the run).
+/// this channel's own reference, a disturbance, the end of the run). Not measured for a jump at
+/// the same time as a change of this channel's own reference (simultaneous steps are judged by
+/// each channel's step metrics).
 struct CouplingResult {
   double t_s{0.0};            ///< when the other channel's reference jumped [s]
   std::size_t from{0};        ///< the channel that jumped (index into kChannelNames)
