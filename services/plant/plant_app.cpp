@@ -18,10 +18,6 @@ namespace {
 // Shortest wait-set timeout [s] (WaitSet::wait needs > 0).
 constexpr double kMinWaitS = 1e-4;
 
-double seconds_since(std::int64_t then_ns, std::int64_t now_ns) {
-  return static_cast<double>(now_ns - then_ns) * 1e-9;
-}
-
 }  // namespace
 
 PlantApp::PlantApp(dds::Participant& p, dds::WaitSet& ws, const runtime::ServiceOptions& opts,
@@ -173,7 +169,7 @@ int PlantApp::run_lockstep() {
   tick_period(last_pub_ns);
   model::ActuatorCommand u;
   for (;;) {
-    loop_.wait(dds::kLockstepRetransmitS - seconds_since(last_pub_ns, dds::steady_now_ns()));
+    loop_.wait(dds::kLockstepRetransmitS - dds::seconds_between(last_pub_ns, dds::steady_now_ns()));
     if (!service_lifecycle()) break;
     ++loop_.counters().loop_count;
     probe_.iteration();
@@ -182,7 +178,8 @@ int PlantApp::run_lockstep() {
       publish_state();
       last_pub_ns = dds::steady_now_ns();
       tick_period(last_pub_ns);
-    } else if (seconds_since(last_pub_ns, dds::steady_now_ns()) >= dds::kLockstepRetransmitS) {
+    } else if (dds::seconds_between(last_pub_ns, dds::steady_now_ns()) >=
+               dds::kLockstepRetransmitS) {
       publish_state();  // lost on the way (best effort) or not yet answered: send it again
       last_pub_ns = dds::steady_now_ns();
       if (!done_) ++counters_.retransmits;
@@ -238,7 +235,7 @@ int PlantApp::run_realtime() {
 
 void PlantApp::check_command_timeout(std::int64_t now_ns) noexcept {
   if (last_command_ns_ < 0 || done_) return;
-  const bool late = seconds_since(last_command_ns_, now_ns) > command_timeout_s_;
+  const bool late = dds::seconds_between(last_command_ns_, now_ns) > command_timeout_s_;
   if (late && !command_failsafe_) {
     command_failsafe_ = true;
     ++counters_.command_timeouts;

@@ -131,8 +131,7 @@ void LinearPlantApp::run_lockstep() {
   publish_state();
   std::int64_t last_pub_ns = dds::steady_now_ns();
   for (;;) {
-    const double since_s = static_cast<double>(dds::steady_now_ns() - last_pub_ns) * 1e-9;
-    loop_.wait(dds::kLockstepRetransmitS - since_s);
+    loop_.wait(dds::kLockstepRetransmitS - dds::seconds_between(last_pub_ns, dds::steady_now_ns()));
     if (!lifecycle()) return;
     ++loop_.counters().loop_count;
     const bool answered = take_commands(true) && !done_;
@@ -141,7 +140,7 @@ void LinearPlantApp::run_lockstep() {
       loop_.periods().tick(now_ns);
       advance();
     }
-    if (answered || static_cast<double>(now_ns - last_pub_ns) * 1e-9 >= dds::kLockstepRetransmitS) {
+    if (answered || dds::seconds_between(last_pub_ns, now_ns) >= dds::kLockstepRetransmitS) {
       publish_state();  // the next step, or this one again when its command was lost
       last_pub_ns = dds::steady_now_ns();
     }

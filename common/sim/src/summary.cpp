@@ -44,16 +44,15 @@ std::vector<double> jump_times(const scenario::ChannelReference& ref) {
   return out;
 }
 
-// The worst value of `field` over `events` (largest; NaN, where a figure does not exist, is
-// worse than any) with the time `start` of its event.
-template <typename Event, typename Value, typename Start>
-MetricValue worst_of(const std::vector<Event>& events, Value value, Start start,
-                     const std::string& name) {
+// The worst value over `events` (largest; NaN, where a figure does not exist, is worse than
+// any) with the start time and the name of its event.
+template <typename Event, typename Value, typename Start, typename Name>
+MetricValue worst_of(const std::vector<Event>& events, Value value, Start start, Name name) {
   MetricValue w;
   for (const Event& e : events) {
     const double v = value(e);
-    if (std::isnan(v)) return {kNaN, start(e), name};
-    if (std::isnan(w.value) || v > w.value) w = {v, start(e), name};
+    if (std::isnan(v)) return {kNaN, start(e), name(e)};
+    if (std::isnan(w.value) || v > w.value) w = {v, start(e), name(e)};
   }
   return w;
 }
@@ -66,19 +65,21 @@ MetricValue channel_metric(const ChannelSummary& c, const std::string& metric) {
   if (metric == "max_error_deg") return whole_run(c.max_error_deg);
   if (metric == "eso_rms_error_deg") return whole_run(c.eso_rms_error_deg);
   const auto step_start = [](const StepResult& s) { return s.t_step_s; };
+  const auto step_name = [](const StepResult&) { return std::string("step"); };
   const auto step_worst = [&](double StepResult::*field) {
     return worst_of(
-        c.steps, [field](const StepResult& s) { return s.*field; }, step_start, "step");
+        c.steps, [field](const StepResult& s) { return s.*field; }, step_start, step_name);
   };
   if (metric == "overshoot_pct") return step_worst(&StepResult::overshoot_pct);
   if (metric == "rise_time_s") return step_worst(&StepResult::rise_time_s);
   if (metric == "settling_time_s") return step_worst(&StepResult::settling_time_s);
   if (metric == "steady_state_error_deg") return step_worst(&StepResult::steady_state_error_deg);
   const auto dist_start = [](const DisturbanceResult& d) { return d.t_start_s; };
+  const auto dist_name = [](const DisturbanceResult&) { return std::string("disturbance"); };
   if (metric == "disturbance_peak_deg") {
     return worst_of(
         c.disturbances, [](const DisturbanceResult& d) { return d.peak_deviation_deg; }, dist_start,
-        "disturbance");
+        dist_name);
   }
   if (metric == "disturbance_recovery_s") {
     return worst_of(
@@ -86,19 +87,15 @@ MetricValue channel_metric(const ChannelSummary& c, const std::string& metric) {
         [](const DisturbanceResult& d) {
           return d.recovered ? d.recovery_time_s : std::numeric_limits<double>::infinity();
         },
-        dist_start, "disturbance");
+        dist_start, dist_name);
   }
   if (metric == "coupling_pct") {
-    MetricValue w = worst_of(
+    return worst_of(
         c.couplings, [](const CouplingResult& k) { return k.coupling_pct; },
-        [](const CouplingResult& k) { return k.t_s; }, "coupling");
-    for (const CouplingResult& k : c.couplings) {
-      if (k.t_s == w.event_t_s && (std::isnan(w.value) || k.coupling_pct == w.value)) {
-        w.event = "coupling from " + std::string(scenario::kChannelNames[k.from]);
-        break;
-      }
-    }
-    return w;
+        [](const CouplingResult& k) { return k.t_s; },
+        [](const CouplingResult& k) {
+          return "coupling from " + std::string(scenario::kChannelNames[k.from]);
+        });
   }
   return {};
 }
@@ -273,12 +270,8 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
             return std::fabs(t - tj) <= kBeforeS;
           });
           if (tj >= t_end || own_change) continue;
-          // Until the next jump of any channel (this one's included), change of this channel's
-          // reference or disturbance.
-          const double t1 =
-              window_end(tj, {&changes, &dist_starts, &other_jumps, &jumps[c]}, t_end, half_dt);
           acc[c].couplings.push_back(
-              {tj, other.value(tj) - other.value(tj - kBeforeS), o, t1, false, 0.0, 0.0});
+              {tj, other.value(tj) - other.value(tj - kBeforeS), o, end_of(tj), false, 0.0, 0.0});
         }
       }
     }

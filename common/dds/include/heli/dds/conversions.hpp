@@ -27,6 +27,10 @@ namespace heli::dds {
 
 /// steady_clock now [ns]: the stamp_ns of every message (latency between processes of one host).
 std::int64_t steady_now_ns() noexcept;
+/// Seconds from `then_ns` to `now_ns`, both steady_now_ns() readings [s].
+constexpr double seconds_between(std::int64_t then_ns, std::int64_t now_ns) noexcept {
+  return static_cast<double>(now_ns - then_ns) * 1e-9;
+}
 
 /// Sets the publication header: seq [-] and stamp_ns = steady_now_ns() [ns].
 template <typename Msg>
