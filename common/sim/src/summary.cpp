@@ -180,7 +180,17 @@ struct ChannelAccumulators {
   struct Disturbance {
     double t_start_s, torque_nm;
     metrics::DisturbanceAccumulator acc;
-    metrics::IaeAccumulator iae;
+    metrics::IaeAccumulator iae;  // of the error's change from its last value before the onset
+    bool have_base{false};
+    double base{0.0};
+    void add(double t, double err) noexcept {
+      acc.add(t, err);
+      if (t < t_start_s - kBeforeS || !have_base) {
+        have_base = true;
+        base = err;
+      }
+      iae.add(t, err - base);
+    }
   };
   struct Coupling {
     double t_s, amplitude_rad;
@@ -283,10 +293,7 @@ RunSummary summarise(const scenario::Scenario& sc, const std::string& preset,
         a.eso_err.add(m.eso_err[c]);
         // The angle relative to trim, on the reference's branch: scenario value + error.
         for (auto& st : a.steps) st.acc.add(m.t_s, st.ref->value(m.t_s) + m.err[c]);
-        for (auto& d : a.disturbances) {
-          d.acc.add(m.t_s, m.err[c]);
-          d.iae.add(m.t_s, m.err[c]);
-        }
+        for (auto& d : a.disturbances) d.add(m.t_s, m.err[c]);
         for (auto& k : a.couplings) k.add(m.t_s, m.err[c]);
       }
     });

@@ -59,6 +59,14 @@ scenario::Scenario two_roll_steps(std::vector<scenario::PassCriterion> criteria)
   return sc;
 }
 
+// A body-torque step of torque_nm [N·m, body axes] from t0 [s].
+scenario::DisturbanceSpec torque_at(double t0, const math::Vec3& torque_nm) {
+  scenario::DisturbanceSpec d;
+  d.t_start_s = t0;
+  d.vector = torque_nm;
+  return d;
+}
+
 RunOutcome completed(std::size_t rows) {
   RunOutcome o;
   o.steps = rows;
@@ -109,10 +117,7 @@ TEST(Summary, GivenStepThenDisturbance_WhenSummarised_ThenStepWindowEndsAtDistur
   scenario::Scenario sc;
   sc.duration_s = 6.0;
   sc.references[1].segments = {step(1.0, 5.0 * math::kRadPerDeg)};
-  scenario::DisturbanceSpec torque;
-  torque.t_start_s = 3.0;
-  torque.vector = {0.0, 1.0, 0.0};
-  sc.disturbances = {torque};
+  sc.disturbances = {torque_at(3.0, {0.0, 1.0, 0.0})};
   auto rows = first_order_rows(sc, math::Euler{});
   for (auto& r : rows) {
     if (r.t_s >= 3.0 && r.t_s < 3.5) r.angle[1] -= 2.0 * math::kRadPerDeg;
@@ -130,6 +135,27 @@ TEST(Summary, GivenStepThenDisturbance_WhenSummarised_ThenStepWindowEndsAtDistur
   EXPECT_NEAR(pitch.disturbances[0].iae_deg_s, 2.0 * 0.5, 0.01);
   EXPECT_TRUE(s.channels[0].disturbances.empty());
   EXPECT_TRUE(s.channels[2].disturbances.empty());
+}
+
+TEST(Summary, GivenOffsetBeforeTorque_WhenSummarised_ThenIaeCountsOnlyWhatTheTorqueAdded) {
+  // GIVEN a hover whose pitch sits 0.3 deg off its reference all run (a sensor bias held), and
+  //       a y-torque at 2 s that adds 1 deg for 0.4 s
+  scenario::Scenario sc;
+  sc.duration_s = 5.0;
+  sc.disturbances = {torque_at(2.0, {0.0, 1.0, 0.0})};
+  auto rows = first_order_rows(sc, math::Euler{});
+  for (auto& r : rows) {
+    r.angle[1] -= 0.3 * math::kRadPerDeg;
+    if (r.t_s >= 2.0 && r.t_s < 2.4) r.angle[1] -= 1.0 * math::kRadPerDeg;
+  }
+  // WHEN summarised
+  const RunSummary s = summarise(sc, "test", rows, completed(rows.size()));
+  // THEN the IAE is the added 1 deg x 0.4 s, not also the 0.3 deg x 3 s the channel already had
+  ASSERT_EQ(s.channels[1].disturbances.size(), 1u);
+  EXPECT_NEAR(s.channels[1].disturbances[0].iae_deg_s, 0.4, 0.01);
+  //      while peak and recovery stay against the reference (1.3 deg, back within 0.5 deg)
+  EXPECT_NEAR(s.channels[1].disturbances[0].peak_deviation_deg, 1.3, 1e-3);
+  EXPECT_NEAR(s.channels[1].disturbances[0].recovery_time_s, 0.4, 2 * kDt);
 }
 
 TEST(Summary, GivenCriteria_WhenSummarised_ThenUnmeasurableFailsAndPassNeedsAll) {
@@ -150,12 +176,8 @@ TEST(Summary, GivenDisturbanceWithEmptyWindow_WhenCriterionChecked_ThenNaNAndFai
   // GIVEN two torque steps less than half a sample apart: the first one's window is empty
   scenario::Scenario sc;
   sc.duration_s = 3.0;
-  scenario::DisturbanceSpec roll_torque;
-  roll_torque.t_start_s = 1.0;
-  roll_torque.vector = {5.0, 0.0, 0.0};
-  scenario::DisturbanceSpec yaw_torque = roll_torque;
-  yaw_torque.t_start_s = 1.0002;
-  yaw_torque.vector = {0.0, 0.0, 0.1};
+  const scenario::DisturbanceSpec roll_torque = torque_at(1.0, {5.0, 0.0, 0.0});
+  const scenario::DisturbanceSpec yaw_torque = torque_at(1.0002, {0.0, 0.0, 0.1});
   sc.disturbances = {roll_torque, yaw_torque};
   sc.criteria = {{"roll", "disturbance_peak_deg", 0.01}};
   auto rows = first_order_rows(sc, math::Euler{});

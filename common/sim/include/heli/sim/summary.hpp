@@ -31,7 +31,11 @@ struct DisturbanceResult {
   double torque_nm{0.0};
   double peak_deviation_deg{0.0};
   double recovery_time_s{0.0};  ///< until back within the scenario's tolerance, and staying
-  double iae_deg_s{0.0};        ///< integrated |error| over the window [deg·s]
+  /// Integrated |error - error just before the onset| over the window [deg·s]: what the torque
+  /// did, not an offset the channel already had (an attitude sensor's 0.1 deg bias held over a
+  /// 3 s window weighs as much as a well-rejected torque's whole response). The error is against
+  /// the true attitude, so its value at one sample carries no sensor noise.
+  double iae_deg_s{0.0};
   bool recovered{false};
 };
 
