@@ -24,7 +24,7 @@ control::TdParams parse_td(const YamlNode& n, double h_s) {
 control::EsoParams parse_eso(const YamlNode& n) {
   control::EsoParams eso;
   if (n.choice("type", control::kEsoTypeNames) == control::EsoType::kLinear) {
-    n.expect_only({"type", "omega0", "beta1", "beta2", "beta3", "b0"});
+    n.expect_only({"type", "omega0", "beta1", "beta2", "beta3", "b0", "current_measurement"});
     const double b0 = n.number_or("b0", 1.0);
     if (n.has("omega0")) {
       if (n.has("beta1") || n.has("beta2") || n.has("beta3")) {
@@ -40,15 +40,17 @@ control::EsoParams parse_eso(const YamlNode& n) {
       eso.beta3 = n.number("beta3");
       eso.b0 = b0;
     }
+    eso.current_measurement = n.boolean_or("current_measurement", false);
     return eso;
   }
-  n.expect_only({"type", "beta1", "beta2", "beta3", "delta", "b0"});
+  n.expect_only({"type", "beta1", "beta2", "beta3", "delta", "b0", "current_measurement"});
   eso.type = control::EsoType::kNonlinear;
   eso.beta1 = n.number("beta1");
   eso.beta2 = n.number("beta2");
   eso.beta3 = n.number("beta3");
   eso.delta = n.number("delta");
   eso.b0 = n.number_or("b0", 1.0);
+  eso.current_measurement = n.boolean_or("current_measurement", false);
   return eso;
 }
 
@@ -153,10 +155,11 @@ control::AdrcParams parse_adrc_preset(const YamlNode& root, double h_s) {
       c->nlsef.literal_paper_sign = literal;
     }
   } else {
-    root.expect_only(
-        {"type", "preset", "rate_hz", "rotor_rate_compensation", "roll", "pitch", "yaw"});
+    root.expect_only({"type", "preset", "rate_hz", "rotor_rate_compensation", "keep_rotor_damping",
+                      "roll", "pitch", "yaw"});
     p.h_s = h_s;
     p.rotor_rate_compensation = root.boolean_or("rotor_rate_compensation", false);
+    p.keep_rotor_damping = root.boolean_or("keep_rotor_damping", false);
     p.roll = parse_channel(root.child("roll"), h_s);
     p.pitch = parse_channel(root.child("pitch"), h_s);
     p.yaw = parse_channel(root.child("yaw"), h_s);

@@ -7,15 +7,29 @@
 #include "validate_util.hpp"
 
 namespace heli::control {
+namespace {
+
+void validate_rotor_options(const AdrcParams& p) {
+  if (p.keep_rotor_damping && !p.rotor_rate_compensation) {
+    throw std::invalid_argument(
+        "keep_rotor_damping: got true with rotor_rate_compensation false, accepted: true only "
+        "with rotor_rate_compensation: true (it changes which body rate the compensation uses)");
+  }
+}
+
+}  // namespace
+
 void validate(const AdrcParams& p) {
   detail::require_positive("h_s", p.h_s);
   validate(p.roll, p.h_s, "roll");
   validate(p.pitch, p.h_s, "pitch");
   validate(p.yaw, p.h_s, "yaw");
+  validate_rotor_options(p);
 }
 
 void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, const InputLimits& l) {
   detail::require_positive("h_s", p.h_s);
+  validate_rotor_options(p);
   validate(m);
   validate(l);
   require_trim_inside(m, l);
@@ -83,18 +97,30 @@ ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
                         channels_[2].update(yaw_ref_rad, yaw_rad, in.dt_s));
 
   // Eq 24 about trim (plus the nominal rotor-rate term when enabled), then the actuator limits.
+  // u_rate: the cyclic that cancels the flap-back of the measured rates (what the ESOs are told
+  // acts); u_rate_cmd: what is commanded, the same unless the rotor's damping is kept.
   Vec3 u_rate = Vec3::Zero();
+  Vec3 u_rate_cmd = Vec3::Zero();
   if (params_.rotor_rate_compensation) {
     // Body-rate derivative from the ESOs' Euler-angle accelerations (omega_dot ~ W^-1 eta_ddot,
     // the W_dot omega term neglected as in G), to lead the servo lag.
     const Vec3 eta_ddot(channels_[0].acceleration_estimate(), channels_[1].acceleration_estimate(),
                         channels_[2].acceleration_estimate());
-    const Vec3 omega_dot = e * eta_ddot;
-    const Vec3 omega_pred = in.measured_rates_radps + model_.rate_lead_s * omega_dot;
+    const Vec3 omega_pred = in.measured_rates_radps + model_.rate_lead_s * (e * eta_ddot);
     u_rate = model_.rate_to_input_rad_per_radps * omega_pred;
+    u_rate_cmd = u_rate;
+    if (params_.keep_rotor_damping) {
+      const Vec3 eta_dot_ref(channels_[0].reference_rate(), channels_[1].reference_rate(),
+                             channels_[2].reference_rate());
+      const Vec3 eta_ddot_ref(channels_[0].reference_acceleration(),
+                              channels_[1].reference_acceleration(),
+                              channels_[2].reference_acceleration());
+      u_rate_cmd = model_.rate_to_input_rad_per_radps *
+                   (e * (eta_dot_ref + model_.rate_lead_s * eta_ddot_ref));
+    }
   }
   const Vec3 du = g_inv * u_channels;
-  const Vec3 u_cmd = model_.trim_input_rad + u_rate + du;
+  const Vec3 u_cmd = model_.trim_input_rad + u_rate_cmd + du;
   const Vec3 u_sat = u_cmd.cwiseMax(limits_.min_rad).cwiseMin(limits_.max_rad);
   const Vec3 u_applied = g * (u_sat - model_.trim_input_rad - u_rate);
 

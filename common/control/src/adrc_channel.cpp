@@ -36,6 +36,8 @@ void AdrcChannel::reset(double y0) noexcept {
   model_x_ = y0;
   model_v_ = 0.0;
   model_a_ = 0.0;
+  reference_rate_ = 0.0;
+  reference_acceleration_ = 0.0;
   telemetry_ = ChannelTelemetry{y0, 0.0, y0, 0.0, 0.0, 0.0, 0.0};
 }
 
@@ -55,14 +57,19 @@ double AdrcChannel::acceleration_estimate() const noexcept {
 }
 
 double AdrcChannel::update(double reference, double measured, double h_s) noexcept {
-  // Finish eq 23 for the previous sample: z(k) from z(k-1), y(k-1) and the applied U(k-1).
+  // Finish eq 23 for the previous sample: z(k) from z(k-1), y(k-1) and the applied U(k-1)
+  // (current-measurement form: from z(k-1), U(k-1) and y(k)).
   if (has_pending_) {
     double u_seen = pending_u_;
     if (params_.input_lag_s > 0.0) {
       lagged_u_ += lag_coefficient(pending_h_s_) * (pending_u_ - lagged_u_);
       u_seen = lagged_u_;
     }
-    eso_.update(pending_y_, u_seen, pending_h_s_);
+    if (params_.eso.current_measurement) {
+      eso_.predict_correct(measured, u_seen, pending_h_s_);
+    } else {
+      eso_.update(pending_y_, u_seen, pending_h_s_);
+    }
   }
 
   // U(k) from z(k) and v(k) (eq 23, corrected sign of eq 18; see nlsef.hpp).
@@ -76,6 +83,8 @@ double AdrcChannel::update(double reference, double measured, double h_s) noexce
   const double u = std::clamp(u_raw, -params_.u_limit, params_.u_limit);
 
   telemetry_ = ChannelTelemetry{td_.v1(), td_.v2(), eso_.z1(), eso_.z2(), eso_.z3(), u0, u};
+  reference_rate_ = lagged ? model_v_ : td_.v2();
+  reference_acceleration_ = lagged ? model_a_ : td_acc;
 
   // v(k+1) from v0(k) (eq 11), and the reference model one step on, in the same Euler order.
   td_.advance(td_acc, h_s);

@@ -13,6 +13,17 @@ namespace {
 constexpr double kNlesoAlpha2 = 0.5;
 constexpr double kNlesoAlpha3 = 0.25;
 
+// The innovation terms that drive z2 and z3 for an error e = z1 - y: e itself (linear), or
+// fal(e, 0.5, delta) and fal(e, 0.25, delta) (eq 15).
+struct Innovation {
+  double g2;
+  double g3;
+};
+Innovation innovation(const EsoParams& p, double e) noexcept {
+  if (p.type != EsoType::kNonlinear) return {e, e};
+  return {fal(e, kNlesoAlpha2, p.delta), fal(e, kNlesoAlpha3, p.delta)};
+}
+
 }  // namespace
 
 EsoParams linear_eso_from_bandwidth(double omega0_radps, double b0) {
@@ -26,7 +37,8 @@ EsoParams linear_eso_from_bandwidth(double omega0_radps, double b0) {
   return p;
 }
 
-double linear_eso_pole_radius(double beta1, double beta2, double beta3, double h_s) {
+double linear_eso_pole_radius(double beta1, double beta2, double beta3, double h_s,
+                              bool current_measurement) {
   // Estimation error e = z - x of the forward-Euler observer evolves as e(k+1) = A e(k),
   // A = I + h [[-b1, 1, 0], [-b2, 0, 1], [-b3, 0, 0]]. Written in the scaled error
   // (e1, h e2, h^2 e3) the entries are dimensionless (h b1, h^2 b2, h^3 b3), which keeps the
@@ -37,6 +49,17 @@ double linear_eso_pole_radius(double beta1, double beta2, double beta3, double h
   a(1, 0) -= h_s * h_s * beta2;
   a(1, 2) += 1.0;
   a(2, 0) -= h_s * h_s * h_s * beta3;
+  if (current_measurement) {
+    // Scaled prediction P = [[1, 1, 0], [0, 1, 1], [0, 0, 1]], correction I - l [1 0 0].
+    Eigen::Matrix3d prediction = Eigen::Matrix3d::Identity();
+    prediction(0, 1) = 1.0;
+    prediction(1, 2) = 1.0;
+    Eigen::Matrix3d correction = Eigen::Matrix3d::Identity();
+    correction(0, 0) -= h_s * beta1;
+    correction(1, 0) -= h_s * h_s * beta2;
+    correction(2, 0) -= h_s * h_s * h_s * beta3;
+    a = correction * prediction;
+  }
   const Eigen::EigenSolver<Eigen::Matrix3d> solver(a, false);
   return solver.eigenvalues().cwiseAbs().maxCoeff();
 }
@@ -52,35 +75,45 @@ void validate(const EsoParams& p, double h_s, const std::string& path) {
     detail::require_positive(join(path, "delta"), p.delta);
     return;
   }
-  const double radius = linear_eso_pole_radius(p.beta1, p.beta2, p.beta3, h_s);
+  const double radius =
+      linear_eso_pole_radius(p.beta1, p.beta2, p.beta3, h_s, p.current_measurement);
   if (!(radius < 1.0)) {
-    // Report the equivalent bandwidth (beta1 = 3 omega0 for Gao's parameterisation).
+    // Report the equivalent bandwidth (beta1 = 3 omega0 for Gao's parameterisation). The
+    // current-measurement form, with the same gains, is stable only up to omega0 h = 4 - 2 sqrt 3.
     const double omega0_h = p.beta1 / 3.0 * h_s;
+    const char* limit =
+        p.current_measurement
+            ? "omega0*h < 4 - 2 sqrt(3) = 0.536 for bandwidth gains, current_measurement"
+            : "omega0*h < 2 for bandwidth gains";
     throw std::invalid_argument(
         join(path, "omega0") + ": got omega0*h = " + detail::show(omega0_h) +
         " (omega0 = beta1/3 = " + detail::show(p.beta1 / 3.0) + " rad/s, h = " + detail::show(h_s) +
         " s), forward-Euler ESO pole radius " + detail::show(radius) +
-        ", accepted: pole radius < 1 (omega0*h < 2 for bandwidth gains); practical rule: keep "
-        "omega0*h <= ~" +
+        ", accepted: pole radius < 1 (" + limit + "); practical rule: keep omega0*h <= ~" +
         detail::show(kPracticalMaxOmega0H));
   }
 }
 
 void ExtendedStateObserver::update(double y, double u_applied, double h_s) noexcept {
   const double e = z1_ - y;
-  double g2 = e;
-  double g3 = e;
-  if (params_.type == EsoType::kNonlinear) {
-    g2 = fal(e, kNlesoAlpha2, params_.delta);
-    g3 = fal(e, kNlesoAlpha3, params_.delta);
-  }
+  const Innovation g = innovation(params_, e);
   // Eq 23: every right-hand side uses z(k); b0 = 1 reproduces the paper (b absorbed into U).
   const double z1_next = z1_ + h_s * (z2_ - params_.beta1 * e);
-  const double z2_next = z2_ + h_s * (z3_ - params_.beta2 * g2 + params_.b0 * u_applied);
-  const double z3_next = z3_ - h_s * params_.beta3 * g3;
+  const double z2_next = z2_ + h_s * (z3_ - params_.beta2 * g.g2 + params_.b0 * u_applied);
+  const double z3_next = z3_ - h_s * params_.beta3 * g.g3;
   z1_ = z1_next;
   z2_ = z2_next;
   z3_ = z3_next;
+}
+
+void ExtendedStateObserver::predict_correct(double y, double u_applied, double h_s) noexcept {
+  const double z1_pred = z1_ + h_s * z2_;
+  const double z2_pred = z2_ + h_s * (z3_ + params_.b0 * u_applied);
+  const double e = z1_pred - y;
+  const Innovation g = innovation(params_, e);
+  z1_ = z1_pred - h_s * params_.beta1 * e;
+  z2_ = z2_pred - h_s * params_.beta2 * g.g2;
+  z3_ = z3_ - h_s * params_.beta3 * g.g3;
 }
 
 }  // namespace heli::control

@@ -161,10 +161,24 @@ void expect_input_lags(const control::AdrcParams& p, double roll_s, double pitch
 TEST(ControlYaml, GivenShippedTunedYaml_WhenLoaded_ThenRateCompensationAndInputLagsSet) {
   // GIVEN deploy/config/controller/tuned.yaml  WHEN loaded at 1000 Hz
   const control::AdrcParams p = load_adrc_preset(kDir + "tuned.yaml", kH);
-  // THEN the rotor-rate compensation is on and the lags are rotor + servo (cyclic), servo (yaw)
+  // THEN the rotor-rate compensation is on, for the reference rate only, and the lags are
+  //      rotor + servo (cyclic), servo (yaw); every ESO corrects with the current measurement
   EXPECT_TRUE(p.rotor_rate_compensation);
+  EXPECT_TRUE(p.keep_rotor_damping);
   expect_input_lags(p, 0.125, 0.125, 0.025);
   EXPECT_TRUE(p.roll.reference_feedforward);
+  EXPECT_TRUE(p.roll.eso.current_measurement);
+  EXPECT_TRUE(p.pitch.eso.current_measurement);
+  EXPECT_TRUE(p.yaw.eso.current_measurement);
+}
+
+TEST(ControlYaml, GivenKeepRotorDampingAlone_WhenLoaded_ThenConfigErrorNamesWhatItNeeds) {
+  // GIVEN keep_rotor_damping: true without rotor_rate_compensation
+  std::string text = kValid;
+  text.replace(text.find("roll:"), 5, "keep_rotor_damping: true\nroll:");
+  // WHEN loaded  THEN refused with the file, the field and what it needs
+  expect_config_error(write_temp("keep.yaml", text), kH,
+                      {"keep.yaml", "keep_rotor_damping", "rotor_rate_compensation: true"});
 }
 
 TEST(ControlYaml, GivenShippedPaperYaml_WhenLoaded_ThenNoRateCompensationAndNoLag) {
@@ -179,6 +193,8 @@ TEST(ControlYaml, GivenNewKeysOmittedOrSet_WhenLoaded_ThenDefaultsAndValuesMappe
   // GIVEN the file without the new keys  WHEN loaded  THEN false and 0 (the paper's structure)
   const control::AdrcParams d = load_adrc_preset(write_temp("defaults.yaml", kValid), kH);
   EXPECT_FALSE(d.rotor_rate_compensation);
+  EXPECT_FALSE(d.keep_rotor_damping);
+  EXPECT_FALSE(d.roll.eso.current_measurement);
   expect_input_lags(d, 0.0, 0.0, 0.0);
   // GIVEN rotor_rate_compensation: true and input_lag_s: 0.05 on pitch only
   std::string text = kValid;

@@ -358,6 +358,80 @@ TEST(ThreeChannelAdrc, GivenRateCompensationWithLead_WhenTracking_ThenRateTermUs
   RecordProperty("max_lead_part_rad", std::to_string(max_lead_part));
 }
 
+AdrcParams keeping_rotor_damping() {
+  AdrcParams p = with_rate_compensation(true);
+  p.keep_rotor_damping = true;
+  return p;
+}
+
+// Two compensating controllers, one keeping the rotor's damping, one cancelling it.
+struct KeepAndCancel {
+  ThreeChannelAdrc keep;
+  ThreeChannelAdrc cancel;
+  explicit KeepAndCancel(double rate_lead_s) {
+    keep.configure(keeping_rotor_damping(), rate_model(rate_lead_s), wide_limits());
+    cancel.configure(with_rate_compensation(true), rate_model(rate_lead_s), wide_limits());
+  }
+};
+
+// Level reference and measurement, at rest except a measured roll rate p [rad/s].
+ControllerInput level_with_roll_rate(double p_radps) {
+  ControllerInput in = input(Euler{}, Euler{});
+  in.measured_rates_radps = Vec3(p_radps, 0.0, 0.0);
+  return in;
+}
+
+TEST(ThreeChannelAdrc, GivenKeptRotorDamping_WhenOnlyRollRateMeasured_ThenNoRateTermCommanded) {
+  // GIVEN a compensating controller that keeps the rotor's damping, and one that cancels it
+  KeepAndCancel pair(0.025);
+  // WHEN both see reference = measurement = level, at rest, except a measured p = 0.5 rad/s
+  const ControllerInput in = level_with_roll_rate(0.5);
+  const ControllerOutput a = pair.keep.update(in);
+  const ControllerOutput b = pair.cancel.update(in);
+  // THEN the reference asks for no rate, so the first command is the trim itself (channel U = 0),
+  //      while cancelling adds R [0.5, 0, 0]
+  ASSERT_TRUE(a.input_valid && b.input_valid);
+  EXPECT_LT((a.u_rad - test_model().trim_input_rad).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(b.u_rad(2) - a.u_rad(2), test_rate_to_input()(2, 0) * 0.5, 1e-12);
+}
+
+TEST(ThreeChannelAdrc, GivenKeptRotorDamping_WhenRateMeasured_ThenEsoToldTheDampingActs) {
+  // GIVEN the same pair, without lead
+  KeepAndCancel pair(0.0);
+  const ControllerInput in = level_with_roll_rate(0.5);
+  // WHEN two steps run on the same level measurement (the second advances the ESOs with what
+  //      the first applied)
+  pair.keep.update(in);
+  pair.cancel.update(in);
+  const ControllerOutput a = pair.keep.update(in);
+  const ControllerOutput b = pair.cancel.update(in);
+  // THEN cancelling applied no net channel input (z2 stays 0); keeping applied G (u - trim -
+  //      R omega) = -G R omega, which the roll ESO integrated once: z2 = h b0 (-G R omega)_roll
+  const NominalModel m = rate_model(0.0);
+  const Mat3 g = decoupling_matrix(m, 0.0, 0.0);
+  const Vec3 applied = -(g * (test_rate_to_input() * Vec3(0.5, 0.0, 0.0)));
+  EXPECT_NEAR(b.channel[0].rate_est, 0.0, 1e-12);
+  EXPECT_NEAR(a.channel[0].rate_est, kH * applied(0), 1e-12);
+  EXPECT_GT(std::fabs(applied(0)), 1e-3);  // the check above is not 0 == 0
+}
+
+TEST(ThreeChannelAdrc, GivenKeptRotorDampingWithoutCompensation_WhenConfigured_ThenRefused) {
+  // GIVEN keep_rotor_damping without rotor_rate_compensation
+  AdrcParams p = tuned_like();
+  p.keep_rotor_damping = true;
+  // WHEN validated or configured  THEN refused, naming the field and what it needs
+  ThreeChannelAdrc adrc;
+  try {
+    adrc.configure(p, rate_model(0.025), wide_limits());
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("keep_rotor_damping: got true"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("rotor_rate_compensation: true"), std::string::npos);
+  }
+  EXPECT_THROW(validate(p), std::invalid_argument);
+}
+
 TEST(ThreeChannelAdrc, GivenRateCompensation_WhenRateIsNan_ThenRejectedAndHeld) {
   // GIVEN two identical compensating controllers after 100 identical steps
   ThreeChannelAdrc a;

@@ -94,6 +94,66 @@ TEST(ExtendedStateObserver, GivenBandwidthGains_WhenPoleRadiusComputed_ThenEqual
   }
 }
 
+TEST(ExtendedStateObserver, GivenCurrentForm_WhenOneStep_ThenPredictedThenCorrectedByY) {
+  // GIVEN z = (0, 1, 2), beta = (3, 3, 1), b0 = 1, h = 0.1
+  EsoParams p = linear_eso_from_bandwidth(1.0);
+  p.current_measurement = true;
+  ExtendedStateObserver eso;
+  eso.configure(p);
+  eso.reset(0.0, 1.0, 2.0);
+  // WHEN U(k-1) = 1 and y(k) = 0.5 arrive
+  eso.predict_correct(0.5, 1.0, 0.1);
+  // THEN prediction z1 = 0.1, z2 = 1 + 0.1 (2 + 1) = 1.3, z3 = 2; error 0.1 - 0.5 = -0.4;
+  //      corrected by h beta e: z1 = 0.1 + 0.12, z2 = 1.3 + 0.12, z3 = 2 + 0.04
+  EXPECT_NEAR(eso.z1(), 0.22, 1e-12);
+  EXPECT_NEAR(eso.z2(), 1.42, 1e-12);
+  EXPECT_NEAR(eso.z3(), 2.04, 1e-12);
+}
+
+TEST(ExtendedStateObserver, GivenCurrentForm_WhenObservingDoubleIntegrator_ThenConverges) {
+  // GIVEN the current-measurement form at omega0 h = 0.2 (the tuned preset's roll and pitch)
+  EsoParams p = linear_eso_from_bandwidth(200.0);
+  p.current_measurement = true;
+  validate(p, kH);
+  ExtendedStateObserver eso;
+  eso.configure(p);
+  double y = 0.1;
+  double ydot = 0.0;
+  eso.reset(0.0);
+  // WHEN it observes y'' = 3 + sin(2t) for 2 s, each step corrected with the new y
+  double max_err_late = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double u = std::sin(2.0 * k * kH);
+    const double a = kDisturbance + u;
+    y += kH * ydot + 0.5 * kH * kH * a;
+    ydot += kH * a;
+    eso.predict_correct(y, u, kH);
+    if (k >= 1500) max_err_late = std::max(max_err_late, std::fabs(eso.z1() - y));
+  }
+  // THEN z1 tracks y and z3 -> the constant disturbance
+  EXPECT_LT(max_err_late, 1e-6);
+  EXPECT_NEAR(eso.z3(), kDisturbance, 1e-3);
+}
+
+TEST(ExtendedStateObserver, GivenCurrentFormBandwidthGains_WhenPoleRadiusComputed_ThenItsOwnLimit) {
+  // GIVEN bandwidth gains  WHEN the current form's error poles are computed
+  // THEN radius 0.8886 at omega0 h = 0.2 (numpy on (I - L C) P, independently), above 1 past
+  //      4 - 2 sqrt(3) = 0.536 where the eq 23 form would still converge
+  const EsoParams p = linear_eso_from_bandwidth(200.0);
+  EXPECT_NEAR(linear_eso_pole_radius(p.beta1, p.beta2, p.beta3, kH, true), 0.8886358, 1e-6);
+  const EsoParams fast = linear_eso_from_bandwidth(600.0);
+  EXPECT_LT(linear_eso_pole_radius(fast.beta1, fast.beta2, fast.beta3, kH, false), 1.0);
+  EXPECT_GT(linear_eso_pole_radius(fast.beta1, fast.beta2, fast.beta3, kH, true), 1.0);
+  EsoParams rejected = fast;
+  rejected.current_measurement = true;
+  try {
+    validate(rejected, kH, "roll.eso");
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("4 - 2 sqrt(3) = 0.536"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ExtendedStateObserver, GivenOmega0HTooLarge_WhenValidated_ThenRejectedWithRule) {
   // GIVEN omega0 h = 3 (pole radius 2)
   const EsoParams p = linear_eso_from_bandwidth(3000.0);

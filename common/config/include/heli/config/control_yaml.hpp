@@ -17,9 +17,13 @@ namespace heli::config {
 ///                            # defect 1); otherwise roll, pitch and yaw are all required:
 ///   rotor_rate_compensation: true            # optional (false): cancel the rotor's flap-back
 ///                                            # with the measured body rates (needs the gyro)
+///   keep_rotor_damping: true                 # optional (false): cancel it only for the
+///                                            # reference rate (needs the line above)
 ///   roll:
 ///     td: {r: 10, h_s: 0.001}                  # h_s optional (fhan filter step, default h)
-///     eso: {type: linear, omega0: 60, b0: 1}   # or beta1/beta2/beta3 instead of omega0
+///     eso: {type: linear, omega0: 60, b0: 1}   # or beta1/beta2/beta3 instead of omega0;
+///                                              # current_measurement: true (optional, both
+///                                              # types): correct z(k) with y(k) before U(k)
 ///     eso: {type: nonlinear, beta1: .., beta2: .., beta3: .., delta: .., b0: 1}
 ///     nlsef: {type: linear, wc: 8}             # or kp/kd instead of wc (kp = wc^2, kd = 2 wc)
 ///     nlsef: {type: fal, kp: .., kd: .., alpha1: .., alpha2: .., delta: ..}

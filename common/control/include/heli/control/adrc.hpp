@@ -11,7 +11,8 @@
 //
 // Per step: U_i from each channel; du = G^-1 U; u = u_trim + du; saturate to the input limits;
 // U_applied = G (u_sat - u_trim); each channel's ESO observes its U_applied, so z3 does not wind
-// up while the actuators are saturated.
+// up while the actuators are saturated. With rotor-rate compensation, u and U_applied also carry
+// the rotor-rate term R omega (see AdrcParams).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -32,9 +33,19 @@ struct AdrcParams {
   /// leaves the ESO a double integrator behind a first-order lag instead of a heavily damped,
   /// rate-command plant. Not in the paper (false reproduces eq 24).
   bool rotor_rate_compensation{false};
+  /// With rotor_rate_compensation: the flap-back is cancelled for the body rate the channels
+  /// steer towards (their reference model's, led by the servo like the measured one), not for
+  /// the measured rate, so the rotor's own damping keeps acting on the difference. A spinning
+  /// disc resists being tilted: in Gavrilets 2001's b1s' = -p - b1s / tau_e + ..., the disc
+  /// integrates the body rate at once, a 20 rad/s stiffness on attitude error that no sensor,
+  /// servo or observer delays. The ESOs are still told the cyclic that the measured rate
+  /// calls for (U_applied uses it), so z3 does not estimate that damping and cancel it.
+  /// Measured on heli-sim (docs/tuning.md): 1 N·m roll torque IAE 0.74 -> 0.20 deg·s.
+  bool keep_rotor_damping{false};
 };
 
-/// Names `h_s`, `roll.eso.delta`, `pitch.nlsef.kp`, ...
+/// Names `h_s`, `roll.eso.delta`, `pitch.nlsef.kp`, ...; keep_rotor_damping needs
+/// rotor_rate_compensation.
 void validate(const AdrcParams& p);
 class ThreeChannelAdrc final : public AttitudeController {
  public:

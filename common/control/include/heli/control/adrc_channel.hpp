@@ -60,6 +60,11 @@ class AdrcChannel {
   /// The ESO's estimate of the channel's present acceleration [rad/s^2]: z3 plus the input it
   /// believes acts now (the lagged U when input_lag_s > 0).
   double acceleration_estimate() const noexcept;
+  /// The rate [rad/s] and acceleration [rad/s^2] the channel steered towards at its last
+  /// update (those of the NLSEF's error): the reference model's when input_lag_s > 0, else the
+  /// TD's v2 and its acceleration.
+  double reference_rate() const noexcept { return reference_rate_; }
+  double reference_acceleration() const noexcept { return reference_acceleration_; }
   const ChannelParams& params() const noexcept { return params_; }
   const ExtendedStateObserver& eso() const noexcept { return eso_; }
   const TrackingDifferentiator& td() const noexcept { return td_; }
@@ -71,16 +76,18 @@ class AdrcChannel {
   TrackingDifferentiator td_{};
   ExtendedStateObserver eso_{};
   ChannelTelemetry telemetry_{};
-  bool has_pending_{false};  // an ESO step for the previous sample is still to be taken
-  double pending_y_{0.0};    // y(k-1) [rad]
-  double pending_u_{0.0};    // U applied at k-1 [rad/s^2]
-  double pending_h_s_{0.0};  // step that followed k-1 [s]
-  double lagged_u_{0.0};     // applied U through the assumed actuator lag [rad/s^2]
-  double model_x_{0.0};      // reference model: TD trajectory through the lag [rad]
-  double model_v_{0.0};      // [rad/s]
-  double model_a_{0.0};      // [rad/s^2]
-  double lag_h_s_{-1.0};     // step the cached lag coefficient is for [s]
-  double lag_alpha_{0.0};    // 1 - exp(-h / input_lag_s)
+  bool has_pending_{false};             // an ESO step for the previous sample is still to be taken
+  double pending_y_{0.0};               // y(k-1) [rad]
+  double pending_u_{0.0};               // U applied at k-1 [rad/s^2]
+  double pending_h_s_{0.0};             // step that followed k-1 [s]
+  double lagged_u_{0.0};                // applied U through the assumed actuator lag [rad/s^2]
+  double model_x_{0.0};                 // reference model: TD trajectory through the lag [rad]
+  double model_v_{0.0};                 // [rad/s]
+  double model_a_{0.0};                 // [rad/s^2]
+  double reference_rate_{0.0};          // [rad/s]
+  double reference_acceleration_{0.0};  // [rad/s^2]
+  double lag_h_s_{-1.0};                // step the cached lag coefficient is for [s]
+  double lag_alpha_{0.0};               // 1 - exp(-h / input_lag_s)
 };
 
 }  // namespace heli::control
