@@ -19,7 +19,7 @@ references:
   yaw:
     - {type: step, t_start_s: 13.0, amplitude_deg: 30.0}
     - {type: step, t_start_s: 16.0, amplitude_deg: -30.0}
-# The issue's targets for the tuned preset on the nominal model with sensor noise.
+# The targets for the tuned preset on the nominal model with sensor noise, on every step.
 criteria:
   - {channel: roll, metric: overshoot_pct, max: 5.0}
   - {channel: roll, metric: settling_time_s, max: 1.0}
@@ -29,6 +29,11 @@ criteria:
   - {channel: pitch, metric: steady_state_error_deg, max: 0.2}
   - {channel: yaw, metric: overshoot_pct, max: 5.0}
   - {channel: yaw, metric: settling_time_s, max: 1.5}
+  - {channel: yaw, metric: steady_state_error_deg, max: 0.2}
   - {channel: roll, metric: eso_rms_error_deg, max: 0.3}
   - {channel: pitch, metric: eso_rms_error_deg, max: 0.3}
   - {channel: yaw, metric: eso_rms_error_deg, max: 0.3}
+# Coupling: a channel's error move while another channel steps, as % of that step.
+  - {channel: roll, metric: coupling_pct, max: 2.0}
+  - {channel: pitch, metric: coupling_pct, max: 2.0}
+  - {channel: yaw, metric: coupling_pct, max: 2.0}

@@ -5,26 +5,29 @@
 #  1. Feed-forward from the nominal rotor: a steady body rate needs the cyclic that keeps the
 #     tip-path plane with the fuselage, tau_e / B_lat = 0.1 / 4.2 = 0.0238 rad per rad/s
 #     (Gavrilets 2001 flapping equations); the same for pitch with A_lon.
-#  2. Grid on heli-sim, paper.yaml and disturbance.yaml (sensor noise on, seed 1): roll/pitch
-#     angle_p {1.5, 2, 2.5, 3, 4, 5, 6} x kp {0.005, 0.01, 0.02} x ki {0.01, 0.03, 0.1} x
-#     kd {0, 0.0005} (126 sets); yaw angle_p {1.5, 2, 3, 4, 6} x kp {0.05, 0.1, 0.2, 0.4} x
-#     ki {0.05, 0.1, 0.3} x kff {0, 0.05} (120 sets).
-#  3. Kept: the set whose 10-90 % rise time on the 10 deg (30 deg yaw) step is closest to the
-#     tuned ADRC's (0.385 s roll, 0.367 s yaw: equal closed-loop bandwidth), with overshoot
-#     <= 5 %, settled, and the least integrated error after the 1 N·m torque step. Faster PIDs
-#     (angle_p 6) reject disturbances better still but track faster than the ADRC compared.
+#  2. Grid on heli-sim, paper.yaml and disturbance.yaml (sensor noise on, default seed):
+#     roll and pitch angle_p {3, 4, 5, 6} x kp {0.02, 0.04, 0.06, 0.08, 0.12} x
+#     ki {0.1, 0.2, 0.3, 0.5, 0.8} x kd {0.001, 0.002, 0.004} (300 sets, both axes per run);
+#     yaw angle_p {3, 4, 5, 6, 8} x kp {0.1, 0.2, 0.4, 0.8} x ki {0.1, 0.3, 1, 2} x
+#     kff {0.05, 0.1} (160 sets). An earlier, narrower grid (kp <= 0.02, ki <= 0.1) had missed
+#     the high rate-loop gains, and with them 3-10x less integrated error after a torque.
+#  3. Kept, per axis: the set whose worst 10-90 % rise time on paper.yaml is within 10 % of the
+#     tuned ADRC's (0.356 s roll, 0.378 s pitch, 0.375 s yaw: equal closed-loop bandwidth),
+#     with overshoot <= 5 % and every step settled, that has the least integrated error after
+#     the 1 N·m torque step. Measured: rise 0.387 / 0.414 / 0.362 s; torque IAE 0.149 / 0.048 /
+#     1.08 deg·s. Only 4 yaw sets qualify: the faster yaw PIDs overshoot 20-70 %.
 type: cascaded_pid
 preset: pid
 rate_hz: 1000
 roll:
-  angle_p: 4                 # [1/s]
+  angle_p: 5                 # [1/s]
   rate_limit_dps: 200
-  rate: {kp: 0.01, ki: 0.1, kd: 0.0005, kff: 0.0238, d_cutoff_hz: 20, i_limit_deg: 3}
+  rate: {kp: 0.08, ki: 0.5, kd: 0.004, kff: 0.0238, d_cutoff_hz: 20, i_limit_deg: 3}
 pitch:
-  angle_p: 4
+  angle_p: 6
   rate_limit_dps: 200
-  rate: {kp: 0.01, ki: 0.1, kd: 0.0005, kff: 0.0238, d_cutoff_hz: 20, i_limit_deg: 3}
+  rate: {kp: 0.08, ki: 0.8, kd: 0.004, kff: 0.0238, d_cutoff_hz: 20, i_limit_deg: 3}
 yaw:
   angle_p: 4
   rate_limit_dps: 200
-  rate: {kp: 0.4, ki: 0.3, kd: 0, kff: 0.05, d_cutoff_hz: 20, i_limit_deg: 10}
+  rate: {kp: 0.2, ki: 0.3, kd: 0, kff: 0.1, d_cutoff_hz: 20, i_limit_deg: 10}

@@ -11,6 +11,10 @@
 #    led by the servo time constant. Without it the cyclic is a rate command (the disc
 #    damps p at ~41 1/s in roll) and the ESO cannot cancel that damping without exciting the
 #    rotor-body mode near 20 rad/s: slow 20-40 % overshoots at every bandwidth tried.
+#  - keep_rotor_damping: ... but only for the rate the reference model asks for. Against any
+#    other rate (a torque, a gust) the disc's own stiffness acts undelayed, and the ESO is told
+#    it acts, so z3 does not cancel it. 1 N·m torque IAE 0.74 -> 0.20 deg·s roll, 0.38 -> 0.26
+#    pitch; higher kp (200 roll, 100 pitch) became possible, with lower b0 (0.35 roll).
 #  - input_lag_s: what remains between U and the angular acceleration is the rotor's
 #    tau_e = 0.1 s plus the servo's 0.025 s; the ESO sees U through that lag and the error is
 #    taken against the TD trajectory through the same lag (reference model), so the TD's
@@ -18,31 +22,37 @@
 #  - reference_feedforward: the TD's acceleration is fed forward (U0 += v1'').
 #  - b0 < 1: the ESO's input model carries only part of the nominal control effectiveness and
 #    z3 the rest (z3 = f + (b - b0) u); a perfect ESO would make b0 irrelevant, a real one
-#    reacts faster to errors and disturbances this way. Found by grid (b0 0.5-1.15): 0.5 on
-#    roll and pitch cut the 1 N·m disturbance peak from 4.0 to 1.8 deg and kept every step
-#    target, also at +-30 % inertia error.
-# Gains: omega0 * h = 0.2 (roll, pitch) and 0.12 (yaw), well inside the practical 0.5 limit.
+#    reacts faster to errors and disturbances this way.
+#  - eso current_measurement: z(k) is corrected with y(k) before U(k) (one period less delay
+#    than eq 23's order; measured: within 2 % on every figure, slightly better settling at
+#    +30 % inertia).
+# Gains, by grid on heli-sim (docs/tuning.md): roll/pitch r {6, 8, 10} x kp {60..200} x
+# kd {3..15} x b0 {0.25..0.7} x omega0 {150..250}; yaw kp {36, 64, 100} x kd {12, 16, 24} x
+# b0 {0.5, 0.8} x omega0 {120, 160, 200}. Kept: every paper.yaml step target with margin, the
+# least 1 N·m torque IAE, yaw coupling from the pitch steps <= 2 %, settled at +-30 % inertia.
+# omega0 * h = 0.2 (roll, pitch) and 0.16 (yaw), well inside the practical 0.5 limit.
 preset: tuned
 rate_hz: 1000
 rotor_rate_compensation: true
+keep_rotor_damping: true
 roll:
-  td: {r: 20}                               # [rad/s^2]: a 10 deg step in 2 sqrt(0.1745/20) = 0.19 s
-  eso: {type: linear, omega0: 200, b0: 0.5} # omega0 [rad/s], b0 [-]
-  nlsef: {type: linear, kp: 36, kd: 13}     # [1/s^2], [1/s]: wc = 6 rad/s, damping 1.1
+  td: {r: 6}                                # [rad/s^2]: a 10 deg step in 2 sqrt(0.1745/6) = 0.34 s
+  eso: {type: linear, omega0: 200, b0: 0.35, current_measurement: true}  # [rad/s], [-]
+  nlsef: {type: linear, kp: 200, kd: 6}     # [1/s^2], [1/s]; the rotor adds ~40 1/s of damping
   u_limit: 200                              # [rad/s^2]
   reference_feedforward: true
   input_lag_s: 0.125                        # [s] rotor tau_e 0.1 + servo 0.025
 pitch:
-  td: {r: 20}
-  eso: {type: linear, omega0: 200, b0: 0.5}
-  nlsef: {type: linear, kp: 36, kd: 13}
+  td: {r: 6}
+  eso: {type: linear, omega0: 200, b0: 0.5, current_measurement: true}
+  nlsef: {type: linear, kp: 100, kd: 10}
   u_limit: 200
   reference_feedforward: true
   input_lag_s: 0.125
 yaw:
   td: {r: 5}                                # a 30 deg step in 2 sqrt(0.52/5) = 0.65 s
-  eso: {type: linear, omega0: 120, b0: 0.8}
-  nlsef: {type: linear, wc: 6}
+  eso: {type: linear, omega0: 160, b0: 0.5, current_measurement: true}
+  nlsef: {type: linear, kp: 100, kd: 24}
   u_limit: 100
   reference_feedforward: true
   input_lag_s: 0.025                        # [s] servo only: the tail rotor has no flapping lag
