@@ -1,5 +1,6 @@
 // Each structural addition of the tuned preset earns its place: removing it from the same
-// gains spoils the paper's roll step (docs/tuning.md has the numbers).
+// gains, or flying the best preset found without it, spoils what it is there for
+// (docs/tuning.md has the numbers).
 #include <gtest/gtest.h>
 
 #include "run_helpers.hpp"
@@ -11,21 +12,45 @@ std::string ablation(const std::string& name) {
   return std::string(HELI_DEPLOY_DIR) + "/config/controller/ablation/" + name + ".yaml";
 }
 
-class Ablation : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(Ablation, GivenTunedGainsWithoutOneAddition_WhenFlown_ThenRollStepOvershootsBadly) {
-  // GIVEN the tuned preset's gains with one addition removed
-  // WHEN the paper scenario is flown with it and with the full tuned preset
-  const sim::RunSummary without = testing_support::run_scenario("paper", ablation(GetParam()));
+TEST(Ablation, GivenTunedGainsWithoutLagModel_WhenPaperFlown_ThenRollStepMissesItsTargets) {
+  // GIVEN the tuned gains without the input-lag ESO and reference model, and the tuned preset
+  // WHEN the paper scenario is flown with both
+  const sim::RunSummary without = testing_support::run_scenario("paper", ablation("no_lag_model"));
   const sim::RunSummary tuned = testing_support::run_scenario("paper");
-  // THEN the roll step overshoots by more than 10 % without it, and by less than 5 % with it
+  // THEN without it the roll steps do not settle within 1 s (or at all); with it they do,
+  //      under 5 % overshoot
   ASSERT_TRUE(without.channels[0].has_step);
-  EXPECT_GT(without.channels[0].first_step.overshoot_pct, 10.0);
-  EXPECT_LT(tuned.channels[0].first_step.overshoot_pct, 5.0);
+  EXPECT_FALSE(sim::channel_metric(without.channels[0], "settling_time_s").value <= 1.0);
+  EXPECT_LE(sim::channel_metric(tuned.channels[0], "settling_time_s").value, 1.0);
+  EXPECT_LT(sim::channel_metric(tuned.channels[0], "overshoot_pct").value, 5.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, Ablation,
-                         ::testing::Values("no_rate_compensation", "no_lag_model"));
+TEST(Ablation, GivenTunedGainsWithoutRateCompensation_WhenPaperFlown_ThenRollOvershootsMore) {
+  // GIVEN the tuned gains without the rotor-rate compensation  WHEN the paper test is flown
+  const sim::RunSummary without =
+      testing_support::run_scenario("paper", ablation("no_rate_compensation"));
+  const sim::RunSummary tuned = testing_support::run_scenario("paper");
+  // THEN the roll steps overshoot more without it (2.5 % against 0.7 %: with the gyro in the
+  //      ESO this addition is a refinement, no longer what makes the loop fly)
+  EXPECT_GT(sim::channel_metric(without.channels[0], "overshoot_pct").value,
+            2.0 * sim::channel_metric(tuned.channels[0], "overshoot_pct").value);
+}
+
+TEST(Ablation, GivenBestAngleOnlyEsoPreset_WhenTorqueStepsFlown_ThenThreeTimesTheIntegratedError) {
+  // GIVEN the best ADRC found with the ESO on the attitude alone, and the tuned preset
+  // WHEN the disturbance scenario is flown with both
+  const sim::RunSummary angle_only =
+      testing_support::run_scenario("disturbance", ablation("angle_eso"));
+  const sim::RunSummary tuned = testing_support::run_scenario("disturbance");
+  // THEN on every axis the torque step's IAE is at least 3x the tuned preset's (measured 4-7x)
+  for (std::size_t c = 0; c < 3; ++c) {
+    SCOPED_TRACE(scenario::kChannelNames[c]);
+    ASSERT_EQ(angle_only.channels[c].disturbances.size(), 1u);
+    ASSERT_EQ(tuned.channels[c].disturbances.size(), 1u);
+    EXPECT_GT(angle_only.channels[c].disturbances[0].iae_deg_s,
+              3.0 * tuned.channels[c].disturbances[0].iae_deg_s);
+  }
+}
 
 }  // namespace
 }  // namespace heli

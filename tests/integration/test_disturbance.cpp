@@ -7,13 +7,13 @@ namespace heli {
 namespace {
 
 // The target is "back within 0.5 deg in <= 0.5 s" on every axis (the scenario's criteria; the
-// tuned preset recovers in 0.16-0.2 s over sensor seeds 1-8). The peaks are bounded at twice
-// the worst seed's (0.98 / 0.72 / 0.33 deg), so a regression still fails.
+// tuned preset never leaves the 0.5 deg band over sensor seeds 1-8). The peaks are bounded at
+// twice the worst seed's (0.31 / 0.17 / 0.28 deg), so a regression still fails.
 struct AxisBound {
   double recovery_s;
   double peak_deg;
 };
-constexpr AxisBound kBounds[3] = {{0.5, 2.0}, {0.5, 1.4}, {0.5, 0.7}};
+constexpr AxisBound kBounds[3] = {{0.5, 0.65}, {0.5, 0.35}, {0.5, 0.6}};
 
 TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEachAxisRecoversWithinBound) {
   // GIVEN the shipped disturbance scenario; WHEN flown
@@ -27,7 +27,7 @@ TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEachAxisRecoversWithinB
     EXPECT_DOUBLE_EQ(d.torque_nm, 1.0);
     EXPECT_TRUE(d.recovered);
     EXPECT_LE(d.recovery_time_s, kBounds[c].recovery_s);
-    EXPECT_GT(d.peak_deviation_deg, 0.1);  // a real disturbance moves the helicopter
+    EXPECT_GT(d.peak_deviation_deg, 0.03);  // a real disturbance moves the helicopter
     EXPECT_LT(d.peak_deviation_deg, kBounds[c].peak_deg);
   }
 }

@@ -23,7 +23,15 @@ control::TdParams parse_td(const YamlNode& n, double h_s) {
 
 control::EsoParams parse_eso(const YamlNode& n) {
   control::EsoParams eso;
-  if (n.choice("type", control::kEsoTypeNames) == control::EsoType::kLinear) {
+  const control::EsoType type = n.choice("type", control::kEsoTypeNames);
+  if (type == control::EsoType::kRateAided) {
+    n.expect_only({"type", "omega0", "angle_gain", "b0"});
+    constexpr double kMaxRate = 1e6;  // [rad/s], [1/s]: far beyond any discrete observer
+    return control::rate_aided_eso(n.number_in("omega0", 1e-6, kMaxRate),
+                                   n.number_in("angle_gain", 1e-6, kMaxRate),
+                                   n.number_or("b0", 1.0));
+  }
+  if (type == control::EsoType::kLinear) {
     n.expect_only({"type", "omega0", "beta1", "beta2", "beta3", "b0", "current_measurement"});
     const double b0 = n.number_or("b0", 1.0);
     if (n.has("omega0")) {

@@ -19,6 +19,11 @@ void validate_rotor_options(const AdrcParams& p) {
 
 }  // namespace
 
+bool uses_body_rates(const AdrcParams& p) noexcept {
+  return p.rotor_rate_compensation || p.roll.eso.type == EsoType::kRateAided ||
+         p.pitch.eso.type == EsoType::kRateAided || p.yaw.eso.type == EsoType::kRateAided;
+}
+
 void validate(const AdrcParams& p) {
   detail::require_positive("h_s", p.h_s);
   validate(p.roll, p.h_s, "roll");
@@ -41,6 +46,7 @@ void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, con
   channels[2].configure(p.yaw, p.h_s, "yaw");
   channels_ = channels;
   params_ = p;
+  uses_rates_ = uses_body_rates(p);
   model_ = m;
   limits_ = l;
   // G(x) = W(phi, theta) * diag(I)^-1 * B; the attitude-independent factor and its inverse are
@@ -74,7 +80,7 @@ ControllerOutput ThreeChannelAdrc::reject() noexcept {
 ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
   const double h = params_.h_s;
   if (!finite(in.reference) || !finite(in.measured) || !step_acceptable(in.dt_s, h) ||
-      (params_.rotor_rate_compensation && !in.measured_rates_radps.allFinite())) {
+      (uses_rates_ && !in.measured_rates_radps.allFinite())) {
     return reject();
   }
   // Eq 24 needs G^-1 = (W M)^-1 = M^-1 E with E = W^-1 the body-rate matrix; W, and with it
@@ -92,9 +98,12 @@ ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
   const double yaw_ref_rad =
       yaw_rad + heli::math::wrap_pi(in.reference.yaw_rad - in.measured.yaw_rad);
 
-  const Vec3 u_channels(channels_[0].update(in.reference.roll_rad, in.measured.roll_rad, in.dt_s),
-                        channels_[1].update(in.reference.pitch_rad, in.measured.pitch_rad, in.dt_s),
-                        channels_[2].update(yaw_ref_rad, yaw_rad, in.dt_s));
+  // The measured Euler-angle rates, eta' = W omega, for rate-aided ESOs.
+  const Vec3 eta_dot = uses_rates_ ? Vec3(w * in.measured_rates_radps) : Vec3::Zero();
+  const Vec3 u_channels(
+      channels_[0].update(in.reference.roll_rad, in.measured.roll_rad, in.dt_s, eta_dot(0)),
+      channels_[1].update(in.reference.pitch_rad, in.measured.pitch_rad, in.dt_s, eta_dot(1)),
+      channels_[2].update(yaw_ref_rad, yaw_rad, in.dt_s, eta_dot(2)));
 
   // Eq 24 about trim (plus the nominal rotor-rate term when enabled), then the actuator limits.
   // u_rate: the cyclic that cancels the flap-back of the measured rates (what the ESOs are told

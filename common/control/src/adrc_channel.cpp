@@ -56,7 +56,8 @@ double AdrcChannel::acceleration_estimate() const noexcept {
   return eso_.z3() + params_.eso.b0 * u_now;
 }
 
-double AdrcChannel::update(double reference, double measured, double h_s) noexcept {
+double AdrcChannel::update(double reference, double measured, double h_s,
+                           double measured_rate) noexcept {
   // Finish eq 23 for the previous sample: z(k) from z(k-1), y(k-1) and the applied U(k-1)
   // (current-measurement form: from z(k-1), U(k-1) and y(k)).
   if (has_pending_) {
@@ -65,7 +66,9 @@ double AdrcChannel::update(double reference, double measured, double h_s) noexce
       lagged_u_ += lag_coefficient(pending_h_s_) * (pending_u_ - lagged_u_);
       u_seen = lagged_u_;
     }
-    if (params_.eso.current_measurement) {
+    if (params_.eso.type == EsoType::kRateAided) {
+      eso_.predict_correct(measured, measured_rate, u_seen, pending_h_s_);
+    } else if (params_.eso.current_measurement) {
       eso_.predict_correct(measured, u_seen, pending_h_s_);
     } else {
       eso_.update(pending_y_, u_seen, pending_h_s_);

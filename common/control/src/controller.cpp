@@ -15,7 +15,7 @@ double ControllerParams::h_s() const noexcept {
 }
 
 bool ControllerParams::uses_body_rates() const noexcept {
-  return type == ControllerType::kCascadedPid || adrc.rotor_rate_compensation;
+  return type == ControllerType::kCascadedPid || control::uses_body_rates(adrc);
 }
 
 void validate(const ControllerParams& p) {

@@ -1,6 +1,7 @@
 #include "heli/control/eso.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "heli/control/han.hpp"
@@ -35,6 +36,27 @@ EsoParams linear_eso_from_bandwidth(double omega0_radps, double b0) {
   p.delta = 0.0;
   p.b0 = b0;
   return p;
+}
+
+EsoParams rate_aided_eso(double omega0_radps, double angle_gain_per_s, double b0) {
+  EsoParams p;
+  p.type = EsoType::kRateAided;
+  p.beta1 = angle_gain_per_s;
+  p.beta2 = 2.0 * omega0_radps;
+  p.beta3 = omega0_radps * omega0_radps;
+  p.b0 = b0;
+  p.current_measurement = true;
+  return p;
+}
+
+double rate_aided_pole_radius(double beta1, double beta2, double beta3, double h_s) {
+  Eigen::Matrix2d rate = Eigen::Matrix2d::Identity();
+  rate(0, 1) = 1.0;
+  Eigen::Matrix2d correction = Eigen::Matrix2d::Identity();
+  correction(0, 0) -= h_s * beta2;
+  correction(1, 0) -= h_s * h_s * beta3;
+  const Eigen::EigenSolver<Eigen::Matrix2d> solver(correction * rate, false);
+  return std::max(std::fabs(1.0 - h_s * beta1), solver.eigenvalues().cwiseAbs().maxCoeff());
 }
 
 double linear_eso_pole_radius(double beta1, double beta2, double beta3, double h_s,
@@ -75,6 +97,17 @@ void validate(const EsoParams& p, double h_s, const std::string& path) {
     detail::require_positive(join(path, "delta"), p.delta);
     return;
   }
+  if (p.type == EsoType::kRateAided) {
+    const double radius = rate_aided_pole_radius(p.beta1, p.beta2, p.beta3, h_s);
+    if (!(radius < 1.0)) {
+      throw std::invalid_argument(
+          join(path, "omega0") + ": got omega0*h = " + detail::show(std::sqrt(p.beta3) * h_s) +
+          " and angle_gain*h = " + detail::show(p.beta1 * h_s) + " (h = " + detail::show(h_s) +
+          " s), rate-aided ESO pole radius " + detail::show(radius) +
+          ", accepted: pole radius < 1 (angle_gain*h < 2, omega0*h < 2 sqrt(2) - 2 = 0.828)");
+    }
+    return;
+  }
   const double radius =
       linear_eso_pole_radius(p.beta1, p.beta2, p.beta3, h_s, p.current_measurement);
   if (!(radius < 1.0)) {
@@ -104,6 +137,16 @@ void ExtendedStateObserver::update(double y, double u_applied, double h_s) noexc
   z1_ = z1_next;
   z2_ = z2_next;
   z3_ = z3_next;
+}
+
+void ExtendedStateObserver::predict_correct(double y, double rate, double u_applied,
+                                            double h_s) noexcept {
+  const double z1_pred = z1_ + h_s * z2_;
+  const double z2_pred = z2_ + h_s * (z3_ + params_.b0 * u_applied);
+  const double e_rate = z2_pred - rate;
+  z1_ = z1_pred - h_s * params_.beta1 * (z1_pred - y);
+  z2_ = z2_pred - h_s * params_.beta2 * e_rate;
+  z3_ = z3_ - h_s * params_.beta3 * e_rate;
 }
 
 void ExtendedStateObserver::predict_correct(double y, double u_applied, double h_s) noexcept {

@@ -68,28 +68,35 @@ TEST(ControlYaml, GivenShippedPaperYaml_WhenLoadedAt1kHz_ThenEqualsPaperPreset) 
   EXPECT_EQ(p.pitch.eso.type, control::EsoType::kNonlinear);
 }
 
-TEST(ControlYaml, GivenShippedTunedYaml_WhenLoadedAt1kHz_ThenLinearEsoConverges) {
+TEST(ControlYaml, GivenShippedTunedYaml_WhenLoadedAt1kHz_ThenRateAidedEsoConverges) {
   // GIVEN deploy/config/controller/tuned.yaml  WHEN loaded at 1000 Hz
   const control::AdrcParams p = load_adrc_preset(kDir + "tuned.yaml", kH);
   EXPECT_EQ(p.preset_name, "tuned");
-  // THEN every channel's ESO converges on y'' = 3 + u (|z1 - y| < 1e-4 after 1 s, z3 -> 3)
+  // THEN every channel's ESO, fed angle and rate, converges on y'' = 3 + b0 u: |z2 - y'| <
+  //      1e-4 after 1 s and z3 -> 3 (z1 keeps the forward-Euler integration's small offset,
+  //      h a / 2 per step against the angle gain: < 1e-3)
   for (const control::ChannelParams* c : {&p.roll, &p.pitch, &p.yaw}) {
-    EXPECT_EQ(c->eso.type, control::EsoType::kLinear);
+    EXPECT_EQ(c->eso.type, control::EsoType::kRateAided);
     control::ExtendedStateObserver eso;
     eso.configure(c->eso);
     eso.reset(0.0);
     double y = 0.1;
     double ydot = 0.0;
-    double max_err = 0.0;
+    double max_rate_err = 0.0;
+    double max_angle_err = 0.0;
     for (int k = 0; k < 3000; ++k) {
       const double u = std::sin(2.0 * k * kH);
-      eso.update(y, u, kH);
       const double a = 3.0 + c->eso.b0 * u;
       y += kH * ydot + 0.5 * kH * kH * a;
       ydot += kH * a;
-      if (k >= 1000) max_err = std::max(max_err, std::fabs(eso.z1() - y));
+      eso.predict_correct(y, ydot, u, kH);
+      if (k >= 1000) {
+        max_rate_err = std::max(max_rate_err, std::fabs(eso.z2() - ydot));
+        max_angle_err = std::max(max_angle_err, std::fabs(eso.z1() - y));
+      }
     }
-    EXPECT_LT(max_err, 1e-4);
+    EXPECT_LT(max_rate_err, 1e-4);
+    EXPECT_LT(max_angle_err, 1e-3);
     EXPECT_NEAR(eso.z3(), 3.0, 1e-3);
   }
 }
@@ -162,14 +169,33 @@ TEST(ControlYaml, GivenShippedTunedYaml_WhenLoaded_ThenRateCompensationAndInputL
   // GIVEN deploy/config/controller/tuned.yaml  WHEN loaded at 1000 Hz
   const control::AdrcParams p = load_adrc_preset(kDir + "tuned.yaml", kH);
   // THEN the rotor-rate compensation is on, for the reference rate only, and the lags are
-  //      rotor + servo (cyclic), servo (yaw); every ESO corrects with the current measurement
+  //      rotor + servo (cyclic), servo (yaw); every ESO is corrected by the gyro too
   EXPECT_TRUE(p.rotor_rate_compensation);
   EXPECT_TRUE(p.keep_rotor_damping);
   expect_input_lags(p, 0.125, 0.125, 0.025);
   EXPECT_TRUE(p.roll.reference_feedforward);
-  EXPECT_TRUE(p.roll.eso.current_measurement);
-  EXPECT_TRUE(p.pitch.eso.current_measurement);
-  EXPECT_TRUE(p.yaw.eso.current_measurement);
+  EXPECT_EQ(p.roll.eso.type, control::EsoType::kRateAided);
+  EXPECT_EQ(p.pitch.eso.type, control::EsoType::kRateAided);
+  EXPECT_EQ(p.yaw.eso.type, control::EsoType::kRateAided);
+}
+
+TEST(ControlYaml, GivenRateAidedEso_WhenLoaded_ThenGainsFromOmega0AndAngleGain) {
+  // GIVEN roll's ESO as {type: rate_aided, omega0: 500, angle_gain: 8, b0: 0.1}
+  std::string text = kValid;
+  const std::size_t at = text.find("  eso:");
+  text.replace(at, text.find('\n', at) - at,
+               "  eso: {type: rate_aided, omega0: 500, angle_gain: 8, b0: 0.1}");
+  // WHEN loaded  THEN beta1 = 8, beta2 = 2 * 500, beta3 = 500^2, b0 0.1
+  const control::AdrcParams p = load_adrc_preset(write_temp("rate_aided.yaml", text), kH);
+  EXPECT_EQ(p.roll.eso.type, control::EsoType::kRateAided);
+  EXPECT_DOUBLE_EQ(p.roll.eso.beta1, 8.0);
+  EXPECT_DOUBLE_EQ(p.roll.eso.beta2, 1000.0);
+  EXPECT_DOUBLE_EQ(p.roll.eso.beta3, 250000.0);
+  EXPECT_DOUBLE_EQ(p.roll.eso.b0, 0.1);
+  // GIVEN a nonlinear-only key on it  THEN refused, naming it
+  text.replace(text.find("b0: 0.1}"), 8, "b0: 0.1, delta: 0.01}");
+  expect_config_error(write_temp("rate_aided_delta.yaml", text), kH,
+                      {"rate_aided_delta.yaml", "delta"});
 }
 
 TEST(ControlYaml, GivenKeepRotorDampingAlone_WhenLoaded_ThenConfigErrorNamesWhatItNeeds) {

@@ -462,6 +462,40 @@ TEST(ThreeChannelAdrc, GivenRateCompensation_WhenRateIsNan_ThenRejectedAndHeld) 
   EXPECT_DOUBLE_EQ(next_a.channel[0].disturbance_est, next_b.channel[0].disturbance_est);
 }
 
+TEST(ThreeChannelAdrc, GivenRateAidedEso_WhenRateIsNan_ThenRejectedAndCounted) {
+  // GIVEN a controller without rotor-rate compensation but a rate-aided ESO on pitch
+  AdrcParams p = with_rate_compensation(false);
+  p.pitch.eso = rate_aided_eso(300.0, 10.0);
+  ASSERT_TRUE(uses_body_rates(p));
+  ASSERT_FALSE(uses_body_rates(with_rate_compensation(false)));
+  ThreeChannelAdrc adrc;
+  adrc.configure(p, rate_model(0.025), wide_limits());
+  ControllerInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
+  in.measured_rates_radps = Vec3(0.0, std::nan(""), 0.0);
+  // WHEN a NaN pitch rate arrives  THEN rejected (the ESO would integrate it), counted
+  EXPECT_FALSE(adrc.update(in).input_valid);
+  EXPECT_EQ(adrc.rejected_inputs(), 1U);
+}
+
+TEST(ThreeChannelAdrc, GivenRateAidedEso_WhenTilted_ThenEsoSeesTheEulerRateOfTheGyro) {
+  // GIVEN a rate-aided roll ESO, rolled 0.3 rad and pitched 0.2 rad (W != I), at rest in angle
+  AdrcParams p = with_rate_compensation(false);
+  p.roll.eso = rate_aided_eso(300.0, 10.0);
+  ThreeChannelAdrc adrc;
+  adrc.configure(p, rate_model(0.0), wide_limits());
+  const Euler tilted{0.3, 0.2, 0.0};
+  adrc.reset(tilted);
+  ControllerInput in = input(tilted, tilted);
+  in.measured_rates_radps = Vec3(0.0, 0.4, 0.1);
+  // WHEN two steps run (the second corrects the ESO with the measured rate)
+  adrc.update(in);
+  const ControllerOutput out = adrc.update(in);
+  // THEN z2 moved towards phi' = p + sin(phi) tan(theta) q + cos(phi) tan(theta) r, by the
+  //      correction h beta2 (phi' - z2_pred) with z2_pred = h b0 U(0) = 0 (U(0) = 0 at rest)
+  const double phi_dot = std::sin(0.3) * std::tan(0.2) * 0.4 + std::cos(0.3) * std::tan(0.2) * 0.1;
+  EXPECT_NEAR(out.channel[0].rate_est, kH * 600.0 * phi_dot, 1e-9);
+}
+
 TEST(ThreeChannelAdrc, GivenNoRateCompensation_WhenRateIsNan_ThenIgnored) {
   // GIVEN a controller without compensation (the rates are unused)
   ThreeChannelAdrc adrc;

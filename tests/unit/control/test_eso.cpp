@@ -48,6 +48,28 @@ EsoRun run_eso(const EsoParams& p, double t_end_s) {
   return out;
 }
 
+// y'' = kDisturbance + u, advanced exactly over one step kH (zero-order hold on u).
+struct DoubleIntegrator {
+  double y{0.1};
+  double ydot{0.0};
+  void step(double u) {
+    const double a = kDisturbance + u;
+    y += kH * ydot + 0.5 * kH * kH * a;
+    ydot += kH * a;
+  }
+};
+
+// validate()'s message for parameters it must refuse at step kH; fails the test if accepted.
+std::string rejection(const EsoParams& p, const char* path) {
+  try {
+    validate(p, kH, path);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected validate() to refuse " << path;
+  return "";
+}
+
 TEST(ExtendedStateObserver, GivenLinearEsoOmega50_WhenObservingDoubleIntegrator_ThenConverges) {
   // GIVEN a linear ESO with omega0 = 50 rad/s, h = 1 ms (omega0 h = 0.05)
   const EsoParams p = linear_eso_from_bandwidth(50.0);
@@ -117,18 +139,15 @@ TEST(ExtendedStateObserver, GivenCurrentForm_WhenObservingDoubleIntegrator_ThenC
   validate(p, kH);
   ExtendedStateObserver eso;
   eso.configure(p);
-  double y = 0.1;
-  double ydot = 0.0;
+  DoubleIntegrator plant;
   eso.reset(0.0);
   // WHEN it observes y'' = 3 + sin(2t) for 2 s, each step corrected with the new y
   double max_err_late = 0.0;
   for (int k = 0; k < 2000; ++k) {
     const double u = std::sin(2.0 * k * kH);
-    const double a = kDisturbance + u;
-    y += kH * ydot + 0.5 * kH * kH * a;
-    ydot += kH * a;
-    eso.predict_correct(y, u, kH);
-    if (k >= 1500) max_err_late = std::max(max_err_late, std::fabs(eso.z1() - y));
+    plant.step(u);
+    eso.predict_correct(plant.y, u, kH);
+    if (k >= 1500) max_err_late = std::max(max_err_late, std::fabs(eso.z1() - plant.y));
   }
   // THEN z1 tracks y and z3 -> the constant disturbance
   EXPECT_LT(max_err_late, 1e-6);
@@ -154,19 +173,75 @@ TEST(ExtendedStateObserver, GivenCurrentFormBandwidthGains_WhenPoleRadiusCompute
   }
 }
 
+TEST(ExtendedStateObserver, GivenRateAided_WhenOneStep_ThenRatePairCorrectedByRateAndZ1ByAngle) {
+  // GIVEN z = (0, 1, 2), angle gain 3, rate omega0 1 (beta2 = 2, beta3 = 1), b0 = 1, h = 0.1
+  const EsoParams p = rate_aided_eso(1.0, 3.0);
+  EXPECT_DOUBLE_EQ(p.beta1, 3.0);
+  EXPECT_DOUBLE_EQ(p.beta2, 2.0);
+  EXPECT_DOUBLE_EQ(p.beta3, 1.0);
+  ExtendedStateObserver eso;
+  eso.configure(p);
+  eso.reset(0.0, 1.0, 2.0);
+  // WHEN U(k-1) = 1, then y(k) = 0.5 and y'(k) = 0.8 arrive
+  eso.predict_correct(0.5, 0.8, 1.0, 0.1);
+  // THEN prediction (0.1, 1.3, 2); rate error 1.3 - 0.8 = 0.5, angle error 0.1 - 0.5 = -0.4:
+  //      z1 = 0.1 + 0.1 * 3 * 0.4, z2 = 1.3 - 0.1 * 2 * 0.5, z3 = 2 - 0.1 * 1 * 0.5
+  EXPECT_NEAR(eso.z1(), 0.22, 1e-12);
+  EXPECT_NEAR(eso.z2(), 1.2, 1e-12);
+  EXPECT_NEAR(eso.z3(), 1.95, 1e-12);
+}
+
+TEST(ExtendedStateObserver, GivenRateAided_WhenObservingDoubleIntegrator_ThenZ3IsTheDisturbance) {
+  // GIVEN a rate-aided ESO at omega0 h = 0.6, angle gain 10 1/s
+  const EsoParams p = rate_aided_eso(600.0, 10.0);
+  validate(p, kH);
+  ExtendedStateObserver eso;
+  eso.configure(p);
+  DoubleIntegrator plant;
+  eso.reset(0.0);
+  // WHEN it observes y'' = 3 + sin(2t), angle and rate measured, for 2 s
+  for (int k = 0; k < 2000; ++k) {
+    const double u = std::sin(2.0 * k * kH);
+    plant.step(u);
+    eso.predict_correct(plant.y, plant.ydot, u, kH);
+  }
+  const double y = plant.y;
+  const double ydot = plant.ydot;
+  // THEN z1, z2 track the angle and rate, z3 the constant disturbance (z1 within the steady
+  //      offset of integrating z2 by forward Euler against the exact y: ~h a / (2 gain) = 2e-4)
+  EXPECT_NEAR(eso.z1(), y, 5e-4);
+  EXPECT_NEAR(eso.z2(), ydot, 1e-6);
+  EXPECT_NEAR(eso.z3(), kDisturbance, 1e-3);
+}
+
+TEST(ExtendedStateObserver,
+     GivenRateAidedGains_WhenPoleRadiusComputed_ThenLimitAtTwoRootTwoMinusTwo) {
+  // GIVEN rate-aided gains  WHEN the discrete error poles are computed
+  // THEN 0.6942287 at omega0 h = 0.684 (numpy, independently; the angle pole |1 - 0.4| is
+  //      inside it), the angle pole |1 - h beta1| when it is the larger, and past
+  //      omega0 h = 2 sqrt 2 - 2 = 0.828 the pair is outside
+  const EsoParams p = rate_aided_eso(684.0, 400.0);
+  EXPECT_NEAR(rate_aided_pole_radius(p.beta1, p.beta2, p.beta3, kH), 0.6942287, 1e-6);
+  const EsoParams slow_angle = rate_aided_eso(300.0, 1.0);
+  EXPECT_NEAR(rate_aided_pole_radius(slow_angle.beta1, slow_angle.beta2, slow_angle.beta3, kH),
+              0.999, 1e-12);
+  const EsoParams inside = rate_aided_eso(820.0, 10.0);
+  const EsoParams outside = rate_aided_eso(840.0, 10.0);
+  EXPECT_LT(rate_aided_pole_radius(inside.beta1, inside.beta2, inside.beta3, kH), 1.0);
+  EXPECT_GT(rate_aided_pole_radius(outside.beta1, outside.beta2, outside.beta3, kH), 1.0);
+  const std::string msg = rejection(outside, "pitch.eso");
+  EXPECT_NE(msg.find("pitch.eso.omega0: got omega0*h = 0.84"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("2 sqrt(2) - 2 = 0.828"), std::string::npos) << msg;
+}
+
 TEST(ExtendedStateObserver, GivenOmega0HTooLarge_WhenValidated_ThenRejectedWithRule) {
   // GIVEN omega0 h = 3 (pole radius 2)
   const EsoParams p = linear_eso_from_bandwidth(3000.0);
   // WHEN validated  THEN the message names the field and states the practical rule
-  try {
-    validate(p, kH, "roll.eso");
-    FAIL() << "expected a throw";
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("roll.eso.omega0: got omega0*h = 3"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("pole radius < 1"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("omega0*h <= ~0.5"), std::string::npos) << msg;
-  }
+  const std::string msg = rejection(p, "roll.eso");
+  EXPECT_NE(msg.find("roll.eso.omega0: got omega0*h = 3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("pole radius < 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("omega0*h <= ~0.5"), std::string::npos) << msg;
 }
 
 TEST(ExtendedStateObserver, GivenBadFields_WhenValidated_ThenMessageNamesField) {

@@ -25,6 +25,7 @@ namespace heli::config {
 ///                                              # current_measurement: true (optional, both
 ///                                              # types): correct z(k) with y(k) before U(k)
 ///     eso: {type: nonlinear, beta1: .., beta2: .., beta3: .., delta: .., b0: 1}
+///     eso: {type: rate_aided, omega0: 700, angle_gain: 7, b0: 0.12}  # corrected by the gyro too
 ///     nlsef: {type: linear, wc: 8}             # or kp/kd instead of wc (kp = wc^2, kd = 2 wc)
 ///     nlsef: {type: fal, kp: .., kd: .., alpha1: .., alpha2: .., delta: ..}
 ///     nlsef: {type: fhan, r1: .., h1_s: .., c: 1}   # c optional (1)

@@ -44,6 +44,10 @@ struct AdrcParams {
   bool keep_rotor_damping{false};
 };
 
+/// True when the controller needs the measured body rates: rotor-rate compensation or a
+/// rate-aided ESO on any channel.
+bool uses_body_rates(const AdrcParams& p) noexcept;
+
 /// Names `h_s`, `roll.eso.delta`, `pitch.nlsef.kp`, ...; keep_rotor_damping needs
 /// rotor_rate_compensation.
 void validate(const AdrcParams& p);
@@ -56,7 +60,8 @@ class ThreeChannelAdrc final : public AttitudeController {
   void reset(const Euler& measured) noexcept override;
   /// One controller step. Rejects (holds the last valid output, input_valid = false, counts,
   /// changes no state) non-finite reference or measured angles, dt_s <= 0 or outside
-  /// kDtRelTolerance of h_s, and attitudes where G is singular (pitch near +-90 deg).
+  /// kDtRelTolerance of h_s, attitudes where G is singular (pitch near +-90 deg), and
+  /// non-finite body rates when uses_body_rates().
   ControllerOutput update(const ControllerInput& in) noexcept override;
 
   std::uint64_t rejected_inputs() const noexcept override { return rejected_; }
@@ -79,6 +84,7 @@ class ThreeChannelAdrc final : public AttitudeController {
   ControllerOutput last_output_{};
   ContinuousYaw yaw_{};
   std::uint64_t rejected_{0};
+  bool uses_rates_{false};
 };
 
 }  // namespace heli::control

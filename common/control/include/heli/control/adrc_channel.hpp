@@ -50,8 +50,10 @@ class AdrcChannel {
   void configure(const ChannelParams& p, double h_s, const std::string& path = "channel");
   /// TD and ESO start at the measured value y0 [rad] at rest; no pending ESO step.
   void reset(double y0) noexcept;
-  /// One controller step: returns U(k) [rad/s^2], clamped to +-u_limit.
-  double update(double reference, double measured, double h_s) noexcept;
+  /// One controller step: returns U(k) [rad/s^2], clamped to +-u_limit. measured_rate
+  /// [rad/s] is the channel's measured angle rate (from the gyro), used only by a rate-aided
+  /// ESO (which then needs it finite: the caller checks).
+  double update(double reference, double measured, double h_s, double measured_rate = 0.0) noexcept;
   /// Reports the U actually applied at this step (after actuator saturation) [rad/s^2]; the
   /// ESO's next advance uses it instead of the commanded U.
   void observe_applied(double u_applied) noexcept { pending_u_ = u_applied; }
