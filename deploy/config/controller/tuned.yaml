@@ -1,36 +1,32 @@
 # Tuned three-channel ADRC for the X-Cell 60 class model at 1000 Hz (h = 1 ms).
-# How it was found: docs/tuning.md (closed-loop grids over omega0, kp, kd, TD r on the paper,
-# disturbance and +-30 % inertia scenarios; the linear analysis behind the structure).
+# How it was found: docs/tuning.md (closed-loop searches on the paper, disturbance and +-30 %
+# inertia scenarios over sensor seeds; the ablations in controller/ablation/).
 #
 # Structure (what differs from the paper, and why):
-#  - Linear ESO (Gao 2003, poles at -omega0) instead of the paper's NLESO, whose forward-Euler
-#    form self-oscillates with the section 4.1 gains (unit.control.eso shows it).
+#  - Rate-aided linear ESO: the paper's NLESO (eq 15/23) self-oscillates with its section 4.1
+#    gains (unit.control.eso shows it); this one is corrected by the gyro's Euler rate as well
+#    as the attitude: z2 and z3 observe the measured rate with poles at -omega0, z1 is pulled
+#    to the attitude at angle_gain. The gyro is 1 ms late, the AHRS 2 ms, and a rate carries a
+#    torque one integration sooner than an angle, so the observer can be 3-4x faster than one
+#    on the attitude alone (which limit-cycles above omega0 ~ 250 rad/s here). The best preset
+#    found with the attitude-only ESO (ablation/angle_eso.yaml) has 4-7x the torque IAE.
 #  - Linear NLSEF U0 = kp e1 + kd e2 (eq 18, first form) with the stabilising sign.
-#  - rotor_rate_compensation: the nominal rotor's flap-back from body rates (Gavrilets 2001,
-#    a1s' = -q - a1s/tau_e + ...) is cancelled with tau_e/A_lon q and tau_e/B_lat p of cyclic,
-#    led by the servo time constant. Without it the cyclic is a rate command (the disc
-#    damps p at ~41 1/s in roll) and the ESO cannot cancel that damping without exciting the
-#    rotor-body mode near 20 rad/s: slow 20-40 % overshoots at every bandwidth tried.
-#  - keep_rotor_damping: ... but only for the rate the reference model asks for. Against any
-#    other rate (a torque, a gust) the disc's own stiffness acts undelayed, and the ESO is told
-#    it acts, so z3 does not cancel it. 1 N·m torque IAE 0.74 -> 0.20 deg·s roll, 0.38 -> 0.26
-#    pitch; higher kp (200 roll, 100 pitch) became possible, with lower b0 (0.35 roll).
-#  - input_lag_s: what remains between U and the angular acceleration is the rotor's
-#    tau_e = 0.1 s plus the servo's 0.025 s; the ESO sees U through that lag and the error is
-#    taken against the TD trajectory through the same lag (reference model), so the TD's
-#    feed-forward and the feedback do not add up into overshoot.
+#  - b0 << 1: the ESO's input model carries only 7-15 % of the nominal control effectiveness and
+#    z3 the rest (z3 = f + (b - b0) u): slow signals still see the true gain, fast ones 1/b0
+#    times more, a lead through the rotor's lag. It is also what amplifies sensor noise into
+#    the cyclic; measured stable at 3x the sensor noise (docs/control-study.md).
+#  - input_lag_s: between U and the angular acceleration lie the rotor's tau_e = 0.1 s and the
+#    servo's 0.025 s; the ESO sees U through that lag and the error is taken against the TD
+#    trajectory through the same lag (reference model). Without it no roll step settles.
 #  - reference_feedforward: the TD's acceleration is fed forward (U0 += v1'').
-#  - b0 < 1: the ESO's input model carries only part of the nominal control effectiveness and
-#    z3 the rest (z3 = f + (b - b0) u); a perfect ESO would make b0 irrelevant, a real one
-#    reacts faster to errors and disturbances this way.
-#  - eso current_measurement: z(k) is corrected with y(k) before U(k) (one period less delay
-#    than eq 23's order; measured: within 2 % on every figure, slightly better settling at
-#    +30 % inertia).
-# Gains, by grid on heli-sim (docs/tuning.md): roll/pitch r {6, 8, 10} x kp {60..200} x
-# kd {3..15} x b0 {0.25..0.7} x omega0 {150..250}; yaw kp {36, 64, 100} x kd {12, 16, 24} x
-# b0 {0.5, 0.8} x omega0 {120, 160, 200}. Kept: every paper.yaml step target with margin, the
-# least 1 N·m torque IAE, yaw coupling from the pitch steps <= 2 %, settled at +-30 % inertia.
-# omega0 * h = 0.2 (roll, pitch) and 0.16 (yaw), well inside the practical 0.5 limit.
+#  - rotor_rate_compensation with keep_rotor_damping: the rotor's flap-back (Gavrilets 2001,
+#    a1s' = -q - a1s/tau_e + ...) is cancelled for the reference model's body rate, led by the
+#    servo, so the disc's own damping still acts on every other rate. With the gyro in the ESO
+#    this is a refinement (roll overshoot 2.5 -> 0.7 %), no longer what makes the loop fly.
+# Gains: random searches (300-400 sets per channel) over kp, kd, b0, omega0, angle_gain and TD r;
+# kept per channel: overshoot <= 3 %, settling <= 0.85 s (1.2 s yaw), coupling <= 1 % on
+# paper.yaml, and the least worst-of-four-seeds 1 N·m torque IAE. omega0 * h = 0.69 / 0.60 /
+# 0.47, inside the rate-aided form's 2 sqrt 2 - 2 = 0.83 limit.
 preset: tuned
 rate_hz: 1000
 rotor_rate_compensation: true
