@@ -40,7 +40,7 @@ struct AdrcParams {
   /// integrates the body rate at once, a 20 rad/s stiffness on attitude error that no sensor,
   /// servo or observer delays. The ESOs are still told the cyclic that the measured rate
   /// calls for (U_applied uses it), so z3 does not estimate that damping and cancel it.
-  /// Measured on heli-sim (docs/tuning.md): 1 N·m roll torque IAE 0.74 -> 0.20 deg·s.
+  /// Measured on heli-sim with the attitude-only ESO: 1 N·m roll torque IAE 0.63 -> 0.18 deg·s.
   bool keep_rotor_damping{false};
 };
 
