@@ -66,13 +66,7 @@ double AdrcChannel::update(double reference, double measured, double h_s,
       lagged_u_ += lag_coefficient(pending_h_s_) * (pending_u_ - lagged_u_);
       u_seen = lagged_u_;
     }
-    if (params_.eso.type == EsoType::kRateAided) {
-      eso_.predict_correct(measured, measured_rate, u_seen, pending_h_s_);
-    } else if (params_.eso.current_measurement) {
-      eso_.predict_correct(measured, u_seen, pending_h_s_);
-    } else {
-      eso_.update(pending_y_, u_seen, pending_h_s_);
-    }
+    eso_.advance(pending_y_, measured, measured_rate, u_seen, pending_h_s_);
   }
 
   // U(k) from z(k) and v(k) (eq 23, corrected sign of eq 18; see nlsef.hpp).

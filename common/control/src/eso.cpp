@@ -61,27 +61,22 @@ double rate_aided_pole_radius(double beta1, double beta2, double beta3, double h
 
 double linear_eso_pole_radius(double beta1, double beta2, double beta3, double h_s,
                               bool current_measurement) {
-  // Estimation error e = z - x of the forward-Euler observer evolves as e(k+1) = A e(k),
-  // A = I + h [[-b1, 1, 0], [-b2, 0, 1], [-b3, 0, 0]]. Written in the scaled error
-  // (e1, h e2, h^2 e3) the entries are dimensionless (h b1, h^2 b2, h^3 b3), which keeps the
-  // eigen solver accurate for the triple pole of bandwidth gains.
-  Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
-  a(0, 0) -= h_s * beta1;
-  a(0, 1) += 1.0;
-  a(1, 0) -= h_s * h_s * beta2;
-  a(1, 2) += 1.0;
-  a(2, 0) -= h_s * h_s * h_s * beta3;
-  if (current_measurement) {
-    // Scaled prediction P = [[1, 1, 0], [0, 1, 1], [0, 0, 1]], correction I - l [1 0 0].
-    Eigen::Matrix3d prediction = Eigen::Matrix3d::Identity();
-    prediction(0, 1) = 1.0;
-    prediction(1, 2) = 1.0;
-    Eigen::Matrix3d correction = Eigen::Matrix3d::Identity();
-    correction(0, 0) -= h_s * beta1;
-    correction(1, 0) -= h_s * h_s * beta2;
-    correction(2, 0) -= h_s * h_s * h_s * beta3;
-    a = correction * prediction;
-  }
+  // Estimation error e = z - x, written in the scaled error (e1, h e2, h^2 e3) so the entries
+  // are dimensionless (h b1, h^2 b2, h^3 b3), which keeps the eigen solver accurate for the
+  // triple pole of bandwidth gains. With the Euler prediction P = [[1, 1, 0], [0, 1, 1],
+  // [0, 0, 1]] and the correction l [1 0 0], l = (h b1, h^2 b2, h^3 b3): eq 23 evolves the
+  // error by P - l [1 0 0] (= I + h [[-b1, 1, 0], [-b2, 0, 1], [-b3, 0, 0]]), the
+  // current-measurement form by (I - l [1 0 0]) P.
+  Eigen::Matrix3d prediction = Eigen::Matrix3d::Identity();
+  prediction(0, 1) = 1.0;
+  prediction(1, 2) = 1.0;
+  Eigen::Matrix3d correction = Eigen::Matrix3d::Zero();
+  correction(0, 0) = h_s * beta1;
+  correction(1, 0) = h_s * h_s * beta2;
+  correction(2, 0) = h_s * h_s * h_s * beta3;
+  const Eigen::Matrix3d a =
+      current_measurement ? Eigen::Matrix3d((Eigen::Matrix3d::Identity() - correction) * prediction)
+                          : Eigen::Matrix3d(prediction - correction);
   const Eigen::EigenSolver<Eigen::Matrix3d> solver(a, false);
   return solver.eigenvalues().cwiseAbs().maxCoeff();
 }
@@ -137,6 +132,17 @@ void ExtendedStateObserver::update(double y, double u_applied, double h_s) noexc
   z1_ = z1_next;
   z2_ = z2_next;
   z3_ = z3_next;
+}
+
+void ExtendedStateObserver::advance(double y_prev, double y, double rate, double u_applied,
+                                    double h_s) noexcept {
+  if (params_.type == EsoType::kRateAided) {
+    predict_correct(y, rate, u_applied, h_s);
+  } else if (params_.current_measurement) {
+    predict_correct(y, u_applied, h_s);
+  } else {
+    update(y_prev, u_applied, h_s);
+  }
 }
 
 void ExtendedStateObserver::predict_correct(double y, double rate, double u_applied,

@@ -23,31 +23,6 @@ struct EsoRun {
   double final_z3{0.0};
 };
 
-// Simulates y'' = w + u with u(t) = sin(2t) (known to the observer), exact zero-order hold.
-EsoRun run_eso(const EsoParams& p, double t_end_s) {
-  ExtendedStateObserver eso;
-  eso.configure(p);
-  double y = 0.1;
-  double ydot = 0.0;
-  eso.reset(0.0);  // start with a 0.1 error in z1
-  EsoRun out;
-  const int n = static_cast<int>(std::lround(t_end_s / kH));
-  for (int k = 0; k < n; ++k) {
-    const double t = k * kH;
-    const double u = std::sin(2.0 * t);
-    eso.update(y, u, kH);
-    const double a = kDisturbance + u;
-    y += kH * ydot + 0.5 * kH * kH * a;
-    ydot += kH * a;
-    const double t_next = t + kH;
-    const double err = std::fabs(eso.z1() - y);
-    if (t_next >= 1.0) out.max_err_z1_after1s = std::max(out.max_err_z1_after1s, err);
-    if (t_next >= t_end_s - 0.5) out.max_err_z1_late = std::max(out.max_err_z1_late, err);
-  }
-  out.final_z3 = eso.z3();
-  return out;
-}
-
 // y'' = kDisturbance + u, advanced exactly over one step kH (zero-order hold on u).
 struct DoubleIntegrator {
   double y{0.1};
@@ -58,6 +33,28 @@ struct DoubleIntegrator {
     ydot += kH * a;
   }
 };
+
+// Simulates y'' = w + u with u(t) = sin(2t) (known to the observer), exact zero-order hold.
+EsoRun run_eso(const EsoParams& p, double t_end_s) {
+  ExtendedStateObserver eso;
+  eso.configure(p);
+  DoubleIntegrator plant;
+  eso.reset(0.0);  // start with a 0.1 error in z1
+  EsoRun out;
+  const int n = static_cast<int>(std::lround(t_end_s / kH));
+  for (int k = 0; k < n; ++k) {
+    const double t = k * kH;
+    const double u = std::sin(2.0 * t);
+    eso.update(plant.y, u, kH);
+    plant.step(u);
+    const double t_next = t + kH;
+    const double err = std::fabs(eso.z1() - plant.y);
+    if (t_next >= 1.0) out.max_err_z1_after1s = std::max(out.max_err_z1_after1s, err);
+    if (t_next >= t_end_s - 0.5) out.max_err_z1_late = std::max(out.max_err_z1_late, err);
+  }
+  out.final_z3 = eso.z3();
+  return out;
+}
 
 // validate()'s message for parameters it must refuse at step kH; fails the test if accepted.
 std::string rejection(const EsoParams& p, const char* path) {

@@ -87,6 +87,10 @@ class ExtendedStateObserver {
   /// One forward-Euler step of eq 23 with measurement y(k) and the control U(k) actually
   /// applied at step k, step h_s [s]. All right-hand sides use z(k).
   void update(double y, double u_applied, double h_s) noexcept;
+  /// One step of the form the parameters choose, over h_s [s] with the applied U(k-1):
+  /// eq 23 from y(k-1) = y_prev, or predict-correct with y(k) (and the rate y'(k) if
+  /// rate-aided). The caller passes all three measurements; each form reads what it needs.
+  void advance(double y_prev, double y, double rate, double u_applied, double h_s) noexcept;
   /// Current-measurement step: z(k) from z(k-1), the control U(k-1) applied over the step h_s [s]
   /// and the measurement y(k) taken at its end.
   void predict_correct(double y, double u_applied, double h_s) noexcept;
