@@ -145,6 +145,17 @@ std::optional<std::string> HealthWatch::failure() const {
   return reasons;
 }
 
+std::vector<std::string> HealthWatch::lost_liveliness() const {
+  std::vector<std::string> lost;
+  for (const Watch& w : watches_) {
+    const bool stopping =
+        w.last_msg.state() == static_cast<std::uint8_t>(dds::ServiceState::kStopping);
+    if (w.not_alive_seen <= w.not_alive_baseline || stopping) continue;
+    lost.emplace_back(runtime::to_string(w.id));
+  }
+  return lost;
+}
+
 void HealthWatch::end_run(Recorder& recorder) {
   // The rate limit may have held back the last growth: the log ends on the final totals.
   log_deadline_misses(/*flush=*/true);

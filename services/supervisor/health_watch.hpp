@@ -3,7 +3,8 @@
 // state, liveliness changes as logged, silence on the steady clock) and the requested-deadline
 // totals of the loop topics that time the loop. It logs what it sees as it sees it (liveliness
 // lost: error, regained: info; a growing deadline total at most once per kDeadlineLogIntervalS)
-// and says which services failed, all of them, not only the first.
+// and says which services failed, all of them, not only the first (also those lost just after
+// the failsafe: lost_liveliness()).
 #include <spdlog/logger.h>
 
 #include <array>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "heartbeat_log.hpp"
 #include "heli/dds/codes.hpp"
@@ -67,6 +69,10 @@ class HealthWatch {
   /// Every watched service whose heartbeat liveliness was lost in the run or that was silent
   /// longer than silence_s: "plant: heartbeat liveliness lost; ..."; nullopt when none.
   std::optional<std::string> failure() const;
+  /// Every watched service whose liveliness was lost in the run and whose last heartbeat did
+  /// not say stopping, in kWatched order. A service that stops on the supervisor's command is
+  /// not lost, whatever its writer does after.
+  std::vector<std::string> lost_liveliness() const;
   /// The run ended: final deadline totals into `recorder`, liveliness losses counted.
   void end_run(Recorder& recorder);
 

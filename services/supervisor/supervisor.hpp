@@ -48,6 +48,11 @@ constexpr double kPlantStopGraceS = 0.5;
 /// wait then delays the results: 1 s keeps every process of a run with a killed service gone
 /// within 2 s of the kill (measured 1.7 s: failsafe at ~0.5 s, this wait, the summary).
 constexpr double kStopAckS = 1.0;
+/// How long after a failsafe the heartbeats are still watched before the report [s]: one 0.5 s
+/// heartbeat lease and a margin. A killed service stalls the others' writes to its data-sharing
+/// readers, so a live service's heartbeat can lapse first; within one lease the dead one's lapses
+/// too, and the report names both rather than only the first seen.
+constexpr double kFailsafeSurveyS = 0.6;
 /// Rows that can wait for the writer thread [-]: 8 s at 1 kHz, 1.6 s of a 5 000 steps/s lockstep
 /// run, against the writer's kFlushPeriodS (3.4 MB, preallocated).
 constexpr std::size_t kRowRing = 8192;
@@ -94,6 +99,9 @@ class Supervisor {
   /// True once the recording cannot be written (write error, or the ring overflowed).
   bool output_failed();
   void stop_services();
+  /// After a failsafe: watches the heartbeats until kFailsafeSurveyS after it and adds to the
+  /// reason every service whose liveliness was lost meanwhile.
+  void survey_lost_services();
   int write_outputs();
 
   SupervisorOptions o_;
@@ -131,6 +139,7 @@ class Supervisor {
   bool failsafe_{false};
   bool interrupted_{false};
   std::string failsafe_reason_;
+  Clock::time_point failsafe_at_{};
   Clock::time_point run_start_{};
   std::optional<Clock::time_point> plant_stopping_seen_;
   double wall_time_s_{0.0};

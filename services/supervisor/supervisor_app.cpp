@@ -318,6 +318,7 @@ void Supervisor::run_loop() {
     if (auto why = watch_failure()) {
       failsafe_ = true;
       failsafe_reason_ = *why;
+      failsafe_at_ = Clock::now();
       log_->error("FAILSAFE stop at step {}: {}", recorder_->plant_step(), failsafe_reason_);
       break;
     }
@@ -325,6 +326,25 @@ void Supervisor::run_loop() {
   wall_time_s_ = seconds_since(run_start_);
   probe_.end_run(dds::steady_now_ns());
   if (!finished_ && status_ != sim::RunStatus::kDiverged) end_step_ = recorder_->plant_step();
+}
+
+void Supervisor::survey_lost_services() {
+  if (failsafe_) {
+    while (seconds_since(failsafe_at_) < kFailsafeSurveyS &&
+           service_->wait(kWaitSliceS) != dds::WaitResult::kStopped) {
+      health_->poll();
+    }
+    health_->poll();
+    std::string added;
+    for (const std::string& name : health_->lost_liveliness()) {
+      if (failsafe_reason_.find(name + ":") != std::string::npos) continue;
+      added += (added.empty() ? "" : ", ") + name;
+    }
+    if (!added.empty()) {
+      failsafe_reason_ += "; then lost: " + added;
+      log_->error("FAILSAFE: heartbeat liveliness of {} lost too, after the stop was sent", added);
+    }
+  }
   health_->end_run(*recorder_);
 }
 
@@ -477,6 +497,7 @@ int Supervisor::run() {
                                                                   : dds::RunState::kCompleted;
   publish_status(rs, failsafe_ ? dds::Failsafe::kStop : dds::Failsafe::kNone);
   stop_services();
+  survey_lost_services();
   return write_outputs();
 }
 
