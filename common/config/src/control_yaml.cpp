@@ -96,7 +96,8 @@ control::NlsefParams parse_nlsef(const YamlNode& n) {
 }
 
 control::ChannelParams parse_channel(const YamlNode& n, double h_s) {
-  n.expect_only({"td", "eso", "nlsef", "u_limit", "reference_feedforward", "input_lag_s"});
+  n.expect_only({"td", "eso", "nlsef", "u_limit", "reference_feedforward", "input_lag_s",
+                 "delay_compensation"});
   control::ChannelParams c;
   c.td = parse_td(n.child("td"), h_s);
   c.eso = parse_eso(n.child("eso"));
@@ -104,6 +105,7 @@ control::ChannelParams parse_channel(const YamlNode& n, double h_s) {
   c.u_limit = n.number("u_limit");
   c.reference_feedforward = n.boolean_or("reference_feedforward", false);
   c.input_lag_s = n.number_or("input_lag_s", 0.0);
+  c.delay_compensation = n.boolean_or("delay_compensation", false);
   return c;
 }
 

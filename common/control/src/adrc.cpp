@@ -17,11 +17,26 @@ void validate_rotor_options(const AdrcParams& p) {
   }
 }
 
+bool age_acceptable(double age_s) noexcept {
+  return std::isfinite(age_s) && age_s >= 0.0;
+}
+
+/// A measurement's age in whole controller steps, rounded, saturated at the compensated limit.
+std::int64_t delay_steps(double age_s, double h_s) noexcept {
+  const double steps =
+      std::min(std::round(age_s / h_s), static_cast<double>(kMaxCompensatedDelaySteps));
+  return static_cast<std::int64_t>(steps);
+}
+
 }  // namespace
 
 bool uses_body_rates(const AdrcParams& p) noexcept {
   return p.rotor_rate_compensation || p.roll.eso.type == EsoType::kRateAided ||
          p.pitch.eso.type == EsoType::kRateAided || p.yaw.eso.type == EsoType::kRateAided;
+}
+
+bool uses_measurement_age(const AdrcParams& p) noexcept {
+  return p.roll.delay_compensation || p.pitch.delay_compensation || p.yaw.delay_compensation;
 }
 
 void validate(const AdrcParams& p) {
@@ -47,6 +62,7 @@ void ThreeChannelAdrc::configure(const AdrcParams& p, const NominalModel& m, con
   channels_ = channels;
   params_ = p;
   uses_rates_ = uses_body_rates(p);
+  uses_age_ = uses_measurement_age(p);
   model_ = m;
   limits_ = l;
   // G(x) = W(phi, theta) * diag(I)^-1 * B; the attitude-independent factor and its inverse are
@@ -80,7 +96,8 @@ ControllerOutput ThreeChannelAdrc::reject() noexcept {
 ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
   const double h = params_.h_s;
   if (!finite(in.reference) || !finite(in.measured) || !step_acceptable(in.dt_s, h) ||
-      (uses_rates_ && !in.measured_rates_radps.allFinite())) {
+      (uses_rates_ && !in.measured_rates_radps.allFinite()) ||
+      (uses_age_ && !(age_acceptable(in.attitude_age_s) && age_acceptable(in.rate_age_s)))) {
     return reject();
   }
   // Eq 24 needs G^-1 = (W M)^-1 = M^-1 E with E = W^-1 the body-rate matrix; W, and with it
@@ -100,10 +117,17 @@ ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
 
   // The measured Euler-angle rates, eta' = W omega, for rate-aided ESOs.
   const Vec3 eta_dot = uses_rates_ ? Vec3(w * in.measured_rates_radps) : Vec3::Zero();
-  const Vec3 u_channels(
-      channels_[0].update(in.reference.roll_rad, in.measured.roll_rad, in.dt_s, eta_dot(0)),
-      channels_[1].update(in.reference.pitch_rad, in.measured.pitch_rad, in.dt_s, eta_dot(1)),
-      channels_[2].update(yaw_ref_rad, yaw_rad, in.dt_s, eta_dot(2)));
+  // A rate-aided channel's observer lives on the gyro's time, the others on the attitude's.
+  const auto delay = [&](std::size_t i) -> std::int64_t {
+    if (!uses_age_) return 0;
+    const bool rate = channels_[i].params().eso.type == EsoType::kRateAided;
+    return delay_steps(rate ? in.rate_age_s : in.attitude_age_s, h);
+  };
+  const Vec3 u_channels(channels_[0].update(in.reference.roll_rad, in.measured.roll_rad, in.dt_s,
+                                            eta_dot(0), delay(0)),
+                        channels_[1].update(in.reference.pitch_rad, in.measured.pitch_rad, in.dt_s,
+                                            eta_dot(1), delay(1)),
+                        channels_[2].update(yaw_ref_rad, yaw_rad, in.dt_s, eta_dot(2), delay(2)));
 
   // Eq 24 about trim (plus the nominal rotor-rate term when enabled), then the actuator limits.
   // u_rate: the cyclic that cancels the flap-back of the measured rates (what the ESOs are told

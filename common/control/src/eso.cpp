@@ -145,6 +145,11 @@ void ExtendedStateObserver::advance(double y_prev, double y, double rate, double
   }
 }
 
+void ExtendedStateObserver::predict(double u_applied, double h_s) noexcept {
+  z1_ += h_s * z2_;
+  z2_ += h_s * (z3_ + params_.b0 * u_applied);
+}
+
 void ExtendedStateObserver::predict_correct(double y, double rate, double u_applied,
                                             double h_s) noexcept {
   const double z1_pred = z1_ + h_s * z2_;

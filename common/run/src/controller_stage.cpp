@@ -102,6 +102,8 @@ bool ControllerStage::step(std::uint64_t k, const math::Euler& reference,
   in.measured = measured.attitude;
   in.measured_rates_radps = measured.gyro_radps;
   in.dt_s = timing_.controller_dt_s;
+  in.attitude_age_s = measured.t_s - measured.attitude_sample_t_s;
+  in.rate_age_s = measured.t_s - measured.gyro_sample_t_s;
   output_ = controller_->update(in);
   return true;
 }

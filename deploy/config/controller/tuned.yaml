@@ -19,6 +19,10 @@
 #    servo's 0.025 s; the ESO sees U through that lag and the error is taken against the TD
 #    trajectory through the same lag (reference model). Without it no roll step settles.
 #  - reference_feedforward: the TD's acceleration is fed forward (U0 += v1'').
+#  - delay_compensation: each ESO runs on its measurement's own time (the sample's age, 1 ms
+#    for the gyro here) and is predicted to the present with the inputs applied since. Nominally
+#    it changes little (torque IAE within 7 %); with 5 ms more sensor delay it keeps the torque
+#    IAE at 2-4x nominal instead of 15-25x, and the loop stable at 20 ms (docs/tuning.md).
 #  - rotor_rate_compensation with keep_rotor_damping: the rotor's flap-back (Gavrilets 2001,
 #    a1s' = -q - a1s/tau_e + ...) is cancelled for the reference model's body rate, led by the
 #    servo, so the disc's own damping still acts on every other rate. With the gyro in the ESO
@@ -38,6 +42,7 @@ roll:
   u_limit: 200                              # [rad/s^2]
   reference_feedforward: true
   input_lag_s: 0.125                        # [s] rotor tau_e 0.1 + servo 0.025
+  delay_compensation: true
 pitch:
   td: {r: 6}
   eso: {type: rate_aided, omega0: 604, angle_gain: 7.2, b0: 0.088}
@@ -45,6 +50,7 @@ pitch:
   u_limit: 200
   reference_feedforward: true
   input_lag_s: 0.125
+  delay_compensation: true
 yaw:
   td: {r: 5}                                # a 30 deg step in 2 sqrt(0.52/5) = 0.65 s
   eso: {type: rate_aided, omega0: 470, angle_gain: 33.4, b0: 0.145}
@@ -52,3 +58,4 @@ yaw:
   u_limit: 100
   reference_feedforward: true
   input_lag_s: 0.025                        # [s] servo only: the tail rotor has no flapping lag
+  delay_compensation: true

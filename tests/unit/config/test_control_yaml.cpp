@@ -264,6 +264,24 @@ TEST(ControlYaml, GivenBadRateCompensationOrLag_WhenLoaded_ThenConfigErrorNamesF
                       {"textlag.yaml", "roll.input_lag_s", "'slow'"});
 }
 
+TEST(ControlYaml, GivenDelayCompensation_WhenLoaded_ThenMappedOrRefusedNamingTheField) {
+  // GIVEN delay_compensation: true on roll, whose ESO takes the current measurement
+  std::string text = kValid;
+  text.replace(text.find("  eso: {type: linear, omega0: 50}"), 33,
+               "  eso: {type: linear, omega0: 50, current_measurement: true}\n"
+               "  delay_compensation: true");
+  const control::AdrcParams p = load_adrc_preset(write_temp("delay.yaml", text), kH);
+  // THEN it lands on roll only
+  EXPECT_TRUE(p.roll.delay_compensation);
+  EXPECT_FALSE(p.pitch.delay_compensation);
+  EXPECT_FALSE(p.yaw.delay_compensation);
+  // GIVEN the same key on roll's eq 23 ESO (previous measurement)  THEN refused, named, with file
+  text = kValid;
+  text.replace(text.find("  u_limit: 200"), 0, "  delay_compensation: true\n");
+  expect_config_error(write_temp("delay23.yaml", text), kH,
+                      {"delay23.yaml", "roll.delay_compensation: got true", "rate_aided"});
+}
+
 const char* const kPid = R"(type: cascaded_pid
 preset: custom_pid
 rate_hz: 1000

@@ -539,16 +539,62 @@ TEST(ThreeChannelAdrc, GivenBadRateModel_WhenConfigured_ThenThrowsNamingField) {
   }
 }
 
+TEST(ThreeChannelAdrc, GivenDelayCompensation_WhenAgeIsNanOrNegative_ThenRejectedAndCounted) {
+  // GIVEN a rate-aided roll channel that compensates the measurement delay
+  AdrcParams p = with_rate_compensation(false);
+  p.roll.eso = rate_aided_eso(300.0, 10.0);
+  p.roll.delay_compensation = true;
+  ASSERT_TRUE(uses_measurement_age(p));
+  ASSERT_FALSE(uses_measurement_age(with_rate_compensation(false)));
+  ThreeChannelAdrc adrc;
+  adrc.configure(p, rate_model(0.0), wide_limits());
+  ControllerInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
+  in.attitude_age_s = 0.002;
+  in.rate_age_s = 0.001;
+  ASSERT_TRUE(adrc.update(in).input_valid);
+  // WHEN the gyro's age is NaN, then the attitude's is negative
+  ControllerInput nan_age = in;
+  nan_age.rate_age_s = std::nan("");
+  ControllerInput negative_age = in;
+  negative_age.attitude_age_s = -0.001;
+  // THEN both are rejected (held output) and counted
+  EXPECT_FALSE(adrc.update(nan_age).input_valid);
+  EXPECT_FALSE(adrc.update(negative_age).input_valid);
+  EXPECT_EQ(adrc.rejected_inputs(), 2U);
+  // AND an age beyond what is compensated is accepted (treated as the longest compensated)
+  ControllerInput old = in;
+  old.rate_age_s = 10.0;
+  EXPECT_TRUE(adrc.update(old).input_valid);
+}
+
+TEST(ThreeChannelAdrc, GivenNoDelayCompensation_WhenAgeIsNan_ThenIgnored) {
+  // GIVEN the same controller without compensation  WHEN the ages are NaN
+  AdrcParams p = with_rate_compensation(false);
+  p.roll.eso = rate_aided_eso(300.0, 10.0);
+  ThreeChannelAdrc adrc;
+  adrc.configure(p, rate_model(0.0), wide_limits());
+  ControllerInput in = input(Euler{0.1, 0.0, 0.0}, Euler{});
+  in.attitude_age_s = std::nan("");
+  in.rate_age_s = std::nan("");
+  // THEN the input is accepted: the ages are not read
+  EXPECT_TRUE(adrc.update(in).input_valid);
+  EXPECT_EQ(adrc.rejected_inputs(), 0U);
+}
+
 TEST(ThreeChannelAdrc, GivenRateCompensation_WhenUpdated_ThenNoHeapAllocation) {
   // GIVEN a compensating controller with input-lagged channels (the tuned.yaml structure)
   AdrcParams p = with_rate_compensation(true);
   p.roll.input_lag_s = 0.125;
   p.pitch.input_lag_s = 0.125;
   p.yaw.input_lag_s = 0.025;
+  // AND a delay-compensating, rate-aided pitch channel (its input history is preallocated)
+  p.pitch.eso = rate_aided_eso(300.0, 10.0);
+  p.pitch.delay_compensation = true;
   ThreeChannelAdrc adrc;
   adrc.configure(p, rate_model(0.025), wide_limits());
   ControllerInput in = input(Euler{0.1, -0.05, 0.2}, Euler{0.02, 0.01, 0.0});
   in.measured_rates_radps = Vec3(0.3, -0.2, 0.1);
+  in.rate_age_s = 0.02;
   // WHEN 1000 updates run, every 100th with a NaN rate (rejected)
   const std::int64_t before = heli::probe::process_allocation_count();
   for (int k = 0; k < 1000; ++k) {

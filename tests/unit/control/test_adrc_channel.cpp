@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 #include <string>
 
@@ -334,6 +335,134 @@ TEST(AdrcChannel, GivenNegativeOrNanInputLag_WhenConfigured_ThenThrowsNamingInpu
   // AND 0 (no lag, the paper) is accepted
   AdrcChannel ch;
   EXPECT_NO_THROW(ch.configure(lag_channel(0.0), kH));
+}
+
+// --- Measurement delay compensation ------------------------------------------------------------
+
+constexpr int kDelaySteps = 10;  // 10 ms at 1 kHz
+
+struct DelayedRun {
+  double max_abs_y{0.0};  // over the whole run [rad]
+  double y_final{0.0};    // [rad]
+};
+
+/// The channel on y'' = U - 4, seeing y only kDelaySteps late, told that age when `tell_age`.
+DelayedRun run_delayed(const ChannelParams& p, bool tell_age) {
+  AdrcChannel ch;
+  ch.configure(p, kH);
+  ch.reset(0.0);
+  Plant plant;
+  std::deque<double> line(kDelaySteps, 0.0);  // measurements in flight, oldest first
+  DelayedRun out;
+  for (int k = 0; k < 4000; ++k) {
+    line.push_back(plant.y);
+    const double measured = line.front();
+    line.pop_front();
+    plant.step(ch.update(0.2, measured, kH, 0.0, tell_age ? kDelaySteps : 0));
+    out.max_abs_y = std::max(out.max_abs_y, std::fabs(plant.y));
+    if (!std::isfinite(plant.y) || out.max_abs_y > 100.0) break;
+  }
+  out.y_final = plant.y;
+  return out;
+}
+
+/// wc = 8, omega0 = 400 with the current-measurement ESO (b0 = 1, the plant's gain): fast
+/// enough that 10 ms of measurement delay (omega0 d = 4) breaks the observer's loop.
+ChannelParams fast_current_channel() {
+  ChannelParams p = linear_channel(kH, 8.0, 400.0, 10.0, 200.0, true);
+  p.eso.current_measurement = true;
+  return p;
+}
+
+TEST(AdrcChannel, GivenDelayCompensationAndTheAge_WhenStepped_ThenSettlesWithoutOvershoot) {
+  // GIVEN the fast channel compensating the delay, told the measurement is 10 steps old
+  ChannelParams p = fast_current_channel();
+  p.delay_compensation = true;
+  // WHEN the reference steps to 0.2 rad and is held for 4 s on y'' = U - 4
+  const DelayedRun r = run_delayed(p, true);
+  // THEN y settles at the reference without overshooting 5 %
+  EXPECT_NEAR(r.y_final, 0.2, 1e-3);
+  EXPECT_LT(r.max_abs_y, 0.21);
+}
+
+TEST(AdrcChannel,
+     GivenDelayCompensationAndTheAge_WhenRampingWithDelay_ThenEstimateLeadsMeasurement) {
+  // GIVEN the compensating channel on a plant pushed at a constant rate: y = 0.5 t, measured
+  //       10 steps (5 mrad) late
+  ChannelParams p = fast_current_channel();
+  p.delay_compensation = true;
+  AdrcChannel ch;
+  ch.configure(p, kH);
+  ch.reset(0.0);
+  std::deque<double> line(kDelaySteps, 0.0);
+  double y = 0.0;
+  double err_now = 0.0;
+  double err_measured = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    line.push_back(y);
+    const double measured = line.front();
+    line.pop_front();
+    // WHEN the channel is told each measurement's age and the applied U is zero
+    ch.update(0.0, measured, kH, 0.0, kDelaySteps);
+    ch.observe_applied(0.0);
+    if (k >= 2000) {
+      err_now = std::max(err_now, std::fabs(ch.telemetry().angle_est - y));
+      err_measured = std::max(err_measured, std::fabs(measured - y));
+    }
+    y += 0.5 * kH;
+  }
+  // THEN its estimate is the present angle (the measurement lags it by 0.5 * 0.01 = 5 mrad)
+  EXPECT_NEAR(err_measured, 0.005, 1e-9);
+  EXPECT_LT(err_now, 1e-4);
+}
+
+TEST(AdrcChannel, GivenTheSameDelayUncompensated_WhenStepped_ThenDoesNotSettle) {
+  // GIVEN the same fast channel without compensation, on the same 10-step-late measurement
+  const ChannelParams p = fast_current_channel();
+  // WHEN stepped  THEN it does not settle within 4 s (the observer's loop holds the delay)
+  const DelayedRun r = run_delayed(p, false);
+  EXPECT_TRUE(!std::isfinite(r.y_final) || std::fabs(r.y_final - 0.2) > 0.02 || r.max_abs_y > 0.3)
+      << "y_final " << r.y_final << ", max |y| " << r.max_abs_y;
+}
+
+TEST(AdrcChannel, GivenDelayCompensationAndAgeZero_WhenRun_ThenSameOutputsAsWithout) {
+  // GIVEN two rate-aided channels, one with delay_compensation, both fed fresh measurements
+  ChannelParams p = linear_channel(kH, 8.0, 60.0, 10.0, 200.0, true);
+  p.eso = rate_aided_eso(300.0, 6.0, 0.5);
+  ChannelParams q = p;
+  q.delay_compensation = true;
+  AdrcChannel a;
+  AdrcChannel b;
+  a.configure(p, kH);
+  b.configure(q, kH);
+  a.reset(0.0);
+  b.reset(0.0);
+  Plant plant;
+  // WHEN both run the same step, told the measurements are 0 steps old
+  for (int k = 0; k < 2000; ++k) {
+    const double ua = a.update(0.2, plant.y, kH, plant.ydot, 0);
+    const double ub = b.update(0.2, plant.y, kH, plant.ydot, 0);
+    // THEN every output is bit-identical
+    ASSERT_EQ(ua, ub) << "step " << k;
+    ASSERT_EQ(a.telemetry().angle_est, b.telemetry().angle_est) << "step " << k;
+    plant.step(ua);
+  }
+}
+
+TEST(AdrcChannel, GivenDelayCompensationWithEq23Eso_WhenConfigured_ThenThrowsNamingIt) {
+  // GIVEN an ESO corrected with the previous measurement (eq 23) and delay_compensation
+  ChannelParams p = linear_channel(kH, 8.0, 60.0, 10.0, 200.0, true);
+  p.delay_compensation = true;
+  AdrcChannel ch;
+  // WHEN configured  THEN invalid_argument naming the field and what is accepted
+  try {
+    ch.configure(p, kH);
+    ADD_FAILURE() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("channel.delay_compensation: got true"), std::string::npos) << what;
+    EXPECT_NE(what.find("rate_aided"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

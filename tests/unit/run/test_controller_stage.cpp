@@ -61,6 +61,38 @@ TEST(ControllerStage, GivenControllerAtHalfThePlantRate_WhenStepped_ThenRunsOnEv
   EXPECT_FALSE(stage.step(3, ref, measured(level)));
 }
 
+TEST(ControllerStage, GivenDelayCompensatingPreset_WhenSampleTimesSaySo_ThenAgesReachController) {
+  // GIVEN a preset whose channels all compensate the measurement delay (rate-aided ESOs)
+  run::RunInputs in = paper_inputs();
+  const double h = 1.0 / in.scenario.controller_rate_hz;
+  in.controller.type = control::ControllerType::kAdrc;
+  in.controller.adrc.h_s = h;
+  for (control::ChannelParams* c :
+       {&in.controller.adrc.roll, &in.controller.adrc.pitch, &in.controller.adrc.yaw}) {
+    *c = control::linear_channel(h, 8.0, 60.0, 10.0, 200.0, true);
+    c->eso = control::rate_aided_eso(300.0, 6.0, 0.1);
+    c->delay_compensation = true;
+  }
+  run::ControllerStage stage;
+  stage.configure(in, run::make_timing(in.scenario));
+  const math::Euler ref{0.1, 0.0, 0.0};
+  // WHEN a sample taken 2 ms (attitude) and 1 ms (gyro) before its step arrives
+  sensors::SensorSample s = measured(math::Euler{});
+  s.t_s = 0.010;
+  s.attitude_sample_t_s = 0.008;
+  s.gyro_sample_t_s = 0.009;
+  // THEN it is flown
+  EXPECT_TRUE(stage.step(0, ref, s));
+  EXPECT_TRUE(stage.output().input_valid);
+  EXPECT_EQ(stage.rejected_inputs(), 0U);
+  // WHEN a sample claims to have been taken after its own step (a negative age)
+  s.gyro_sample_t_s = 0.011;
+  // THEN the controller rejects it and counts it: the stage passed the age on
+  EXPECT_TRUE(stage.step(1, ref, s));
+  EXPECT_FALSE(stage.output().input_valid);
+  EXPECT_EQ(stage.rejected_inputs(), 1U);
+}
+
 TEST(ControllerStage, GivenPresetForAnotherPeriod_WhenConfigured_ThenThrowsNamingHs) {
   run::RunInputs in = paper_inputs();
   in.scenario.controller_rate_hz = in.scenario.plant_rate_hz / 2.0;  // the preset keeps its h

@@ -47,6 +47,8 @@ struct AdrcParams {
 /// True when the controller needs the measured body rates: rotor-rate compensation or a
 /// rate-aided ESO on any channel.
 bool uses_body_rates(const AdrcParams& p) noexcept;
+/// True when a channel compensates the measurement delay (it then reads the measurement ages).
+bool uses_measurement_age(const AdrcParams& p) noexcept;
 
 /// Names `h_s`, `roll.eso.delta`, `pitch.nlsef.kp`, ...; keep_rotor_damping needs
 /// rotor_rate_compensation.
@@ -61,7 +63,8 @@ class ThreeChannelAdrc final : public AttitudeController {
   /// One controller step. Rejects (holds the last valid output, input_valid = false, counts,
   /// changes no state) non-finite reference or measured angles, dt_s <= 0 or outside
   /// kDtRelTolerance of h_s, attitudes where G is singular (pitch near +-90 deg), and
-  /// non-finite body rates when uses_body_rates().
+  /// non-finite body rates when uses_body_rates(), and non-finite or negative measurement ages
+  /// when uses_measurement_age().
   ControllerOutput update(const ControllerInput& in) noexcept override;
 
   std::uint64_t rejected_inputs() const noexcept override { return rejected_; }
@@ -85,6 +88,7 @@ class ThreeChannelAdrc final : public AttitudeController {
   ContinuousYaw yaw_{};
   std::uint64_t rejected_{0};
   bool uses_rates_{false};
+  bool uses_age_{false};
 };
 
 }  // namespace heli::control

@@ -10,6 +10,8 @@
 // observe_applied() (or, if none was reported, the channel's own clamped U): the arithmetic is
 // exactly eq 23, and the ESO never sees a control that was not applied, so z3 cannot wind up
 // when the actuators saturate (Gao 2003 / MATLAB ADRC practice).
+#include <array>
+#include <cstdint>
 #include <string>
 
 #include "heli/control/controller_io.hpp"
@@ -18,6 +20,10 @@
 #include "heli/control/td.hpp"
 
 namespace heli::control {
+
+/// Longest measurement delay a channel compensates [controller steps]: 64 ms at 1 kHz. Older
+/// measurements are treated as this old (the compensation is then partial).
+constexpr std::int64_t kMaxCompensatedDelaySteps = 64;
 
 struct ChannelParams {
   TdParams td{};
@@ -37,6 +43,16 @@ struct ChannelParams {
   /// Without the model the TD's acceleration, delayed by the lag, and the feedback on the
   /// resulting tracking error add up: ~35 % overshoot on a 10 deg step with a 0.125 s lag.
   double input_lag_s{0.0};
+  /// Runs the ESO on the measurement's own time and predicts its state to the present (a Smith
+  /// predictor in observer form; cf. Zhao and Gao 2014, who delay the ESO's input instead): a
+  /// measurement d steps old corrects z at step k - d with the inputs applied up to then, and
+  /// z1, z2 are carried to step k with the U(k-d..k-1) applied since, acting with the nominal
+  /// model's gain (not b0), and z3 by the share of the input change it holds (1 - b0). The
+  /// observer's own loop then contains no delay, so its bandwidth is not bound by it; the delay
+  /// acts once, on the disturbance estimate. d comes from the measurement's age (ControllerInput),
+  /// up to kMaxCompensatedDelaySteps. Needs a form that corrects with the current measurement
+  /// (eso.type rate_aided, or current_measurement: true).
+  bool delay_compensation{false};
 };
 
 /// Validates every member, naming `<path>.td.r`, `<path>.eso.delta`, `<path>.u_limit`, ...
@@ -53,7 +69,10 @@ class AdrcChannel {
   /// One controller step: returns U(k) [rad/s^2], clamped to +-u_limit. measured_rate
   /// [rad/s] is the channel's measured angle rate (from the gyro), used only by a rate-aided
   /// ESO (which then needs it finite: the caller checks).
-  double update(double reference, double measured, double h_s, double measured_rate = 0.0) noexcept;
+  /// delay_steps [-] is the measurement's age in controller steps (read only with
+  /// delay_compensation; clamped to 0..kMaxCompensatedDelaySteps).
+  double update(double reference, double measured, double h_s, double measured_rate = 0.0,
+                std::int64_t delay_steps = 0) noexcept;
   /// Reports the U actually applied at this step (after actuator saturation) [rad/s^2]; the
   /// ESO's next advance uses it instead of the commanded U.
   void observe_applied(double u_applied) noexcept { pending_u_ = u_applied; }
@@ -73,6 +92,12 @@ class AdrcChannel {
 
  private:
   double lag_coefficient(double h_s) noexcept;
+  /// delay_compensation: the ESO brought to the measurement's step, and z1, z2 predicted to the
+  /// present into z1_now_, z2_now_.
+  void observe_delayed(double measured, double measured_rate, std::int64_t delay_steps) noexcept;
+
+  // Inputs the ESO saw (lagged U) and their steps, by controller step modulo the ring size.
+  static constexpr std::size_t kHistory = static_cast<std::size_t>(kMaxCompensatedDelaySteps) + 1U;
 
   ChannelParams params_{};
   TrackingDifferentiator td_{};
@@ -90,6 +115,13 @@ class AdrcChannel {
   double reference_acceleration_{0.0};  // [rad/s^2]
   double lag_h_s_{-1.0};                // step the cached lag coefficient is for [s]
   double lag_alpha_{0.0};               // 1 - exp(-h / input_lag_s)
+  std::array<double, kHistory> u_hist_{};  // [rad/s^2]
+  std::array<double, kHistory> h_hist_{};  // [s]
+  std::int64_t step_{0};                   // controller step of the present update [-]
+  std::int64_t eso_step_{0};               // controller step the ESO's z refers to [-]
+  double z1_now_{0.0};                     // z1 predicted to the present [rad]
+  double z2_now_{0.0};                     // [rad/s]
+  double z3_now_{0.0};
 };
 
 }  // namespace heli::control

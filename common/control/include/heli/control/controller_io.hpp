@@ -54,6 +54,11 @@ struct ControllerInput {
   Vec3 measured_rates_radps{};  ///< body rates p, q, r [rad/s] (gyro); checked only by
                                 ///< controllers that use them
   double dt_s{0.0};             ///< time since the previous update [s]
+  /// How old the measurements are [s]: the time from when each was taken to this update
+  /// (sensor latency, transport, a held value's age). Read only by controllers that compensate
+  /// the delay; they reject non-finite or negative ages.
+  double attitude_age_s{0.0};
+  double rate_age_s{0.0};
 };
 
 /// One channel's internal signals, for recording and plots, named for what they mean to any

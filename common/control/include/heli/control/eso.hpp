@@ -91,6 +91,8 @@ class ExtendedStateObserver {
   /// eq 23 from y(k-1) = y_prev, or predict-correct with y(k) (and the rate y'(k) if
   /// rate-aided). The caller passes all three measurements; each form reads what it needs.
   void advance(double y_prev, double y, double rate, double u_applied, double h_s) noexcept;
+  /// Prediction only, no measurement: z(k) from z(k-1) and U(k-1) over h_s [s] (z3 held).
+  void predict(double u_applied, double h_s) noexcept;
   /// Current-measurement step: z(k) from z(k-1), the control U(k-1) applied over the step h_s [s]
   /// and the measurement y(k) taken at its end.
   void predict_correct(double y, double u_applied, double h_s) noexcept;
