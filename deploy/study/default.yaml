@@ -34,6 +34,10 @@ cells:
      controllers: [tuned, ladrc, pid]}
   - {name: torque_step, group: disturbance, scenario: ../scenarios/disturbance.yaml,
      controllers: [tuned, ladrc, pid, paper, angle_eso, delay_tolerant]}
+  # The torque steps again with an oracle that cancels the torque from its onset through the
+  # actuators (the anchor in the report's torque table).
+  - {name: torque_oracle, group: disturbance, scenario: ../scenarios/disturbance.yaml,
+     change: oracle_feedforward, value: 1, controllers: [tuned, pid]}
   - {name: gust_dryden, group: disturbance, scenario: ../scenarios/gust.yaml,
      controllers: [tuned, ladrc, pid]}
   # Sweeps on the step + torque scenario.
@@ -56,4 +60,5 @@ targets:
   adrc: tuned
   pid: pid
   min_iae_ratio: 2
+  oracle_cell: torque_oracle
 discussion: control-study-discussion.md

@@ -54,5 +54,35 @@ TEST(DisturbanceScenario, GivenTorqueSteps_WhenFlown_ThenEsoEstimatesTheTorqueAs
   EXPECT_LT(shift, 1.2 * expected);
 }
 
+TEST(DisturbanceScenario, GivenTheOracleFeedforward_WhenFlownWithThePid_ThenEveryTorqueHurtsLess) {
+  // GIVEN the torque steps flown by the PID preset (the weaker rejection), without and with the
+  //       oracle that cancels the torque through the actuators from its onset; sensor noise off,
+  //       since with it the PID's roll IAE is mostly the noise's
+  const std::string preset = std::string(HELI_DEPLOY_DIR) + "/config/controller/pid.yaml";
+  run::RunInputs inputs =
+      config::load_run_inputs(testing_support::scenario_path("disturbance"), preset);
+  inputs.scenario.sensor_noise_scale = 0.0;
+  sim::ClosedLoop plain;
+  const sim::RunSummary without = testing_support::run_to_end(plain, inputs);
+  inputs.oracle_torque_feedforward = 1.0;
+  sim::ClosedLoop oracle;
+  // WHEN flown
+  const sim::RunSummary with = testing_support::run_to_end(oracle, inputs);
+  ASSERT_EQ(without.status, "completed") << without.divergence_reason;
+  ASSERT_EQ(with.status, "completed") << with.divergence_reason;
+  // THEN every axis deviates less at its torque (a wrong sign or axis would make it worse)
+  for (std::size_t c = 0; c < 3; ++c) {
+    SCOPED_TRACE(scenario::kChannelNames[c]);
+    ASSERT_EQ(with.channels[c].disturbances.size(), 1u);
+    EXPECT_LT(with.channels[c].disturbances[0].peak_deviation_deg,
+              without.channels[c].disturbances[0].peak_deviation_deg);
+    EXPECT_LT(with.channels[c].disturbances[0].iae_deg_s,
+              without.channels[c].disturbances[0].iae_deg_s);
+  }
+  // AND where the PID's own rejection is slow (yaw), knowing the torque removes most of it
+  EXPECT_LT(with.channels[2].disturbances[0].iae_deg_s,
+            0.25 * without.channels[2].disturbances[0].iae_deg_s);
+}
+
 }  // namespace
 }  // namespace heli

@@ -30,6 +30,7 @@ void ClosedLoop::configure(const run::RunInputs& inputs) {
   controller_.configure(inputs_, timing_);
   sensors_.configure(inputs_, timing_);
   references_.configure(inputs_, timing_, plant_.trim().attitude);
+  oracle_moment_inverse_ = controller_.nominal_model().control_moment_nm_per_rad.inverse();
   command_ = plant_.trim().command;
   step_ = 0;
   status_ = RunStatus::kRunning;
@@ -49,6 +50,18 @@ void ClosedLoop::diverge(const char* reason) noexcept {
   divergence_reason_ = reason;  // capacity reserved in configure()
 }
 
+model::ActuatorCommand ClosedLoop::with_oracle(const model::ActuatorCommand& u) const noexcept {
+  if (inputs_.oracle_torque_feedforward == 0.0) return u;
+  // Inputs [pedal, lon, lat] whose moment cancels the torque: B du = -fraction tau.
+  const math::Vec3 du = oracle_moment_inverse_ *
+                        (-inputs_.oracle_torque_feedforward * plant_.environment().torque_body_nm);
+  model::ActuatorCommand out = u;
+  out.pedal_rad += du(0);
+  out.lon_cyclic_rad += du(1);
+  out.lat_cyclic_rad += du(2);
+  return out;
+}
+
 bool ClosedLoop::step() noexcept {
   if (status_ != RunStatus::kRunning) return false;
   if (step_ >= timing_.total_steps) {
@@ -61,7 +74,7 @@ bool ClosedLoop::step() noexcept {
   if (controller_.step(step_, reference, sample)) command_ = controller_.command();
   if (timing_.record_step(step_)) record(reference);
 
-  const char* why = plant_.step(command_);
+  const char* why = plant_.step(with_oracle(command_));
   ++step_;
   if (why != nullptr) {
     diverge(why);

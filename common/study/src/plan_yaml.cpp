@@ -23,13 +23,14 @@ struct ChangeRange {
 };
 // Bounds keep every cell physical: noise from none to 10x, a delay up to 100 ms, true inertia
 // and mass from a third to three times the design values, cyclic travel from 5 % to 100 %.
-constexpr std::array<ChangeRange, 6> kChanges{{
+constexpr std::array<ChangeRange, 7> kChanges{{
     {Change::kNoiseScale, 0.0, 10.0},
     {Change::kSensorDelayMs, 0.0, 100.0},
     {Change::kInertiaScale, 0.3, 3.0},
     {Change::kMassScale, 0.3, 3.0},
     {Change::kCyclicTravel, 0.05, 1.0},
     {Change::kRandomMismatch, 0.0, 0.7},
+    {Change::kOracleFeedforward, 0.0, 1.0},
 }};
 
 // The preset file's leading '#' lines, without the '# ': its own account of how it was tuned.
@@ -160,8 +161,8 @@ void parse_cell(const config::YamlNode& n, std::size_t i, const fs::path& dir,
 void parse_targets(const config::YamlNode& root, const std::vector<std::string>& labels,
                    const std::set<std::string>& names, StudyPlan& plan) {
   const config::YamlNode t = root.child("targets");
-  t.expect_only(
-      {"tracking_cell", "disturbance_cell", "robustness_group", "adrc", "pid", "min_iae_ratio"});
+  t.expect_only({"tracking_cell", "disturbance_cell", "robustness_group", "adrc", "pid",
+                 "min_iae_ratio", "oracle_cell"});
   auto cell_name = [&](const char* key) {
     const std::string v = t.string(key);
     if (names.count(v) == 0) t.fail(key, "got '" + v + "', accepted: the name of a cell");
@@ -187,15 +188,25 @@ void parse_targets(const config::YamlNode& root, const std::vector<std::string>&
   plan.targets.adrc = label("adrc");
   plan.targets.pid = label("pid");
   plan.targets.min_iae_ratio = t.number_in_or("min_iae_ratio", 1.0, 100.0, 2.0);
+  if (t.has("oracle_cell")) {
+    plan.targets.oracle_cell = cell_name("oracle_cell");
+    const auto cell = std::find_if(plan.cells.begin(), plan.cells.end(), [&](const Cell& c) {
+      return c.name == plan.targets.oracle_cell;
+    });
+    if (cell->change != Change::kOracleFeedforward) {
+      t.fail("oracle_cell", "got '" + plan.targets.oracle_cell +
+                                "', accepted: the name of a cell with change: oracle_feedforward");
+    }
+  }
   // A verdict needs both controllers in every cell it is judged on: 0 runs of 0 is no result.
   for (const char* key : {"adrc", "pid"}) {
     const std::string& who = std::string(key) == "adrc" ? plan.targets.adrc : plan.targets.pid;
     const std::size_t c =
         static_cast<std::size_t>(std::find(labels.begin(), labels.end(), who) - labels.begin());
     for (const Cell& cell : plan.cells) {
-      const bool judged = cell.name == plan.targets.tracking_cell ||
-                          cell.name == plan.targets.disturbance_cell ||
-                          cell.group == plan.targets.robustness_group;
+      const bool judged =
+          cell.name == plan.targets.tracking_cell || cell.name == plan.targets.disturbance_cell ||
+          cell.name == plan.targets.oracle_cell || cell.group == plan.targets.robustness_group;
       if (judged && !cell.flown_by[c]) {
         t.fail(key, "'" + who + "' does not fly cell '" + cell.name +
                         "', accepted: a controller that flies the targets' cells");

@@ -108,6 +108,9 @@ run::RunInputs prepare(const StudyPlan& plan, std::size_t controller, std::size_
     case Change::kNoiseScale:
       sc.sensor_noise_scale *= c.value;
       break;
+    case Change::kOracleFeedforward:
+      in.oracle_torque_feedforward = c.value;
+      break;
     case Change::kSensorDelayMs:
       in.sensors.gyro.delay_s += c.value * kMsToS;
       in.sensors.attitude.delay_s += c.value * kMsToS;

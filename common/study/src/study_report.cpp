@@ -148,17 +148,32 @@ void targets_section(std::ostream& md, const StudyPlan& plan, const StudyStats& 
   md << '\n';
 
   const std::size_t kd = cell_index(plan, t.disturbance_cell);
+  const bool oracle = !t.oracle_cell.empty();
+  const std::size_t ko = oracle ? cell_index(plan, t.oracle_cell) : kd;
   md << "### Body-torque step: integrated absolute error, `" << t.pid << "` / `" << t.adrc
-     << "` (target: >= " << fmt("%g", t.min_iae_ratio) << ")\n\n"
-     << "| channel | " << t.pid << " IAE [deg·s] | " << t.adrc
-     << " IAE [deg·s] | ratio | target |\n|---|---|---|---|---|\n";
+     << "` (target: >= " << fmt("%g", t.min_iae_ratio) << ")\n\n";
+  if (oracle) {
+    md << "The oracle column is `" << t.adrc << "` in cell `" << t.oracle_cell
+       << "`: the same torque steps with the inputs that cancel the torque added to the command "
+          "from its onset, through the same servo, rotor and actuator limits. No controller that "
+          "learns of the torque from its sensors can start cancelling it earlier, so this is the "
+          "anchor for what the actuator path allows.\n\n";
+  }
+  md << "| channel | " << t.pid << " IAE [deg·s] | " << t.adrc << " IAE [deg·s] | ratio | target |"
+     << (oracle ? " oracle IAE [deg·s] | " + t.adrc + " / oracle |" : std::string()) << "\n"
+     << "|---|---|---|---|---|" << (oracle ? "---|---|" : "") << "\n";
   for (std::size_t ch = 0; ch < 3; ++ch) {
     const Stats& sp = stats[p][kd].metric[ch][kDistIaeDegS];
     const Stats& sa = stats[a][kd].metric[ch][kDistIaeDegS];
     const double ratio = sp.mean / sa.mean;
     md << "| " << scenario::kChannelNames[ch] << " | " << format_stats(sp) << " | "
        << format_stats(sa) << " | " << fmt("%.3g", ratio) << " | "
-       << (std::isfinite(ratio) && ratio >= t.min_iae_ratio ? "met" : "**not met**") << " |\n";
+       << (std::isfinite(ratio) && ratio >= t.min_iae_ratio ? "met" : "**not met**") << " |";
+    if (oracle) {
+      const Stats& so = stats[a][ko].metric[ch][kDistIaeDegS];
+      md << ' ' << format_stats(so) << " | " << fmt("%.3g", sa.mean / so.mean) << " |";
+    }
+    md << '\n';
   }
   md << '\n';
 

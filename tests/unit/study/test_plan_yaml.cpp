@@ -74,13 +74,36 @@ TEST(PlanYaml, GivenShippedDefaultStudy_WhenLoaded_ThenEveryIssueScenarioIsThere
   const StudyPlan p = load_plan(kDeploy + "/study/default.yaml");
   std::vector<Change> seen;
   for (const Cell& c : p.cells) seen.push_back(c.change);
-  for (Change c : {Change::kNoiseScale, Change::kSensorDelayMs, Change::kInertiaScale,
-                   Change::kMassScale, Change::kCyclicTravel, Change::kRandomMismatch}) {
+  for (Change c :
+       {Change::kNoiseScale, Change::kSensorDelayMs, Change::kInertiaScale, Change::kMassScale,
+        Change::kCyclicTravel, Change::kRandomMismatch, Change::kOracleFeedforward}) {
     EXPECT_NE(std::find(seen.begin(), seen.end(), c), seen.end()) << to_string(c);
   }
   EXPECT_GE(p.runs_per_cell, 50);
   EXPECT_EQ(p.targets.adrc, "tuned");
   EXPECT_EQ(p.targets.pid, "pid");
+  EXPECT_EQ(p.targets.oracle_cell, "torque_oracle");
+}
+
+TEST(PlanYaml, GivenOracleCell_WhenLoaded_ThenTargetSetOrRefusedUnlessItFliesTheOracle) {
+  // GIVEN the valid file with a cell flying the oracle and that cell as oracle_cell
+  std::string t = valid_text();
+  t.replace(t.find("targets: {"), 10,
+            "  - {name: oracle, scenario: " + kDeploy +
+                "/scenarios/disturbance.yaml, change: oracle_feedforward, value: 1}\n"
+                "targets: {oracle_cell: oracle, ");
+  // WHEN loaded  THEN the cell carries the change and value, and the target names it
+  const StudyPlan p = load_plan(write_study("oracle.yaml", t));
+  ASSERT_EQ(p.cells.size(), 4u);
+  EXPECT_EQ(p.cells[3].change, Change::kOracleFeedforward);
+  EXPECT_DOUBLE_EQ(p.cells[3].value, 1.0);
+  EXPECT_EQ(p.targets.oracle_cell, "oracle");
+  // GIVEN oracle_cell naming a cell without the oracle  THEN refused, naming what is accepted
+  expect_error(std::string(t).replace(t.find("oracle_cell: oracle"), 19, "oracle_cell: base"),
+               {"oracle_cell", "'base'", "change: oracle_feedforward"});
+  // GIVEN a fraction outside 0..1  THEN refused
+  expect_error(std::string(t).replace(t.find("value: 1}"), 9, "value: 2}"),
+               {"value", "2", "0 to 1"});
 }
 
 TEST(PlanYaml, GivenBadFiles_WhenLoaded_ThenErrorNamesFieldValueAndAccepted) {

@@ -29,7 +29,7 @@ StudyPlan plan_of_two() {
   c.runs = 3;
   c.flown_by = {true, true};
   p.cells = {c};
-  p.targets = {"inertia_1.3", "inertia_1.3", "inertia", "adrc", "pid", 2.0};
+  p.targets = {"inertia_1.3", "inertia_1.3", "inertia", "adrc", "pid", 2.0, ""};
   return p;
 }
 

@@ -14,6 +14,13 @@ struct RunInputs {
   model::HelicopterParams nominal;  ///< the controller's own belief, before mismatch scaling
   sensors::SensorConfig sensors;
   control::ControllerParams controller;  ///< ADRC or baseline preset
+  /// Simulation only, an anchor for what disturbance rejection can reach: the closed loop adds
+  /// to the controller's command, at every plant step, the inputs that cancel this fraction of
+  /// the body-torque disturbance acting at that step, -B^-1 tau (B the nominal control moment
+  /// derivatives). It is an oracle that knows the torque from its onset; the cancellation still
+  /// goes through the servo, the rotor's flapping lag and the actuator limits, which is what
+  /// bounds it. 0 = off. The services never read it. [-]
+  double oracle_torque_feedforward{0.0};
 };
 
 }  // namespace heli::run

@@ -83,6 +83,8 @@ class ClosedLoop {
  private:
   void record(const math::Euler& reference) noexcept;
   void diverge(const char* reason) noexcept;
+  /// `u` plus the oracle's torque cancellation (RunInputs::oracle_torque_feedforward).
+  model::ActuatorCommand with_oracle(const model::ActuatorCommand& u) const noexcept;
 
   run::RunInputs inputs_;
   run::RunTiming timing_;
@@ -92,6 +94,7 @@ class ClosedLoop {
   run::ReferenceStage references_;
   math::Euler last_measured_{};
   model::ActuatorCommand command_{};
+  math::Mat3 oracle_moment_inverse_{math::Mat3::Identity()};  // B^-1 [rad per N·m]
   std::uint64_t step_{0};
   RunStatus status_{RunStatus::kNotStarted};
   std::string divergence_reason_;

@@ -31,14 +31,17 @@ enum class Change {
   /// each run draws the true inertia per axis in 1 +- value and the mass in
   /// 1 +- value * kMassToInertiaSpread (uniform) [-]
   kRandomMismatch,
+  /// value is the fraction of the body-torque disturbance the oracle cancels through the
+  /// actuators from its onset (run::RunInputs::oracle_torque_feedforward) [-]
+  kOracleFeedforward,
 };
 
 /// "none", "noise_scale", "sensor_delay_ms", "inertia_scale", "mass_scale",
-/// "cyclic_travel_scale", "random_mismatch"
+/// "cyclic_travel_scale", "random_mismatch", "oracle_feedforward"
 /// The names of the values (YAML, logs, CSV).
-inline constexpr auto kChangeNames =
-    util::enum_names<Change>("none", "noise_scale", "sensor_delay_ms", "inertia_scale",
-                             "mass_scale", "cyclic_travel_scale", "random_mismatch");
+inline constexpr auto kChangeNames = util::enum_names<Change>(
+    "none", "noise_scale", "sensor_delay_ms", "inertia_scale", "mass_scale", "cyclic_travel_scale",
+    "random_mismatch", "oracle_feedforward");
 const char* to_string(Change c) noexcept;
 
 /// Mass is drawn over 2/3 of the inertia spread: +-30 % inertia goes with +-20 % mass, the
@@ -75,6 +78,9 @@ struct Targets {
   std::string adrc;              ///< controller label of the ADRC judged
   std::string pid;               ///< controller label of the PID baseline
   double min_iae_ratio{2.0};     ///< PID IAE / ADRC IAE wanted [-]
+  /// Optional: a cell with the disturbance cell's torque steps flown with the oracle's
+  /// feed-forward (Change::kOracleFeedforward); the torque table then shows the oracle's IAE.
+  std::string oracle_cell;
 };
 
 struct StudyPlan {
