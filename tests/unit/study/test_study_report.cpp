@@ -118,5 +118,36 @@ TEST(StudyFiles, GivenHandRecords_WhenWritten_ThenRunsCsvAndReportHaveTheirParts
   }
 }
 
+TEST(StudyFiles, GivenOracleCell_WhenReportWritten_ThenTorqueTableHasTheOracleColumn) {
+  // GIVEN the hand plan with a second cell, the oracle's, where the adrc's IAE is 0.25 (its
+  //       torque-cell mean is 0.5)
+  StudyPlan plan = plan_of_two();
+  Cell oracle = plan.cells[0];
+  oracle.name = "oracle";
+  oracle.group = "disturbance";
+  oracle.change = Change::kOracleFeedforward;
+  oracle.value = 1.0;
+  plan.cells.push_back(oracle);
+  plan.targets.oracle_cell = "oracle";
+  std::vector<RunRecord> records = hand_records();
+  for (int run = 0; run < 3; ++run) {
+    RunRecord r = record(0, run, 0.25, 0.1);
+    r.spec.cell = 1;
+    records.push_back(r);
+  }
+  const StudyStats stats = aggregate(plan, records);
+  // WHEN the report is written
+  const std::string file = ::testing::TempDir() + "report_oracle.md";
+  write_report(file, plan, stats, StudyInfo{}, {});
+  std::stringstream md;
+  md << std::ifstream(file).rdbuf();
+  const std::string text = md.str();
+  // THEN the torque table carries the oracle's IAE and the adrc / oracle ratio (0.5 / 0.25)
+  for (const char* part : {"oracle IAE [deg·s] | adrc / oracle |",
+                           "| roll | 1.1 ± 0.14 | 0.5 ± 0.1 | 2.2 | met | 0.25 ± 0 | 2 |"}) {
+    EXPECT_NE(text.find(part), std::string::npos) << "missing: " << part << "\n" << text;
+  }
+}
+
 }  // namespace
 }  // namespace heli::study
