@@ -52,5 +52,30 @@ TEST(Ablation, GivenBestAngleOnlyEsoPreset_WhenTorqueStepsFlown_ThenThreeTimesTh
   }
 }
 
+TEST(Ablation, GivenTunedGainsWithoutDelayCompensation_WhenSensorsLate_ThenThreeTimesTheError) {
+  // GIVEN the disturbance scenario with 5 ms more delay on the gyro and the AHRS, flown by the
+  //       tuned preset and by the same gains without the delay compensation
+  auto late = [](const std::string& preset) {
+    run::RunInputs in =
+        config::load_run_inputs(testing_support::scenario_path("disturbance"), preset);
+    in.sensors.gyro.delay_s += 0.005;
+    in.sensors.attitude.delay_s += 0.005;
+    sim::ClosedLoop loop;
+    return testing_support::run_to_end(loop, in);
+  };
+  // WHEN both are flown
+  const sim::RunSummary without = late(ablation("no_delay_compensation"));
+  const sim::RunSummary tuned = late("");
+  // THEN on every axis the torque step's IAE without it is at least 3x (measured 6-13x)
+  ASSERT_EQ(tuned.status, "completed") << tuned.divergence_reason;
+  for (std::size_t c = 0; c < 3; ++c) {
+    SCOPED_TRACE(scenario::kChannelNames[c]);
+    ASSERT_EQ(without.channels[c].disturbances.size(), 1u);
+    ASSERT_EQ(tuned.channels[c].disturbances.size(), 1u);
+    EXPECT_GT(without.channels[c].disturbances[0].iae_deg_s,
+              3.0 * tuned.channels[c].disturbances[0].iae_deg_s);
+  }
+}
+
 }  // namespace
 }  // namespace heli

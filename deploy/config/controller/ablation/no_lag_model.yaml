@@ -9,6 +9,7 @@ roll:
   nlsef: {type: linear, kp: 346.3, kd: 9.06}  # [1/s^2], [1/s]; the rotor adds ~40 1/s of damping
   u_limit: 200                              # [rad/s^2]
   reference_feedforward: true
+  delay_compensation: true
   input_lag_s: 0.0                        # [s] rotor tau_e 0.1 + servo 0.025
 pitch:
   td: {r: 6}
@@ -16,6 +17,7 @@ pitch:
   nlsef: {type: linear, kp: 370.5, kd: 13.72}
   u_limit: 200
   reference_feedforward: true
+  delay_compensation: true
   input_lag_s: 0.0
 yaw:
   td: {r: 5}                                # a 30 deg step in 2 sqrt(0.52/5) = 0.65 s
@@ -23,4 +25,5 @@ yaw:
   nlsef: {type: linear, kp: 494.7, kd: 26.51}
   u_limit: 100
   reference_feedforward: true
+  delay_compensation: true
   input_lag_s: 0.0                        # [s] servo only: the tail rotor has no flapping lag
