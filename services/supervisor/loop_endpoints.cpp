@@ -66,4 +66,18 @@ std::string LoopEndpoints::second_writers() const {
   return runtime::describe_second_writers(single_writer_);
 }
 
+std::vector<std::string> LoopEndpoints::reader_figures() const {
+  const auto line = [this](LoopTopic t, const dds::ReaderCounters& c) {
+    return std::string(to_string(t)) + " reader: " + std::to_string(c.sample_lost.load()) +
+           " sample lost, " + std::to_string(c.sample_rejected.load()) +
+           " sample rejected (last reason " + std::to_string(c.sample_rejected_reason.load()) +
+           "), at most " + std::to_string(max_backlog_[static_cast<std::size_t>(t)]) +
+           " taken at once";
+  };
+  return {line(LoopTopic::kPlantState, plant_.counters()),
+          line(LoopTopic::kSensorSample, sensor_.counters()),
+          line(LoopTopic::kActuatorCommand, command_.counters()),
+          line(LoopTopic::kControllerTelemetry, telemetry_.counters())};
+}
+
 }  // namespace heli::supervisor

@@ -5,7 +5,9 @@
 // samples, commands) and only in realtime (lockstep is not paced): in 2.9 every sample of a
 // deadline-monitored endpoint wakes the participant's event thread twice (timer cancel +
 // restart, ~2 % of a core per 1 kHz endpoint). Only the plant state wakes the loop; the other
-// three are drained at each wake-up from their 64-deep histories.
+// three are drained from their 64-deep histories before each plant state taken.
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "heli/dds/endpoint.hpp"
 #include "heli/dds/participant.hpp"
 #include "heli/dds/wait_set.hpp"
+#include "heli/runtime/interleaved_drain.hpp"
 #include "heli/runtime/mode_follower.hpp"
 #include "heli/runtime/options.hpp"
 #include "heli/runtime/single_writer.hpp"
@@ -51,24 +54,27 @@ class LoopEndpoints {
   std::string second_writers() const;
 
   /// Records every pending sensor sample, command and telemetry sample into `r` (invalid ones
-  /// counted), then hands each plant state to `on_state(msg, valid)`: taking the plant state
-  /// publishes the next reference, which lets the loop run on.
+  /// counted), then hands each plant state to `on_state(msg, valid)`, recording again after
+  /// each: taking the plant state publishes the next reference, which lets the loop run on, so
+  /// under load the next plant state can be waiting before the loop here takes the next one
+  /// (runtime::drain_interleaved says why the recorded three are taken in between).
   template <typename OnState>
   void drain(Recorder& r, OnState&& on_state) {
-    while (sensor_.take_next(sensor_msg_)) {
-      dds::validate(sensor_msg_).ok() ? static_cast<void>(r.on_sensor(sensor_msg_))
-                                      : r.count_invalid(LoopTopic::kSensorSample);
-    }
-    while (command_.take_next(command_msg_)) {
-      dds::validate(command_msg_).ok() ? static_cast<void>(r.on_command(command_msg_))
-                                       : r.count_invalid(LoopTopic::kActuatorCommand);
-    }
-    while (telemetry_.take_next(telemetry_msg_)) {
-      dds::validate(telemetry_msg_).ok() ? static_cast<void>(r.on_telemetry(telemetry_msg_))
-                                         : r.count_invalid(LoopTopic::kControllerTelemetry);
-    }
-    while (plant_.take_next(plant_msg_)) on_state(plant_msg_, dds::validate(plant_msg_).ok());
+    const std::uint64_t states =
+        runtime::drain_interleaved([this, &r] { drain_recorded(r); },
+                                   [this, &on_state] {
+                                     if (!plant_.take_next(plant_msg_)) return false;
+                                     on_state(plant_msg_, dds::validate(plant_msg_).ok());
+                                     return true;
+                                   });
+    note_backlog(LoopTopic::kPlantState, states);
   }
+
+  /// One line per recorded topic: the reader's DDS sample-lost and sample-rejected totals and
+  /// the most samples taken at once (how close its history came to the profile's depth: a
+  /// KEEP_LAST history overwrites beyond it with neither status; plant state: the most taken
+  /// in one drain(), i.e. loop steps run meanwhile).
+  std::vector<std::string> reader_figures() const;
 
   ReferenceWriter& reference() noexcept { return reference_; }
   const PlantReader& plant() const noexcept { return plant_; }
@@ -76,12 +82,43 @@ class LoopEndpoints {
   const CommandReader& command() const noexcept { return command_; }
 
  private:
+  void drain_recorded(Recorder& r) {
+    std::uint64_t n = 0;
+    while (sensor_.take_next(sensor_msg_)) {
+      dds::validate(sensor_msg_).ok() ? static_cast<void>(r.on_sensor(sensor_msg_))
+                                      : r.count_invalid(LoopTopic::kSensorSample);
+      ++n;
+    }
+    note_backlog(LoopTopic::kSensorSample, n);
+    n = 0;
+    while (command_.take_next(command_msg_)) {
+      dds::validate(command_msg_).ok() ? static_cast<void>(r.on_command(command_msg_))
+                                       : r.count_invalid(LoopTopic::kActuatorCommand);
+      ++n;
+    }
+    note_backlog(LoopTopic::kActuatorCommand, n);
+    n = 0;
+    while (telemetry_.take_next(telemetry_msg_)) {
+      dds::validate(telemetry_msg_).ok() ? static_cast<void>(r.on_telemetry(telemetry_msg_))
+                                         : r.count_invalid(LoopTopic::kControllerTelemetry);
+      ++n;
+    }
+    note_backlog(LoopTopic::kControllerTelemetry, n);
+  }
+
+  /// Keeps the most samples of topic `t` taken in one pass (plant state: in one drain()).
+  void note_backlog(LoopTopic t, std::uint64_t n) noexcept {
+    std::uint64_t& m = max_backlog_[static_cast<std::size_t>(t)];
+    if (n > m) m = n;
+  }
+
   ReferenceWriter reference_;
   PlantReader plant_;
   SensorReader sensor_;
   CommandReader command_;
   TelemetryReader telemetry_;
   std::vector<runtime::SingleWriterTopic> single_writer_;
+  std::array<std::uint64_t, kLoopTopicCount> max_backlog_{};
   msg::PlantState plant_msg_{};
   msg::SensorSample sensor_msg_{};
   msg::ActuatorCommand command_msg_{};

@@ -405,6 +405,7 @@ int Supervisor::write_outputs() {
       "wall",
       rows, incomplete, end_step_, wall_time_s_);
   log_topic_figures(*log_, *recorder_);
+  for (const std::string& line : loop_->reader_figures()) log_->info("{}", line);
   try {
     nlohmann::json j = report::summary_to_json(summary);
     if (stopped) {

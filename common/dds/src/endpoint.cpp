@@ -30,7 +30,7 @@ fdds::StatusMask reader_mask() {
   fdds::StatusMask m = fdds::StatusMask::none();
   m << fdds::StatusMask::subscription_matched() << fdds::StatusMask::requested_deadline_missed()
     << fdds::StatusMask::liveliness_changed() << fdds::StatusMask::sample_lost()
-    << fdds::StatusMask::requested_incompatible_qos();
+    << fdds::StatusMask::sample_rejected() << fdds::StatusMask::requested_incompatible_qos();
   return m;
 }
 
@@ -93,6 +93,11 @@ void ReaderListener::on_liveliness_changed(fdds::DataReader*,
 
 void ReaderListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
   counters_.sample_lost.store(static_cast<std::uint64_t>(s.total_count));
+}
+
+void ReaderListener::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) {
+  counters_.sample_rejected.store(static_cast<std::uint64_t>(s.total_count));
+  counters_.sample_rejected_reason.store(static_cast<std::int32_t>(s.last_reason));
 }
 
 void ReaderListener::on_requested_incompatible_qos(fdds::DataReader*,

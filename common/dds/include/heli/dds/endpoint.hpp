@@ -39,8 +39,11 @@ struct ReaderCounters {
   std::atomic<std::uint64_t> liveliness_not_alive{0};  ///< [-] writer became not alive (changes)
   std::atomic<std::int32_t> alive_writers{0};          ///< [-] writers alive now
   std::atomic<std::uint64_t> sample_lost{0};           ///< [-] total, DDS status
-  std::atomic<std::uint64_t> incompatible_qos{0};      ///< [-] writers refused for QoS
-  std::atomic<std::int32_t> matched{0};                ///< [-] writers matched now
+  std::atomic<std::uint64_t> sample_rejected{0};       ///< [-] total, DDS status
+  /// SampleRejectedStatusKind of the last rejection (0 = none): which resource limit was hit.
+  std::atomic<std::int32_t> sample_rejected_reason{0};
+  std::atomic<std::uint64_t> incompatible_qos{0};  ///< [-] writers refused for QoS
+  std::atomic<std::int32_t> matched{0};            ///< [-] writers matched now
 
   /// GUIDs of the writers matched now, comma-separated (names a second writer on a topic that
   /// has one: a stale process or another run). Match events only, never the loop.
@@ -84,6 +87,8 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
                              const eprosima::fastdds::dds::LivelinessChangedStatus& s) override;
   void on_sample_lost(eprosima::fastdds::dds::DataReader* reader,
                       const eprosima::fastdds::dds::SampleLostStatus& s) override;
+  void on_sample_rejected(eprosima::fastdds::dds::DataReader* reader,
+                          const eprosima::fastdds::dds::SampleRejectedStatus& s) override;
   void on_requested_incompatible_qos(
       eprosima::fastdds::dds::DataReader* reader,
       const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override;
@@ -234,6 +239,7 @@ class Reader {
   }
   std::int32_t alive_writers() const noexcept { return core_.counters().alive_writers.load(); }
   std::uint64_t sample_lost() const noexcept { return core_.counters().sample_lost.load(); }
+  std::uint64_t sample_rejected() const noexcept { return core_.counters().sample_rejected.load(); }
   std::int32_t matched() const noexcept { return core_.counters().matched.load(); }
   const ReaderCounters& counters() const noexcept { return core_.counters(); }
   eprosima::fastdds::dds::DataReader* native() noexcept { return core_.native(); }
