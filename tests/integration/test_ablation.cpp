@@ -12,6 +12,18 @@ std::string ablation(const std::string& name) {
   return std::string(HELI_DEPLOY_DIR) + "/config/controller/ablation/" + name + ".yaml";
 }
 
+/// On every axis, the torque step's IAE of `worse` is more than `factor` times `better`'s.
+void expect_torque_iae_at_least(double factor, const sim::RunSummary& worse,
+                                const sim::RunSummary& better) {
+  for (std::size_t c = 0; c < 3; ++c) {
+    SCOPED_TRACE(scenario::kChannelNames[c]);
+    ASSERT_EQ(worse.channels[c].disturbances.size(), 1u);
+    ASSERT_EQ(better.channels[c].disturbances.size(), 1u);
+    EXPECT_GT(worse.channels[c].disturbances[0].iae_deg_s,
+              factor * better.channels[c].disturbances[0].iae_deg_s);
+  }
+}
+
 TEST(Ablation, GivenTunedGainsWithoutLagModel_WhenPaperFlown_ThenRollStepMissesItsTargets) {
   // GIVEN the tuned gains without the input-lag ESO and reference model, and the tuned preset
   // WHEN the paper scenario is flown with both
@@ -43,13 +55,7 @@ TEST(Ablation, GivenBestAngleOnlyEsoPreset_WhenTorqueStepsFlown_ThenThreeTimesTh
       testing_support::run_scenario("disturbance", ablation("angle_eso"));
   const sim::RunSummary tuned = testing_support::run_scenario("disturbance");
   // THEN on every axis the torque step's IAE is at least 3x the tuned preset's (measured 4-7x)
-  for (std::size_t c = 0; c < 3; ++c) {
-    SCOPED_TRACE(scenario::kChannelNames[c]);
-    ASSERT_EQ(angle_only.channels[c].disturbances.size(), 1u);
-    ASSERT_EQ(tuned.channels[c].disturbances.size(), 1u);
-    EXPECT_GT(angle_only.channels[c].disturbances[0].iae_deg_s,
-              3.0 * tuned.channels[c].disturbances[0].iae_deg_s);
-  }
+  expect_torque_iae_at_least(3.0, angle_only, tuned);
 }
 
 TEST(Ablation, GivenTunedGainsWithoutDelayCompensation_WhenSensorsLate_ThenThreeTimesTheError) {
@@ -68,13 +74,7 @@ TEST(Ablation, GivenTunedGainsWithoutDelayCompensation_WhenSensorsLate_ThenThree
   const sim::RunSummary tuned = late("");
   // THEN on every axis the torque step's IAE without it is at least 3x (measured 6-13x)
   ASSERT_EQ(tuned.status, "completed") << tuned.divergence_reason;
-  for (std::size_t c = 0; c < 3; ++c) {
-    SCOPED_TRACE(scenario::kChannelNames[c]);
-    ASSERT_EQ(without.channels[c].disturbances.size(), 1u);
-    ASSERT_EQ(tuned.channels[c].disturbances.size(), 1u);
-    EXPECT_GT(without.channels[c].disturbances[0].iae_deg_s,
-              3.0 * tuned.channels[c].disturbances[0].iae_deg_s);
-  }
+  expect_torque_iae_at_least(3.0, without, tuned);
 }
 
 }  // namespace
