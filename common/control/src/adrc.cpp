@@ -118,10 +118,10 @@ ControllerOutput ThreeChannelAdrc::update(const ControllerInput& in) noexcept {
   // The measured Euler-angle rates, eta' = W omega, for rate-aided ESOs.
   const Vec3 eta_dot = uses_rates_ ? Vec3(w * in.measured_rates_radps) : Vec3::Zero();
   // A rate-aided channel's observer lives on the gyro's time, the others on the attitude's.
-  const auto delay = [&](std::size_t i) -> std::int64_t {
-    if (!uses_age_) return 0;
-    const bool rate = channels_[i].params().eso.type == EsoType::kRateAided;
-    return delay_steps(rate ? in.rate_age_s : in.attitude_age_s, h);
+  const std::int64_t rate_delay = uses_age_ ? delay_steps(in.rate_age_s, h) : 0;
+  const std::int64_t attitude_delay = uses_age_ ? delay_steps(in.attitude_age_s, h) : 0;
+  const auto delay = [&](std::size_t i) {
+    return channels_[i].params().eso.type == EsoType::kRateAided ? rate_delay : attitude_delay;
   };
   const Vec3 u_channels(channels_[0].update(in.reference.roll_rad, in.measured.roll_rad, in.dt_s,
                                             eta_dot(0), delay(0)),

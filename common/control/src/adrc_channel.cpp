@@ -78,9 +78,6 @@ double AdrcChannel::acceleration_estimate() const noexcept {
 void AdrcChannel::observe_delayed(double measured, double measured_rate,
                                   std::int64_t delay_steps) noexcept {
   const std::int64_t d = std::clamp<std::int64_t>(delay_steps, 0, kMaxCompensatedDelaySteps);
-  const auto slot = [](std::int64_t j) {
-    return static_cast<std::size_t>(j % static_cast<std::int64_t>(kHistory));
-  };
   // The ring holds the inputs of steps step_ - kHistory + 1 .. step_ - 1; an ESO older than
   // that (a measurement held for longer) restarts its prediction from the oldest one kept.
   eso_step_ = std::max(eso_step_, step_ - static_cast<std::int64_t>(kHistory) + 1);
@@ -98,7 +95,7 @@ void AdrcChannel::observe_delayed(double measured, double measured_rate,
   // 1/b0 times amplified (a 10 Hz limit cycle at 5 ms of delay). Over the horizon the input acts
   // with the nominal model's gain instead (U is the acceleration G^-1 was built for: b = 1),
   // and z3 is moved by the (1 - b0) share of the input change since the measurement.
-  const double u_measured = u_hist_[slot(eso_step_ - 1 + static_cast<std::int64_t>(kHistory))];
+  const double u_measured = u_hist_[slot(eso_step_ - 1)];
   const double accel_measured = eso_.z3() + params_.eso.b0 * u_measured;
   z1_now_ = eso_.z1();
   z2_now_ = eso_.z2();
@@ -124,9 +121,8 @@ double AdrcChannel::update(double reference, double measured, double h_s, double
       u_seen = lagged_u_;
     }
     if (params_.delay_compensation) {
-      const auto j = static_cast<std::size_t>((step_ - 1) % static_cast<std::int64_t>(kHistory));
-      u_hist_[j] = u_seen;
-      h_hist_[j] = pending_h_s_;
+      u_hist_[slot(step_ - 1)] = u_seen;
+      h_hist_[slot(step_ - 1)] = pending_h_s_;
     } else {
       eso_.advance(pending_y_, measured, measured_rate, u_seen, pending_h_s_);
     }

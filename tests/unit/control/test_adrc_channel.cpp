@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "double_integrator.hpp"
 #include "heli/control/adrc_channel.hpp"
 #include "heli/control/presets.hpp"
 
@@ -16,15 +17,10 @@ namespace {
 constexpr double kH = 0.001;
 constexpr double kDisturbance = -4.0;  // [rad/s^2], unknown to the controller
 
-struct Plant {
-  double y{0.0};
-  double ydot{0.0};
-  void step(double u) {
-    const double a = u + kDisturbance;
-    y += kH * ydot + 0.5 * kH * kH * a;
-    ydot += kH * a;
-  }
-};
+// y'' = U + kDisturbance from rest at 0.
+testing::DoubleIntegrator make_plant() {
+  return {kH, kDisturbance, 0.0, 0.0};
+}
 
 struct StepResult {
   double y_final{0.0};
@@ -36,7 +32,7 @@ StepResult run_step(const ChannelParams& p, double step_rad) {
   AdrcChannel ch;
   ch.configure(p, kH);
   ch.reset(0.0);
-  Plant plant;
+  testing::DoubleIntegrator plant = make_plant();
   StepResult out;
   for (int k = 0; k < 4000; ++k) {
     plant.step(ch.update(step_rad, plant.y, kH));
@@ -75,7 +71,7 @@ TEST(AdrcChannel, GivenPaperChannel_WhenStepped_ThenStaysBoundedButDoesNotSettle
   AdrcChannel ch;
   ch.configure(paper_preset(kH).roll, kH);
   ch.reset(0.0);
-  Plant plant;
+  testing::DoubleIntegrator plant = make_plant();
   double late_err = 0.0;
   // WHEN the reference steps to 0.2 rad for 4 s
   for (int k = 0; k < 4000; ++k) {
@@ -96,7 +92,7 @@ double run_saturated(bool report_applied, double* z3_err_during_sat) {
   AdrcChannel ch;
   ch.configure(linear_channel(kH, 8.0, 60.0, 1000.0, 200.0, true), kH);
   ch.reset(0.0);
-  Plant plant;
+  testing::DoubleIntegrator plant = make_plant();
   double y_max = 0.0;
   *z3_err_during_sat = 0.0;
   for (int k = 0; k < 6000; ++k) {
@@ -351,7 +347,7 @@ DelayedRun run_delayed(const ChannelParams& p, bool tell_age) {
   AdrcChannel ch;
   ch.configure(p, kH);
   ch.reset(0.0);
-  Plant plant;
+  testing::DoubleIntegrator plant = make_plant();
   std::deque<double> line(kDelaySteps, 0.0);  // measurements in flight, oldest first
   DelayedRun out;
   for (int k = 0; k < 4000; ++k) {
@@ -437,7 +433,7 @@ TEST(AdrcChannel, GivenDelayCompensationAndAgeZero_WhenRun_ThenSameOutputsAsWith
   b.configure(q, kH);
   a.reset(0.0);
   b.reset(0.0);
-  Plant plant;
+  testing::DoubleIntegrator plant = make_plant();
   // WHEN both run the same step, told the measurements are 0 steps old
   for (int k = 0; k < 2000; ++k) {
     const double ua = a.update(0.2, plant.y, kH, plant.ydot, 0);

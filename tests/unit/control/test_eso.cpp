@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "double_integrator.hpp"
 #include "heli/control/eso.hpp"
 #include "heli/control/presets.hpp"
 
@@ -23,22 +24,16 @@ struct EsoRun {
   double final_z3{0.0};
 };
 
-// y'' = kDisturbance + u, advanced exactly over one step kH (zero-order hold on u).
-struct DoubleIntegrator {
-  double y{0.1};
-  double ydot{0.0};
-  void step(double u) {
-    const double a = kDisturbance + u;
-    y += kH * ydot + 0.5 * kH * kH * a;
-    ydot += kH * a;
-  }
-};
+// y'' = kDisturbance + u from y = 0.1 at rest.
+testing::DoubleIntegrator make_plant() {
+  return {kH, kDisturbance, 0.1, 0.0};
+}
 
 // Simulates y'' = w + u with u(t) = sin(2t) (known to the observer), exact zero-order hold.
 EsoRun run_eso(const EsoParams& p, double t_end_s) {
   ExtendedStateObserver eso;
   eso.configure(p);
-  DoubleIntegrator plant;
+  testing::DoubleIntegrator plant = make_plant();
   eso.reset(0.0);  // start with a 0.1 error in z1
   EsoRun out;
   const int n = static_cast<int>(std::lround(t_end_s / kH));
@@ -136,7 +131,7 @@ TEST(ExtendedStateObserver, GivenCurrentForm_WhenObservingDoubleIntegrator_ThenC
   validate(p, kH);
   ExtendedStateObserver eso;
   eso.configure(p);
-  DoubleIntegrator plant;
+  testing::DoubleIntegrator plant = make_plant();
   eso.reset(0.0);
   // WHEN it observes y'' = 3 + sin(2t) for 2 s, each step corrected with the new y
   double max_err_late = 0.0;
@@ -194,7 +189,7 @@ TEST(ExtendedStateObserver, GivenRateAided_WhenObservingDoubleIntegrator_ThenZ3I
   validate(p, kH);
   ExtendedStateObserver eso;
   eso.configure(p);
-  DoubleIntegrator plant;
+  testing::DoubleIntegrator plant = make_plant();
   eso.reset(0.0);
   // WHEN it observes y'' = 3 + sin(2t), angle and rate measured, for 2 s
   for (int k = 0; k < 2000; ++k) {

@@ -98,6 +98,11 @@ class AdrcChannel {
 
   // Inputs the ESO saw (lagged U) and their steps, by controller step modulo the ring size.
   static constexpr std::size_t kHistory = static_cast<std::size_t>(kMaxCompensatedDelaySteps) + 1U;
+  /// The ring slot of controller step `step` (steps before the first map to unwritten slots).
+  static std::size_t slot(std::int64_t step) noexcept {
+    const auto n = static_cast<std::int64_t>(kHistory);
+    return static_cast<std::size_t>(((step % n) + n) % n);
+  }
 
   ChannelParams params_{};
   TrackingDifferentiator td_{};
