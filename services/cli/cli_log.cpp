@@ -22,4 +22,13 @@ std::shared_ptr<spdlog::logger> make_cli_logger(const std::string& name,
   return log;
 }
 
+std::shared_ptr<spdlog::logger> file_only(const spdlog::logger& log) {
+  const std::vector<spdlog::sink_ptr>& sinks = log.sinks();
+  // make_cli_logger puts the terminal first.
+  auto out = std::make_shared<spdlog::logger>(log.name(), sinks.begin() + 1, sinks.end());
+  out->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  out->set_level(log.level());
+  return out;
+}
+
 }  // namespace heli::tools

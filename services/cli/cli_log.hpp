@@ -11,6 +11,10 @@ namespace heli::tools {
 std::shared_ptr<spdlog::logger> make_cli_logger(const std::string& name,
                                                 const std::string& log_file, bool quiet);
 
+/// A logger of make_cli_logger's without its terminal: for lines the log file keeps and the
+/// terminal shows in another form (heli-sim's results table).
+std::shared_ptr<spdlog::logger> file_only(const spdlog::logger& log);
+
 /// One log line per criterion of a run (sim::RunSummary::criteria): its value and pass (info)
 /// or FAIL (warning), as heli-sim and heli-supervisor both report them.
 template <typename Criteria>

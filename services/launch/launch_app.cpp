@@ -22,6 +22,7 @@
 
 #include "heli/probe/loop_probe.hpp"
 #include "heli/report/out_dir.hpp"
+#include "heli/report/results_table.hpp"
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/process.hpp"
 #include "heli/runtime/security_material.hpp"
@@ -385,6 +386,9 @@ int run_launch(const LaunchOptions& o) {
         out.string(), code);
   } else {
     log->info("results in {}/ ({}, <service>.log); exit code {}", out.string(), results, code);
+    if (runtime::parse_log_level(o.common.log_level) <= spdlog::level::info) {
+      std::printf("\n%s", report::results_table_of(out.string()).c_str());
+    }
   }
   return code;
 }

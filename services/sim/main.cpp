@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "heli/config/yaml_reader.hpp"
 #include "heli/report/out_dir.hpp"
 #include "heli/report/report.hpp"
+#include "heli/report/results_table.hpp"
 #include "heli/report/stream.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "heli/sim/summary.hpp"
@@ -212,12 +214,18 @@ int main(int argc, char** argv) {
     log->error("{}", e.what());
     return heli::kExitOutput;
   }
-  log_results(*log, summary);
+  // On the terminal the results table says it all, once; the log file keeps the lines.
+  const std::shared_ptr<spdlog::logger> results_log = o.quiet ? log : heli::tools::file_only(*log);
+  log_results(*results_log, summary);
   if (!o.no_plots) {
     std::string err;
     if (heli::report::write_plots(out.string(), err) != 0) log->warn("plots not written: {}", err);
   }
-  log->info("results in {}/ ({}, {})", out.string(),
-            heli::report::existing_files(out.string(), heli::report::run_result_files()), kLogFile);
+  results_log->info("results in {}/ ({}, {})", out.string(),
+                    heli::report::existing_files(out.string(), heli::report::run_result_files()),
+                    kLogFile);
+  if (!o.quiet) {
+    std::printf("\n%s", heli::report::results_table_of(out.string()).c_str());
+  }
   return summary.pass ? heli::kExitOk : heli::kExitFailsafe;
 }
