@@ -69,6 +69,15 @@ endif()
 add_subdirectory(common)
 add_subdirectory(services)
 
+# heli_apps: what ./deploy/run.sh builds, the programs a run needs and nothing else (the tests
+# and benchmarks are built by ./tests/run.sh or by name: `cmake --build build --target heli-bench`).
+add_custom_target(heli_apps)
+add_dependencies(heli_apps heli-sim)
+if(HELI_BUILD_SERVICES)
+  add_dependencies(heli_apps heli-plant heli-plant-linear heli-sensors heli-controller
+                   heli-supervisor heli-launch heli_security_material)
+endif()
+
 if(HELI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

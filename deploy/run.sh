@@ -1,32 +1,75 @@
 #!/usr/bin/env bash
-# The main job: build, then fly the paper's attitude test (paper section 4) with the tuned ADRC
-# preset as four DDS processes (plant, sensors, controller, supervisor) in lockstep on this
-# host, through heli-launch.
-# Usage: ./deploy/run.sh [SCENARIO.yaml [OUT_DIR]] [-- extra heli-launch args]
-#   HELI_RUN=sim ./deploy/run.sh ...   the same run in one process (heli-sim)
+# The main job: build what a run needs, then fly the paper's attitude test (paper section 4)
+# with the tuned ADRC preset as four DDS processes (plant, sensors, controller, supervisor) in
+# lockstep on this host, through heli-launch. Ends with the results table.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh"
 
-scenario="${1:-$HELI_ROOT/deploy/scenarios/paper.yaml}"
-out="${2:-$HELI_ROOT/build/runs/$(basename "${scenario%.yaml}")}"
-shift $(( $# > 2 ? 2 : $# ))
-[ "${1:-}" = "--" ] && shift
+usage() {
+  cat <<EOF
+Usage: ./deploy/run.sh [SCENARIO.yaml [OUT_DIR]] [-- extra arguments for heli-launch or heli-sim]
 
-heli_ensure_packages
-heli_build "$HELI_ROOT/build" -DCMAKE_BUILD_TYPE=Release
-rc=0
-if [ "${HELI_RUN:-launch}" = "sim" ] || [ ! -x "$HELI_ROOT/build/bin/heli-launch" ]; then
-  heli_log "running $scenario in one process (heli-sim)"
-  "$HELI_ROOT/build/bin/heli-sim" --scenario "$scenario" --out "$out" "$@" || rc=$?
-else
-  heli_log "running $scenario as four processes, lockstep (heli-launch)"
-  "$HELI_ROOT/build/bin/heli-launch" --scenario "$scenario" --out "$out" --mode lockstep "$@" ||
-    rc=$?
+Installs the Debian packages the build lacks (as root; otherwise prints the apt-get line),
+builds the programs a run needs into build/ (incremental; the tests and benchmarks are built by
+./tests/run.sh), flies SCENARIO and prints a table of the results: per channel overshoot,
+settling time, steady-state error and ESO error with each of the scenario's criteria, the
+verdict, how the run ended and where its files are.
+
+  SCENARIO.yaml  default deploy/scenarios/paper.yaml (the paper's steps, one channel at a
+                 time); others in deploy/scenarios/ (disturbance, coupled, doublets, sweep, ...)
+  OUT_DIR        default build/runs/<scenario name>/: summary.json, timeseries.csv, plots, logs
+  -- ARGS        passed on, e.g. -- --preset paper, -- --mode realtime, -- --sensor-seed 7
+                 (build/bin/heli-launch --help, build/bin/heli-sim --help)
+
+Environment:
+  HELI_RUN=sim        fly in one process (heli-sim) instead of four DDS processes
+                      (launch, the default)
+  HELI_BUILD_DIR=DIR  build folder (default build/); an existing one keeps its settings
+
+The build's whole output is in BUILD_DIR/build.log. Exit code: the run's (0 completed and met
+every criterion, 1 bad input, 3 diverged, failed safe or missed a criterion, 4 results could not
+be written); 1 when the build fails.
+EOF
+}
+
+fail() {
+  echo "deploy/run.sh: $*" >&2
+  exit 1
+}
+
+positional=()
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do
+  case "$1" in
+    -h | --help)
+      usage
+      exit 0
+      ;;
+    -*) fail "unknown option '$1' (accepted: --help; SCENARIO.yaml [OUT_DIR] [-- ARGS])" ;;
+  esac
+  positional+=("$1")
+  shift
+done
+[ "${1:-}" = "--" ] && shift
+if [ ${#positional[@]} -gt 2 ]; then
+  fail "'${positional[2]}': at most SCENARIO.yaml and OUT_DIR before '--' (see --help)"
 fi
-echo
-echo "Results: $out"
-echo "  summary.json    per-channel tracking metrics (deg, s)"
-echo "  timeseries.csv  the recorded signals (SI units in the column names)"
-echo "  *.png           tracking, actuators, ESO estimates"
-echo "  *.log           what each process did"
+scenario="${positional[0]:-$HELI_ROOT/deploy/scenarios/paper.yaml}"
+[ -f "$scenario" ] || fail "SCENARIO '$scenario' is not a file (accepted: a scenario YAML, e.g. deploy/scenarios/paper.yaml)"
+out="${positional[1]:-$HELI_ROOT/build/runs/$(basename "${scenario%.yaml}")}"
+case "${HELI_RUN:=launch}" in
+  launch | sim) ;;
+  *) fail "HELI_RUN='$HELI_RUN' (accepted: launch, the default: four processes; sim: one process)" ;;
+esac
+
+build="${HELI_BUILD_DIR:-$HELI_ROOT/build}"
+heli_ensure_packages
+heli_build "$build" heli_apps -DCMAKE_BUILD_TYPE=Release
+rc=0
+if [ "$HELI_RUN" = "sim" ] || [ ! -x "$build/bin/heli-launch" ]; then
+  heli_log "flying $scenario in one process (heli-sim)"
+  "$build/bin/heli-sim" --scenario "$scenario" --out "$out" "$@" || rc=$?
+else
+  heli_log "flying $scenario as four processes, lockstep (heli-launch)"
+  "$build/bin/heli-launch" --scenario "$scenario" --out "$out" --mode lockstep "$@" || rc=$?
+fi
 exit $rc

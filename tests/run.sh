@@ -28,13 +28,8 @@ if [ "${1:-}" = "--fuzz" ]; then
   HELI_PACKAGES+=(clang libclang-rt-14-dev)
   heli_ensure_packages
   dir="$HELI_ROOT/build/fuzz"
-  if [ ! -f "$dir/CMakeCache.txt" ]; then
-    heli_log "configuring $dir"
-    cmake -S "$HELI_ROOT" -B "$dir" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DHELI_FUZZ=ON \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELI_BUILD_TESTS=OFF -DHELI_BUILD_BENCHMARKS=OFF >/dev/null
-  fi
-  heli_log "building the fuzzers in $dir"
-  cmake --build "$dir" --target heli_fuzzers -j "$(nproc)"
+  heli_build "$dir" heli_fuzzers -DCMAKE_CXX_COMPILER=clang++ -DHELI_FUZZ=ON \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELI_BUILD_TESTS=OFF -DHELI_BUILD_BENCHMARKS=OFF
   heli_log "fuzzing $2 s per target in $dir (crashes: $dir/tests/fuzz/crashes/)"
   cd "$dir"
   HELI_FUZZ_SECONDS="$2" ctest -L fuzz --output-on-failure -j "$(nproc)" "${@:3}"
@@ -43,7 +38,7 @@ fi
 
 HELI_PACKAGES+=("${HELI_TEST_PACKAGES[@]}")
 heli_ensure_packages
-heli_build "$dir" "${cmake_args[@]}"
+heli_build "$dir" all "${cmake_args[@]}"
 heli_log "running tests in $dir"
 cd "$dir"
 ctest --output-on-failure --timeout 900 -j "$(nproc)" "$@"

@@ -47,16 +47,82 @@ heli_ensure_packages() {
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-# heli_build BUILD_DIR [extra cmake args...]
-heli_build() {
-  local dir="$1"
-  shift
-  if [ ! -f "$dir/CMakeCache.txt" ]; then
-    heli_log "configuring $dir"
-    cmake -S "$HELI_ROOT" -B "$dir" -G Ninja "$@" >/dev/null
-  elif [ $# -gt 0 ]; then
-    cmake -S "$HELI_ROOT" -B "$dir" "$@" >/dev/null
+# heli_progress LOG: reads the build's output, appends it to LOG and shows its progress on
+# stderr: one line rewritten in place on a terminal, a line per tenth of the steps otherwise.
+heli_progress() {
+  local log="$1" line n m total=0 tenth last=-1 width=80 fd
+  exec {fd}>>"$log"
+  if [ -t 2 ]; then
+    width=$(tput cols 2>/dev/null || echo 80)
   fi
-  heli_log "building $dir"
-  cmake --build "$dir" -j "$(nproc)"
+  while IFS= read -r line; do
+    printf '%s\n' "$line" >&"$fd"
+    [[ "$line" =~ ^\[([0-9]+)/([0-9]+)\]\ (.*)$ ]] || continue
+    n=${BASH_REMATCH[1]}
+    m=${BASH_REMATCH[2]}
+    [ "$n" -gt 0 ] || continue
+    if [ -t 2 ]; then
+      line=$(printf '  [%d/%d] %s' "$n" "$m" "${BASH_REMATCH[3]}")
+      printf '\r\033[K%s' "${line:0:$((width - 1))}" >&2
+    else
+      if [ "$m" -ne "$total" ]; then
+        total=$m  # ninja restarted (cmake re-ran): count again
+        last=-1
+      fi
+      tenth=$((n * 10 / m))
+      if [ "$tenth" -gt "$last" ]; then
+        last=$tenth
+        printf '  [%d/%d] %d %%\n' "$n" "$m" $((n * 100 / m)) >&2
+      fi
+    fi
+  done
+  if [ -t 2 ]; then printf '\r\033[K' >&2; fi
+  exec {fd}>&-
+}
+
+# heli_build_failed LOG WHAT: the first error in LOG and its last lines, then exit 1.
+heli_build_failed() {
+  local log="$1" what="$2" first
+  echo "$what failed. The whole output: $log" >&2
+  if [ "$(wc -l <"$log")" -le 40 ]; then
+    cat "$log" >&2
+    exit 1
+  fi
+  first=$(grep -n -m1 -iE '(^|[^a-z_])error([: ]|$)' "$log" | cut -d: -f1 || true)
+  if [ -z "$first" ]; then
+    first=$(grep -n -m1 'FAILED:' "$log" | cut -d: -f1 || true)
+  fi
+  if [ -n "$first" ]; then
+    echo "--- the first error (line $first of $log) ---" >&2
+    sed -n "${first},$((first + 14))p" "$log" >&2
+  fi
+  echo "--- the last 20 lines of $log ---" >&2
+  tail -n 20 "$log" >&2
+  exit 1
+}
+
+# heli_build BUILD_DIR TARGET [cmake args for the first configure...]: configures BUILD_DIR if it
+# is not yet (an existing one keeps its settings), then builds TARGET (all: everything). Quiet:
+# everything cmake, ninja, the compiler and fastddsgen print goes to BUILD_DIR/build.log.
+heli_build() {
+  local dir="$1" target="$2"
+  shift 2
+  mkdir -p "$dir"
+  local log="$dir/build.log"
+  : >"$log"
+  if [ ! -f "$dir/CMakeCache.txt" ] || [ ! -f "$dir/build.ninja" ]; then
+    heli_log "configuring $dir"
+    if ! cmake -S "$HELI_ROOT" -B "$dir" -G Ninja "$@" >>"$log" 2>&1; then
+      heli_build_failed "$log" "configuring $dir"
+    fi
+  fi
+  heli_log "building $target in $dir (output in $log)"
+  local rc=0
+  {
+    cmake --build "$dir" --target "$target" -j "$(nproc)" 2>&1 | heli_progress "$log"
+    rc=${PIPESTATUS[0]}
+  } || true
+  if [ "$rc" -ne 0 ]; then
+    heli_build_failed "$log" "building $target"
+  fi
 }

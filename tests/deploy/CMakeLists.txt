@@ -5,6 +5,15 @@ add_test(NAME deploy.compose_config
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compose_config_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(deploy.compose_config PROPERTIES TIMEOUT 120 LABELS "deploy.compose_config")
 
+# deploy.run: ./deploy/run.sh on this build folder: its output ends with the results table, the
+# table equals summary.json, the exit code is the run's; --help and refused arguments. Under a
+# sanitizer too (HELI_BUILD_DIR is this build's folder).
+add_test(NAME deploy.run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_table_test.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/deploy.run)
+set_tests_properties(deploy.run PROPERTIES TIMEOUT 600 LABELS "deploy.run")
+heli_dds_sanitizer_env(deploy.run)
+
 # heli_engine_test(<name> <script> <timeout [s]>): a deploy test that runs the services for real
 # (root: containers, network namespaces) with this build's binaries, in ${CMAKE_BINARY_DIR}/<name>.
 # Release suite only: a sanitizer build's binaries would need their runtime libraries in the
