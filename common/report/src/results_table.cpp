@@ -211,10 +211,14 @@ std::string verdict_lines(const json& summary) {
     ++total;
     if (flag(c, "pass")) continue;
     const std::string metric = text(c, "metric", "?");
-    std::string line = "  " + text(c, "channel", "?") + " " + metric + " ";
-    line +=
-        has_number(c, "value") ? number(num(c, "value"), table_decimals(metric)) : missing_value(c);
-    line += " > " + limit(num(c, "max"));
+    std::string line = "  " + text(c, "channel", "?") + " " + metric;
+    if (has_number(c, "value")) {
+      line += " " + number(num(c, "value"), table_decimals(metric)) + " > " + limit(num(c, "max"));
+    } else if (has_number(c, "event_t_s")) {
+      line += " never reached, limit " + limit(num(c, "max"));
+    } else {
+      line += " not measured (no such event in the run), limit " + limit(num(c, "max"));
+    }
     if (has_number(c, "event_t_s")) {
       line += " (" + text(c, "event", "event") + " at " + number(num(c, "event_t_s"), 3) + " s)";
     }

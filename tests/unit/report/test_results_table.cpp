@@ -141,7 +141,9 @@ TEST(ResultsTable, GivenDivergedRunAndNeverSettled_WhenTabled_ThenTimeReasonAndN
   const std::string settling = line_of(t, "settling, 2 % [s]");
   EXPECT_TRUE(contains(settling, "never (<=1) FAIL")) << t;
   EXPECT_TRUE(contains(settling, "- (<=1) FAIL")) << t;
-  EXPECT_TRUE(contains(t, "roll settling_time_s never > 1 (step at 1.000 s)")) << t;
+  EXPECT_TRUE(contains(t, "roll settling_time_s never reached, limit 1 (step at 1.000 s)")) << t;
+  EXPECT_TRUE(contains(t, "pitch settling_time_s not measured (no such event in the run), limit 1"))
+      << t;
 }
 
 TEST(ResultsTable, GivenDisturbances_WhenTabled_ThenWorstPeakAndIaeShown) {
