@@ -1,6 +1,6 @@
 # Robustness: the paper's steps with the controller's nominal inertia wrong by -30 %:
 # the controller believes Ixx, Iyy, Izz are 0.7 x the true values. Target: stable and within
-# 2x the nominal-model targets.
+# 2x the nominal-model targets (the criteria below); it meets the targets themselves.
 name: inertia_minus30
 description: Paper steps, controller's nominal inertia 0.7 x the true inertia
 duration_s: 20.0
@@ -28,6 +28,7 @@ criteria:
   - {channel: pitch, metric: steady_state_error_deg, max: 0.4}
   - {channel: yaw, metric: overshoot_pct, max: 10.0}
   - {channel: yaw, metric: settling_time_s, max: 3.0}
+  - {channel: yaw, metric: steady_state_error_deg, max: 0.4}
   - {channel: roll, metric: eso_rms_error_deg, max: 0.6}
   - {channel: pitch, metric: eso_rms_error_deg, max: 0.6}
   - {channel: yaw, metric: eso_rms_error_deg, max: 0.6}
