@@ -32,7 +32,7 @@ add_dependencies(test_integration_distributed_hil_linear_plant heli-launch heli-
 set_tests_properties(integration.distributed.hil_linear_plant PROPERTIES RESOURCE_LOCK heli_dev_shm
                                                                        RUN_SERIAL TRUE)
 
-# Zero heap allocations per loop iteration in every service (domains 145, 146).
+# Zero heap allocations per loop iteration in every service (domains 145, 146, 168).
 heli_add_test(integration.distributed.no_alloc_services SOURCES test_no_alloc_services.cpp
               LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_integration_distributed_no_alloc_services heli-launch heli-supervisor

@@ -19,14 +19,17 @@ const std::string kScenario = kDeploy + "/scenarios/bench_hover_1000hz.yaml";
 constexpr const char* kDuration = "2";
 constexpr std::uint64_t kMinIterationsAfterWarmup = 1000;
 
-void expect_no_loop_allocations(const std::string& mode, const std::string& domain) {
-  // GIVEN the four services on the benchmark scenario, shared memory with data-sharing
-  const fs::path out = fs::path(testing::TempDir()) / ("no_alloc_" + mode);
+void expect_no_loop_allocations(const std::string& mode, const std::string& domain,
+                                const std::string& profile, const std::string& security) {
+  // GIVEN the four services on the benchmark scenario over the profile's transport, at the
+  // DDS-Security level given
+  const fs::path out = fs::path(testing::TempDir()) / ("no_alloc_" + mode + "_" + profile);
   fs::remove_all(out);
   // WHEN a 2 s run completes
-  const int rc = run_launch({"--scenario", kScenario, "--mode", mode, "--duration", kDuration,
-                             "--domain", domain, "--out", out.string(), "--no-plots"},
-                            out.string() + ".txt");
+  const int rc = run_launch(
+      {"--scenario", kScenario, "--mode", mode, "--duration", kDuration, "--domain", domain,
+       "--profile", profile, "--security", security, "--out", out.string(), "--no-plots"},
+      out.string() + ".txt");
   ASSERT_EQ(rc, 0) << slurp(out.string() + ".txt") << slurp(out / "supervisor.log");
   // THEN every service's loop ran well past its warm-up without a single heap allocation
   for (const char* svc : {"plant", "sensors", "controller", "supervisor"}) {
@@ -36,16 +39,20 @@ void expect_no_loop_allocations(const std::string& mode, const std::string& doma
     EXPECT_GE(cost.at("iterations_after_warmup").get<std::uint64_t>(), kMinIterationsAfterWarmup)
         << mode << " " << svc;
     EXPECT_EQ(cost.at("allocations_after_warmup_loop_thread").get<std::int64_t>(), 0)
-        << mode << " " << svc << ": " << cost.dump();
+        << mode << " " << profile << " " << svc << ": " << cost.dump();
   }
 }
 
 TEST(NoAllocServices, GivenLockstepRun_WhenComplete_ThenNoServiceLoopAllocated) {
-  expect_no_loop_allocations("lockstep", "145");
+  expect_no_loop_allocations("lockstep", "145", "shm", "auth");
 }
 
 TEST(NoAllocServices, GivenRealtimeRun_WhenComplete_ThenNoServiceLoopAllocated) {
-  expect_no_loop_allocations("realtime", "146");
+  expect_no_loop_allocations("realtime", "146", "shm", "auth");
+}
+
+TEST(NoAllocServices, GivenLockstepRunOverUdpLoopback_WhenComplete_ThenNoServiceLoopAllocated) {
+  expect_no_loop_allocations("lockstep", "168", "udp_loopback", "auth");
 }
 
 }  // namespace
