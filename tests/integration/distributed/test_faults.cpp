@@ -2,7 +2,8 @@
 // with SIGKILL mid-run must end in the supervisor's failsafe (exit 3, status "aborted", the lost
 // service named); in realtime the controller must hold the nominal trim when its sensor data
 // stops; a SIGTERM to the supervisor must stop the run with exit 3 and keep what was recorded;
-// bad input must be refused with exit 1 naming what is wrong; --preset must reach the
+// a torque no rotor can hold must end in the plant's divergence failsafe (status "diverged",
+// exit 3); bad input must be refused with exit 1 naming what is wrong; --preset must reach the
 // controller; a clean realtime run must fill summary.json's timing section.
 //
 // Nothing here asserts on timing: the waits are safety nets (a broken service fails the test
@@ -277,6 +278,43 @@ TEST_F(DistributedFaults, GivenPresetPaper_WhenLaunched_ThenControllerAndSummary
   const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary.at("preset"), "paper") << summary.dump(2);
   EXPECT_EQ(summary.at("status"), "completed") << summary.dump(2);
+}
+
+TEST_F(DistributedFaults, GivenTorqueNoRotorCanHold_WhenFlown_ThenPlantStopsAndRunEndsDiverged) {
+  // GIVEN a 3 s copy of the paper scenario with a 200 N·m roll torque from 0.5 s: two orders of
+  // magnitude beyond what the cyclic can answer (the shipped disturbances are 1 N·m)
+  const fs::path scenario =
+      paper_variant(dir_, "paper_diverging.yaml", "duration_s: 20.0",
+                    "duration_s: 3.0\ndisturbances:\n"
+                    "  - {type: torque, t_start_s: 0.5, torque_body_nm: [200.0, 0.0, 0.0]}");
+  const fs::path out = dir_ / "out";
+  // WHEN the four services fly it in lockstep
+  const int code = run_launch({"--scenario", scenario.string(), "--mode", "lockstep", "--domain",
+                               "158", "--out", out.string(), "--no-plots"},
+                              dir_ / "launch.txt");
+  // THEN the plant's divergence failsafe (README) ends the run: the plant says why and stops
+  // stepping, the supervisor records a diverged run with the plant's reason, exit 3 ...
+  EXPECT_EQ(code, 3) << logs();
+  const std::string plant = slurp(out / "plant.log");
+  EXPECT_TRUE(contains(plant, "plant diverged at step")) << logs();
+  EXPECT_TRUE(contains(plant, "plant: stopping at step")) << logs();
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << logs();
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(summary.at("status"), "diverged") << summary.dump(2);
+  EXPECT_FALSE(summary.at("pass").get<bool>());
+  const nlohmann::json& why = summary.at("divergence");
+  EXPECT_TRUE(contains(why.at("reason").get<std::string>(), "beyond")) << why.dump();
+  EXPECT_GT(why.at("t_s").get<double>(), 0.5) << "before the torque began: " << why.dump();
+  EXPECT_LT(why.at("t_s").get<double>(), 3.0) << why.dump();
+  EXPECT_TRUE(contains(plant, why.at("reason").get<std::string>())) << logs();
+  // ... and the other services stop on the supervisor's mode = stop, cleanly (exit 0), long
+  // before the scenario's end: the recording ends where the plant stopped.
+  const std::string launch = slurp(out / "launch.log");
+  for (const char* svc : {"plant", "sensors", "controller"}) {
+    EXPECT_TRUE(contains(launch, std::string(svc) + " exited with code 0")) << svc << "\n"
+                                                                            << logs();
+  }
+  EXPECT_LT(summary.at("steps").get<std::uint64_t>(), 3000u) << summary.dump(2);
 }
 
 TEST_F(DistributedFaults, GivenScenarioWithTypoKey_WhenLaunched_ThenExit1NamingKey) {
