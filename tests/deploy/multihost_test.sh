@@ -10,15 +10,17 @@
 #   3. realtime over a degraded controller link: tc netem delay 10 ms +- 2 ms and 5 % loss; on a
 #      kernel without sch_netem (this VM's) 5 % loss by an iptables random-drop rule in the
 #      controller's namespace, and the test says that delay and jitter were not applied. The run
-#      ends as README documents, completed or failed safe (exit 0 or 3, never a crash or a
-#      hang), and the supervisor's timing section shows the link: actuator-command sequence gaps
+#      ends as README documents, completed or failed safe (exit 0 or 3, never diverged, a crash
+#      or a hang), and the supervisor's timing section shows the link: actuator-command sequence gaps
 #      >= 1 % of the samples and more than in run 2 (with netem also: period p99 above run 2's)
 #   4. Discovery Server: fast-discovery-server (fastdds-tools) in a fifth namespace, the four
 #      services its clients (no peers listed, so they can only find each other through it),
 #      lockstep paper scenario: identical to the local run as in 1
 #   5. no RTPS packet left by any interface of the machine but lo while the runs went on
-#      (an iptables counter on OUTPUT of the root namespace), and no Fast DDS file left in
-#      /dev/shm
+#      (an iptables counter on OUTPUT and FORWARD of the root namespace, first shown to count a
+#      hand-sent RTPS datagram, which a rule after it drops), the same counter on each
+#      service's LAN link (eth0 of its namespace) counting the runs' traffic, and no Fast DDS
+#      file left in /dev/shm
 # Usage: multihost_test.sh SOURCE_DIR BIN_DIR [WORK_DIR]
 set -u
 root="$1"
@@ -123,6 +125,38 @@ say "5 namespaces on a bridge: ${peer_list[*]} and the Discovery Server's ${addr
 
 # --- RTPS counter on every interface of the machine but lo ------------------------------------
 rtps_counter_on "$chain" "$not_lo" || fail "cannot install the iptables RTPS counter"
+# Positive control: the counter counts one hand-made RTPS datagram on its way out by the
+# machine's route to 203.0.113.1 (TEST-NET-3, RFC 5737), which the rule after it drops before it
+# leaves. A machine with no route out has no interface RTPS could leave by.
+probe_rule=(-d 203.0.113.1 -p udp --dport 7400 -j DROP)
+if ip route get 203.0.113.1 >/dev/null 2>&1; then
+  iptables -I OUTPUT 2 "${probe_rule[@]}" || fail "cannot install the probe's drop rule"
+  /usr/bin/python3 -c 'import socket
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+try:
+    s.sendto(b"RTPS\x02\x03\x01\x0f" + bytes(12), ("203.0.113.1", 7400))
+except OSError:
+    pass  # EPERM: the drop rule refused it, after the counter saw it'
+  probe_counted="$(rtps_counted "$chain")"
+  iptables -D OUTPUT "${probe_rule[@]}"
+  [ "$probe_counted" = 1 ] ||
+    fail "the RTPS counter counted $probe_counted of 1 hand-sent RTPS datagram"
+  iptables -Z "$chain"
+  say "RTPS counter on every interface but lo: counted the 1 hand-sent RTPS datagram (dropped)"
+else
+  say "no route out of this machine: nothing can leave it; the counter's positive control skipped"
+fi
+# The same counter in each service's namespace on its LAN link (eth0), where the runs' traffic
+# flows: each must count.
+in_ns() {
+  local ns="$1"
+  shift
+  ip netns exec "$ns" bash -c "$(declare -f rtps_rule rtps_counter_off rtps_counter_on rtps_counted); $*"
+}
+for s in "${services[@]}"; do
+  in_ns "${prefix}_$s" rtps_counter_on "$chain" "'-o eth0'" ||
+    fail "cannot install the RTPS counter in ${prefix}_$s"
+done
 
 # run NAME SCENARIO MODE [OPTION...]: the four services, each in its namespace, with the
 # options for all of them; sets run_code (the supervisor's exit code)
@@ -206,7 +240,8 @@ netem_code=$run_code
 if [ $netem -eq 1 ]; then
   ip netns exec "$ns_c" tc qdisc del dev eth0 root
 else
-  ip netns exec "$ns_c" iptables -F OUTPUT
+  ip netns exec "$ns_c" iptables -D OUTPUT -o eth0 -p udp -m statistic --mode random \
+    --probability 0.05 -j DROP
 fi
 # --- 4. Discovery Server, lockstep ----------------------------------------------------------------
 # The server program itself, not the `fastdds discovery` wrapper: the wrapper is a Python
@@ -229,6 +264,10 @@ run ds "$paper" lockstep --security off || exit 1
 ds_code=$run_code
 stop_server || fail "Discovery Server did not stop on SIGINT within 5 s"
 rtps_leaked="$(rtps_counted "$chain")"
+rtps_lan=""
+for s in "${services[@]}"; do
+  rtps_lan+="$s=$(in_ns "${prefix}_$s" rtps_counted "$chain") "
+done
 
 same=0
 /usr/bin/python3 "$here/same_as_local.py" "$work/lockstep" "$work/local" \
@@ -236,10 +275,11 @@ same=0
 /usr/bin/python3 "$here/same_as_local.py" "$work/ds" "$work/local" \
   "lockstep, discovery through the Discovery Server" || same=1
 
-/usr/bin/python3 - "$work" "$rt_code" "$netem_code" "$rtps_leaked" "$netem" "$ds_code" <<'EOF' || fail "checks failed (above)"
+/usr/bin/python3 - "$work" "$rt_code" "$netem_code" "$rtps_leaked" "$netem" "$ds_code" "$rtps_lan" <<'EOF' || fail "checks failed (above)"
 import json, pathlib, sys
 work = pathlib.Path(sys.argv[1])
 rt_code, netem_code, leaked, netem, ds_code = (int(a) for a in sys.argv[2:7])
+lan = dict(item.split("=") for item in sys.argv[7].split())
 bad, ok = [], []
 def load(run):
     p = work / run / "summary.json"
@@ -259,8 +299,11 @@ if rt_code not in (0, 3) or rt.get("status") != "completed" or rt.get("steps") !
 else:
     ok.append(f"realtime: completed, 10000 steps; criteria missed: {', '.join(failed) or 'none'}"
               " (the paper scenario cut to 10 s: yaw's step and the last settling windows are cut)")
-if netem_code not in (0, 3) or net.get("status") not in ("completed", "aborted", "diverged"):
-    bad.append(f"netem: exit {netem_code}, status {net.get('status')!r}: expected 0 or 3")
+# A lossy link may cost criteria or end in a failsafe stop, never a diverged helicopter.
+if netem_code not in (0, 3) or net.get("status") not in ("completed", "aborted") or (
+        net.get("status") == "aborted" and "failsafe" not in net.get("abort_reason", "")):
+    bad.append(f"netem: exit {netem_code}, status {net.get('status')!r} "
+               f"{net.get('abort_reason', '')}: expected exit 0 or 3, completed or failed safe")
 def cmd(s):
     return s.get("timing", {}).get("topics", {}).get("actuator_command", {})
 c_rt, c_net = cmd(rt), cmd(net)
@@ -283,6 +326,13 @@ if leaked != 0:
     bad.append(f"{leaked} RTPS packet(s) left this machine by an interface other than lo")
 else:
     ok.append("0 RTPS packets out of any interface but lo")
+quiet = [s for s, n in lan.items() if not n.isdigit() or int(n) == 0]
+if quiet:
+    bad.append(f"no RTPS counted on the LAN link of {', '.join(quiet)}: the counter does not "
+               "count where the traffic flows")
+else:
+    ok.append("RTPS datagrams counted on each service's LAN link: " +
+              ", ".join(f"{s} {n}" for s, n in lan.items()))
 for line in ok:
     print("ok   " + line)
 for line in bad:
