@@ -100,9 +100,7 @@ if(HELI_BUILD_SERVICES)
   add_subdirectory(integration/bench)  # heli-bench --quick: structure and sanity of its report
   add_subdirectory(deploy)  # compose files: validated by docker-compose, profiles they name
 endif()
-if(HELI_BUILD_BENCHMARKS)
-  add_subdirectory(bench)  # heli-microbench: every benchmark runs once and reports sane JSON
-endif()
+add_subdirectory(bench)  # heli-microbench runs once (with the benchmarks); heli-bench's scripts
 
 # One .clang-format for the whole tree, enforced.
 add_test(NAME lint.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh)

@@ -1,11 +1,15 @@
 # heli-microbench smoke test: every benchmark runs once (tiny --benchmark_min_time) and reports
-# sane JSON. No timing thresholds. Only with HELI_BUILD_BENCHMARKS=ON (tests/CMakeLists.txt).
-heli_add_test(bench.microbench_smoke SOURCES test_microbench_smoke.cpp
-              LIBS nlohmann_json::nlohmann_json)
-add_dependencies(test_bench_microbench_smoke heli-microbench)
-if(HELI_BUILD_SERVICES)
-  # heli-microbench then also holds the serialisation benchmarks (services/bench/CMakeLists.txt).
-  target_compile_definitions(test_bench_microbench_smoke PRIVATE HELI_MICROBENCH_SERIALISATION=1)
+# sane JSON. No timing thresholds. Only with HELI_BUILD_BENCHMARKS=ON, which the sanitizer builds
+# leave off: timings under a sanitizer mean nothing, and the code it times runs there in the unit
+# tests. The two script tests below need nothing built and run in every build.
+if(HELI_BUILD_BENCHMARKS)
+  heli_add_test(bench.microbench_smoke SOURCES test_microbench_smoke.cpp
+                LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_bench_microbench_smoke heli-microbench)
+  if(HELI_BUILD_SERVICES)
+    # heli-microbench then also holds the serialisation benchmarks (services/bench/CMakeLists.txt).
+    target_compile_definitions(test_bench_microbench_smoke PRIVATE HELI_MICROBENCH_SERIALISATION=1)
+  endif()
 endif()
 
 # heli-bench's figure script (services/latency_bench/plot_bench.py) on a synthetic output folder
