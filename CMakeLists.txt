@@ -66,8 +66,10 @@ if(HELI_BUILD_SERVICES)
     VERBATIM)
 endif()
 
+include(GNUInstallDirs)  # CMAKE_INSTALL_INCLUDEDIR in the libraries' install interface
 add_subdirectory(common)
 add_subdirectory(services)
+include(HeliInstall)  # cmake --install: the DDS-free libraries as the CMake package heli-adrc
 
 # heli_apps: what ./deploy/run.sh builds, the programs a run needs and nothing else (the tests
 # and benchmarks are built by ./tests/run.sh or by name: `cmake --build build --target heli-bench`).

@@ -101,6 +101,7 @@ if(HELI_BUILD_SERVICES)
   add_subdirectory(deploy)  # compose files: validated by docker-compose, profiles they name
 endif()
 add_subdirectory(bench)  # heli-microbench runs once (with the benchmarks); heli-bench's scripts
+add_subdirectory(package)  # cmake --install, and a project outside the tree built against it
 
 # One .clang-format for the whole tree, enforced.
 add_test(NAME lint.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh)

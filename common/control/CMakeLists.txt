@@ -14,6 +14,7 @@ add_library(heli_control STATIC
   src/controller.cpp
   src/presets.cpp
   src/validate_util.cpp)
-target_include_directories(heli_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(heli_control PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(heli_control PUBLIC heli_math heli_util)
 heli_target_warnings(heli_control)

@@ -7,6 +7,7 @@ add_library(heli_model STATIC
   src/trim.cpp
   src/plant.cpp
   src/disturbance.cpp)
-target_include_directories(heli_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(heli_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(heli_model PUBLIC heli_math)
 heli_target_warnings(heli_model)
