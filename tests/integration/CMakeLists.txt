@@ -6,6 +6,14 @@ heli_add_test(integration.sim.determinism SOURCES test_determinism.cpp LIBS heli
 heli_add_test(integration.sim.no_alloc SOURCES test_no_alloc.cpp
               LIBS heli_config heli_sim heli_alloc_counter)
 heli_add_test(integration.sim.cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
+# integration.tools.plot_run: the run plots drawn from a real heli-sim folder; an all-NaN panel
+# refused by name.
+add_test(NAME integration.tools.plot_run
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_run_test.py
+                 ${CMAKE_BINARY_DIR}/bin/heli-sim ${CMAKE_SOURCE_DIR}/common/report/plot_run.py
+                 ${HELI_DEPLOY_DIR} ${CMAKE_BINARY_DIR}/integration.tools.plot_run)
+set_tests_properties(integration.tools.plot_run PROPERTIES TIMEOUT 300
+                                                           LABELS "integration.tools.plot_run")
 add_dependencies(test_integration_sim_cli heli-sim)
 heli_add_test(integration.sim.ablation SOURCES test_ablation.cpp LIBS heli_config heli_sim)
 if(HELI_BUILD_SERVICES)
