@@ -93,6 +93,7 @@ add_subdirectory(integration/study)  # heli-study on a tiny plan: every reported
 if(HELI_BUILD_SERVICES)
   add_subdirectory(unit/dds)         # heli_dds: conversions, profiles (Fast DDS)
   add_subdirectory(unit/runtime)     # heli_runtime: loop statistics, pacer, logging, options
+  add_subdirectory(unit/launch)      # heli-launch: its live line
   add_subdirectory(integration/dds)  # two-process publish/subscribe on udp_loopback and shm
   add_subdirectory(integration/distributed)  # heli-launch runs vs heli-sim
   add_subdirectory(integration/security)  # DDS-Security: intruders refused, insecure runs exposed

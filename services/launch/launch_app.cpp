@@ -1,5 +1,6 @@
 #include "launch_app.hpp"
 
+#include <sys/ioctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,6 +27,8 @@
 #include "heli/runtime/logging.hpp"
 #include "heli/runtime/process.hpp"
 #include "heli/runtime/security_material.hpp"
+#include "progress.hpp"
+#include "run_progress.hpp"
 
 namespace heli::launch {
 namespace {
@@ -34,6 +37,9 @@ using Clock = std::chrono::steady_clock;
 
 /// Poll period of the child watch: exit codes need no faster reaction.
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
+/// The live line: redrawn this often on a terminal, logged this often otherwise [s].
+constexpr double kLiveRedrawS = 0.25;
+constexpr double kLiveLogS = 5.0;
 constexpr int kSignalExitBase = 128;  // shell convention: killed by signal N -> 128 + N
 // The supervisor last: its code is the run's verdict, checked first at the end.
 constexpr const char* kServices[] = {"plant", "sensors", "controller", "supervisor"};
@@ -217,11 +223,74 @@ bool failed_before_flying(const std::vector<Child>& children, const std::filesys
          text.find("second writer") == std::string::npos;
 }
 
+/// True if a running child has exited and is waiting to be reaped (not reaped here).
+bool child_exited(const std::vector<Child>& children) {
+  for (const Child& c : children) {
+    if (!c.running) continue;
+    siginfo_t info{};
+    if (waitid(P_PID, static_cast<id_t>(c.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+        info.si_pid != 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The terminal's width in columns (80 if it does not say).
+std::size_t terminal_columns() {
+  winsize w{};
+  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 0) return w.ws_col;
+  return 80;
+}
+
+/// The run's live line (RunProgress): redrawn in place on a terminal, a log line every
+/// kLiveLogS otherwise; cleared before anything else is printed on the terminal.
+class LiveLine {
+ public:
+  LiveLine(const std::filesystem::path& out, double duration_s, bool enabled)
+      : progress_((out / "heartbeats.csv").string(), duration_s),
+        enabled_(enabled),
+        terminal_(tools::stderr_is_terminal()) {}
+
+  void update(spdlog::logger& log) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    const double period = terminal_ ? kLiveRedrawS : kLiveLogS;
+    if (now - last_ < std::chrono::duration<double>(period)) return;
+    last_ = now;
+    progress_.read_new();
+    const std::string line = progress_.line();
+    if (line.empty()) return;
+    if (!terminal_) {
+      log.info("progress: {}", line);
+      return;
+    }
+    const std::size_t width = terminal_columns() - 1;
+    std::fprintf(stderr, "\r\033[K%s", line.substr(0, width).c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+  void clear() {
+    if (!drawn_) return;
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    drawn_ = false;
+  }
+
+ private:
+  RunProgress progress_;
+  bool enabled_;
+  bool terminal_;
+  bool drawn_{false};
+  Clock::time_point last_{};
+};
+
 /// Starts the four services with `common` and waits until every one has ended (lingering ones
 /// get SIGTERM, then SIGKILL). Returns them with their exit codes; a service that could not be
 /// started leaves the rest stopped and its own pid -1.
 std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::string>& common,
-                            const std::string& plant_exe, const std::string& bin,
+                            const std::string& plant_exe, const std::string& bin, double duration_s,
                             spdlog::logger& log) {
   const std::filesystem::path out(o.common.out_dir);
   std::vector<Child> children;
@@ -261,7 +330,11 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
   bool forwarded = false;
   std::optional<Clock::time_point> linger_start, term_sent;
   Clock::time_point shm_noted{};
+  LiveLine live(out, duration_s,
+                runtime::parse_log_level(o.common.log_level) <= spdlog::level::info);
   while (true) {
+    if (supervisor.running) live.update(log);
+    if (!supervisor.running || child_exited(children)) live.clear();
     if (Clock::now() - shm_noted > std::chrono::duration<double>(kShmNotePeriodS)) {
       for (Child& c : children) {
         if (c.running) note_shm_files(c.pid, c.shm_files);
@@ -272,6 +345,7 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
     for (Child& c : children) all_done = reap(c, log) && all_done;
     if (all_done) break;
     if (g_stop_signal != 0 && !forwarded) {
+      live.clear();
       log.warn("signal {} received: stopping every service", static_cast<int>(g_stop_signal));
       signal_all(children, SIGTERM);
       forwarded = true;
@@ -344,11 +418,12 @@ int run_launch(const LaunchOptions& o) {
             o.common.profile, dds::to_string(o.common.security_level), o.common.security_dir);
   const std::string bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
   std::string plant_exe;
+  double duration_s = 0.0;
   try {
     plant_exe = plant_executable(o.plant, bin);
     // Every service would refuse a bad scenario with the same message, each in its own log:
     // said once here, on the terminal, before any process starts.
-    runtime::load_inputs(o.common);
+    duration_s = runtime::load_inputs(o.common).scenario.duration_s;
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return runtime::kExitConfig;
@@ -356,7 +431,7 @@ int run_launch(const LaunchOptions& o) {
   runtime::ServiceOptions attempt = o.common;
   std::vector<Child> children;
   for (int n = 1; n <= runtime::kStartAttempts; ++n) {
-    children = fly_once(o, runtime::common_args(attempt), plant_exe, bin, *log);
+    children = fly_once(o, runtime::common_args(attempt), plant_exe, bin, duration_s, *log);
     if (children.back().pid < 0) return runtime::kExitRuntime;
     if (n == runtime::kStartAttempts || !failed_before_flying(children, out)) break;
     // Fast DDS 2.9.1 can lose one participant pair's security handshake or discovery when

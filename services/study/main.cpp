@@ -135,8 +135,11 @@ int main(int argc, char** argv) {
           if (done * kProgressSteps >= next_report * total) {
             const double s =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            log->info("{:>6}/{} runs ({:.0f} %), {:.0f} s", done, total,
-                      100.0 * static_cast<double>(done) / static_cast<double>(total), s);
+            // The runs of a study take alike on average: the rest at the rate so far.
+            const double eta =
+                done > 0 ? s * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+            log->info("{:>6}/{} runs ({:.0f} %), {:.0f} s, ETA {:.0f} s", done, total,
+                      100.0 * static_cast<double>(done) / static_cast<double>(total), s, eta);
             next_report = done * kProgressSteps / total + 1;
           }
         });

@@ -1,0 +1,122 @@
+#include "run_progress.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "heli/runtime/heartbeat.hpp"
+
+namespace heli::launch {
+namespace {
+
+/// heartbeats.csv's columns (services/supervisor/heartbeat_log.cpp writes them).
+enum Column : std::size_t { kTime = 0, kService = 1, kState = 3, kSimTime = 4, kDeadline = 6 };
+constexpr std::size_t kColumns = 13;
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(field);
+  return out;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+}  // namespace
+
+RunProgress::RunProgress(std::string heartbeats_csv, double duration_s)
+    : path_(std::move(heartbeats_csv)), duration_s_(duration_s) {}
+
+bool RunProgress::read_new() {
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) return false;
+  in.seekg(static_cast<std::streamoff>(offset_));
+  std::string chunk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (chunk.empty()) return false;
+  offset_ += chunk.size();
+  partial_ += chunk;
+  bool any = false;
+  for (std::size_t nl = partial_.find('\n'); nl != std::string::npos; nl = partial_.find('\n')) {
+    take(partial_.substr(0, nl));
+    partial_.erase(0, nl + 1);
+    any = true;
+  }
+  return any;
+}
+
+RunProgress::Service& RunProgress::service(const std::string& name) {
+  for (Service& s : services_) {
+    if (s.name == name) return s;
+  }
+  services_.push_back(Service{name, "", 0});
+  return services_.back();
+}
+
+void RunProgress::take(const std::string& line) {
+  const std::vector<std::string> f = split(line);
+  if (f.size() != kColumns || f[kService] == "service") return;  // the header, or not ours
+  char* end = nullptr;
+  const double t_s = std::strtod(f[kTime].c_str(), &end);
+  const long state = std::strtol(f[kState].c_str(), &end, 10);
+  const double sim_s = std::strtod(f[kSimTime].c_str(), &end);
+  const unsigned long long missed = std::strtoull(f[kDeadline].c_str(), &end, 10);
+  if (!std::isfinite(t_s) || !std::isfinite(sim_s) || state < 0 ||
+      state > static_cast<long>(dds::kServiceStateMax)) {
+    return;
+  }
+  Service& s = service(f[kService]);
+  const std::string name = runtime::to_string(static_cast<dds::ServiceState>(state));
+  if (name == "holding" && s.state != "holding") ++holds_;
+  s.state = name;
+  s.deadline_missed = missed;
+  if (f[kService] != "plant") return;
+  sim_time_s_ = sim_s;
+  if (name == "running" && std::isnan(t0_s_)) {
+    t0_s_ = t_s;
+    sim0_s_ = sim_s;
+  }
+  t_last_s_ = t_s;
+}
+
+std::string RunProgress::line() const {
+  if (services_.empty()) return "";
+  std::string out;
+  if (std::isfinite(sim_time_s_)) {
+    out = "t = " + fixed(sim_time_s_, 1) + " of " + fixed(duration_s_, 1) + " s";
+    if (duration_s_ > 0.0) out += " (" + fixed(100.0 * sim_time_s_ / duration_s_, 0) + " %)";
+    if (std::isfinite(t0_s_) && t_last_s_ > t0_s_) {
+      out += ", " + fixed((sim_time_s_ - sim0_s_) / (t_last_s_ - t0_s_), 1) + "x real time";
+    }
+  } else {
+    out = "waiting for the plant";
+  }
+  std::string states;
+  std::uint64_t missed = 0;
+  // The loop's order, then any other service that reports.
+  std::vector<const Service*> ordered;
+  for (const char* name : {"plant", "sensors", "controller"}) {
+    for (const Service& s : services_) {
+      if (s.name == name) ordered.push_back(&s);
+    }
+  }
+  for (const Service& s : services_) {
+    if (s.name != "plant" && s.name != "sensors" && s.name != "controller") ordered.push_back(&s);
+  }
+  for (const Service* s : ordered) {
+    states += (states.empty() ? "" : ", ") + s->name + " " + s->state;
+    missed += s->deadline_missed;
+  }
+  out += " | " + states + " | deadline misses " + std::to_string(missed);
+  if (holds_ > 0) out += " | failsafe holds " + std::to_string(holds_);
+  return out;
+}
+
+}  // namespace heli::launch
