@@ -19,6 +19,7 @@ Exit 0 with the files written printed; 1 if bench.json is missing or invalid; 2 
 import math
 import os
 import sys
+import textwrap
 
 try:
     import matplotlib
@@ -44,6 +45,13 @@ HIST_COLOUR = {"baseline": "black", "plant_to_sensors": "tab:blue",
                "supervisor_to_controller": "tab:purple", "sensor_to_actuator": "tab:orange"}
 
 DPI = 110
+# latency_cdf.png layout [in]: the least width, a legend entry's width, a legend row's and a
+# legend title's height; and how many title characters fit in an inch at 10 pt.
+MIN_CDF_WIDTH_IN = 11.0
+LEGEND_ENTRY_IN = 3.6
+LEGEND_ROW_IN = 0.2
+LEGEND_TITLE_IN = 0.3
+TITLE_CHARS_PER_IN = 13
 
 
 def no_data(ax, text):
@@ -73,9 +81,15 @@ def plot_cdf(data, out_path):
     n = max(1, len(rates))
     ncols = min(n, 3)
     nrows = math.ceil(n / ncols)
-    legend_in = 0.95  # figure height kept for the two legends [in]
+    # One panel (heli-bench --quick) still gets the width its two legends and title need.
+    width = max(6.2 * ncols, MIN_CDF_WIDTH_IN)
+    legend_cols = max(2, int(width // LEGEND_ENTRY_IN))
+    n_t, n_q = len(transports), len(QUANTITIES) + 1
+    legend_rows = math.ceil(n_t / legend_cols) + math.ceil(n_q / legend_cols)
+    # The legends stacked under the panels, each with its title [in].
+    legend_in = LEGEND_ROW_IN * legend_rows + 2 * LEGEND_TITLE_IN
     height = 5.2 * nrows + 0.8 + legend_in
-    fig, axes = plt.subplots(nrows, ncols, figsize=(6.2 * ncols, height), squeeze=False,
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width, height), squeeze=False,
                              sharex=True, sharey=True)
     flat = axes.ravel()
     used_t, used_q, from_hist = set(), set(), False
@@ -142,14 +156,18 @@ def plot_cdf(data, out_path):
         handles_q.append(Line2D([], [], color="0.25", alpha=0.5, lw=1.3,
                                 label="faint: from bench.json histogram (no CSV)"))
     if handles_t:
-        fig.legend(handles=handles_t, title="colour: transport", loc="lower left",
-                   bbox_to_anchor=(0.01, 0.0), fontsize=8, title_fontsize=8, ncol=2,
-                   frameon=False)
+        # Stacked, each centred across the figure: side by side they overlap on one panel.
+        q_rows = math.ceil(len(handles_q) / legend_cols)
+        q_top = (LEGEND_ROW_IN * q_rows + LEGEND_TITLE_IN) / height
+        fig.legend(handles=handles_t, title="colour: transport", loc="lower center",
+                   bbox_to_anchor=(0.5, q_top), fontsize=8, title_fontsize=8,
+                   ncol=min(legend_cols, len(handles_t)), frameon=False)
         fig.legend(handles=handles_q, title="line: quantity (system: realtime runs)",
-                   loc="lower right", bbox_to_anchor=(0.99, 0.0), fontsize=8, title_fontsize=8,
-                   ncol=2, frameon=False)
+                   loc="lower center", bbox_to_anchor=(0.5, 0.0), fontsize=8, title_fontsize=8,
+                   ncol=min(legend_cols, len(handles_q)), frameon=False)
     fig.suptitle("One-way latency, complementary CDF (1 − F, log y: the tail) — heli-bench\n"
-                 + header(data.rep), fontsize=10)
+                 + "\n".join(textwrap.wrap(header(data.rep), int(width * TITLE_CHARS_PER_IN))),
+                 fontsize=10)
     fig.tight_layout(rect=(0, legend_in / height, 1, 1))
     fig.savefig(out_path, dpi=DPI)
     plt.close(fig)

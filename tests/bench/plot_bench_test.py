@@ -152,20 +152,20 @@ def write_system(out, rng, name, label, median, rate, mode, duration_s, drop=(),
     return entry
 
 
-def generate(out, quick=True, big=False):
-    """A heli-bench folder: 4 transports x 3 rates of baselines, and system runs; big: one
-    series past the 100k-point decimation limit of jitter.png."""
+def generate(out, quick=True, big=False, rates=RATES):
+    """A heli-bench folder: 4 transports x 3 rates of baselines (or the rates given), and
+    system runs; big: one series past the 100k-point decimation limit of jitter.png."""
     rng = random.Random(4)
     os.makedirs(out, exist_ok=True)
     dur = 0.5 if quick else 10.0
     baselines, system = [], []
-    for rate in RATES:
+    for rate in rates:
         for name, label, median in TRANSPORTS:
             lose = {3} if (name == "dds_udp_loopback" and rate == 1000.0) else set()
             csv_ok = not (name == "dds_shm_copy" and rate == 500.0)  # bench.json histogram only
             baselines.append(write_baseline(out, rng, name, label, median, rate,
                                             int(dur * rate), lose, csv_ok))
-    for rate in (500.0, 1000.0):
+    for rate in (r for r in (500.0, 1000.0) if r in rates):
         for name, label, median in TRANSPORTS[1:]:
             drop = ("supervisor_to_controller",) if name == "dds_shm_copy" else ()
             missing = ("plant",) if (name == "dds_udp_loopback" and rate == 500.0) else ()
@@ -178,7 +178,7 @@ def generate(out, quick=True, big=False):
     report = {"tool": "heli-bench",
               "machine": {"kernel": "Linux test", "cpu": "synthetic CPU", "cores_online": 4,
                           "fastdds_version": "2.9.1"},
-              "settings": {"duration_s_per_run": dur, "rates_hz": list(RATES),
+              "settings": {"duration_s_per_run": dur, "rates_hz": list(rates),
                            "payload_bytes": 256, "quick": quick},
               "baselines": baselines, "system": system}
     with open(os.path.join(out, "bench.json"), "w") as f:
@@ -287,6 +287,31 @@ class PlotBench(unittest.TestCase):
         with open(os.path.join(self.out, "bench.json"), "w") as f:
             json.dump([1, 2], f)
         self.assert_rejected("top level must be an object")
+
+    def test_one_rate_legends_and_title_fit(self):
+        # GIVEN a --quick folder: one rate, so every curve and both legends share one panel
+        generate(self.out, rates=(1000.0,))
+        mod = load_module()
+        figs = []
+        close = mod.plt.close
+        # Keep the figure instead of closing it (pyplot is shared: keep only figures).
+        mod.plt.close = lambda f=None: figs.append(f) if hasattr(f, "canvas") else close(f)
+        try:
+            # WHEN latency_cdf.png is drawn
+            mod.plot_cdf(mod.Data(self.out, mod.load_report(self.out)),
+                         os.path.join(self.out, "latency_cdf.png"))
+        finally:
+            mod.plt.close = close
+        fig = figs[0]
+        renderer = fig.canvas.get_renderer()
+        # THEN the two legends do not overlap, and they and the title lie inside the figure
+        a, b = (leg.get_window_extent(renderer) for leg in fig.legends)
+        self.assertFalse(a.overlaps(b), f"legends overlap: {a} and {b}")
+        page = fig.bbox
+        for box in (a, b, fig._suptitle.get_window_extent(renderer)):
+            self.assertGreaterEqual(box.x0, page.x0 - 1, box)
+            self.assertLessEqual(box.x1, page.x1 + 1, box)
+        close(fig)
 
     def test_usage(self):
         p = subprocess.run([PYTHON, SCRIPT], capture_output=True, text=True, timeout=60)
