@@ -4,8 +4,11 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +27,15 @@ namespace {
 
 constexpr int kProgressSteps = 10;  // log lines over a study: every 10 %
 constexpr const char* kLogFile = "heli-study.log";
+constexpr const char* kRunsCsv = "runs.csv";
+/// Exit code of a study stopped by SIGINT / SIGTERM (shell convention 128 + SIGINT).
+constexpr int kExitInterrupted = 130;
+
+/// Set by SIGINT / SIGTERM: no new run starts, the ones under way finish and are kept.
+std::atomic<bool> g_stop{false};
+void on_stop_signal(int) {
+  g_stop.store(true);
+}
 
 struct StudyOptions {
   std::string study_file = std::string(HELI_DEPLOY_DIR) + "/study/default.yaml";
@@ -33,6 +45,7 @@ struct StudyOptions {
   std::string publish;
   bool no_plots{false};
   bool quiet{false};
+  bool resume{false};
 };
 
 /// The command line; a return code when the process is to end here.
@@ -58,11 +71,16 @@ std::optional<int> parse(int argc, char** argv, StudyOptions& o) {
                  "also write the report to this .md file, its figures to a folder of the same "
                  "name beside it (docs/control-study.md -> docs/control-study/*.png)");
   app.add_flag("--no-plots", o.no_plots, "skip the PNG figures");
+  app.add_flag("--resume", o.resume,
+               "continue a study stopped part-way (Ctrl-C) in the same --out with the same study "
+               "file and --runs: the runs in OUT/runs.csv are kept, the others flown");
   app.add_flag("-q,--quiet", o.quiet, "only warnings and errors on the terminal");
   app.footer(
+      "OUT/runs.csv grows as runs end; Ctrl-C stops taking new runs, keeps every run begun\n"
+      "and exits 130 (then --resume continues).\n"
       "Exit codes: 0 study done (the report says whether the targets were met); 1 bad input\n"
       "(the message names file, field, value and what is accepted); 2 a run could not be set\n"
-      "up; 4 results could not be written.");
+      "up; 4 results could not be written; 130 stopped by SIGINT / SIGTERM.");
   return heli::tools::parse_command_line(app, argc, argv);
 }
 
@@ -100,7 +118,10 @@ int main(int argc, char** argv) {
   try {
     // An earlier study's report, tables, figures and recordings go before this one flies: a
     // study that fails part-way leaves only its own files.
-    heli::report::prepare_out_dir(o.out_dir, {"runs.csv", "stats.json", "report.md", kLogFile});
+    // --resume keeps the runs.csv it continues (read below, rewritten as it goes).
+    std::vector<std::string> owned{"stats.json", "report.md", kLogFile};
+    if (!o.resume) owned.emplace_back(kRunsCsv);
+    heli::report::prepare_out_dir(o.out_dir, owned);
     std::filesystem::remove_all(out / "figures");
     std::filesystem::remove_all(out / "series");
     log = heli::tools::make_cli_logger("heli-study", (out / kLogFile).string(), o.quiet);
@@ -120,6 +141,42 @@ int main(int argc, char** argv) {
     return heli::kExitConfig;
   }
   const std::vector<heli::study::RunSpec> specs = heli::study::expand(plan);
+  // A resumed study keeps the runs its runs.csv holds, except run 0 of the figures' cells,
+  // flown again for their recordings (deterministic: the same figures).
+  std::vector<std::optional<heli::study::RunRecord>> kept(specs.size());
+  heli::study::RunControl control;
+  control.stop = &g_stop;
+  if (o.resume) {
+    try {
+      kept = heli::study::read_runs_csv((out / kRunsCsv).string(), plan, specs);
+    } catch (const std::exception& e) {
+      log->error("--resume: {}", e.what());
+      return heli::kExitConfig;
+    }
+    const std::vector<bool> example = heli::study::example_cells(plan);
+    control.skip.assign(specs.size(), false);
+    std::size_t n_kept = 0;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      if (kept[i] && (specs[i].run == 0 && example[specs[i].cell])) kept[i].reset();
+      control.skip[i] = kept[i].has_value();
+      if (kept[i]) ++n_kept;
+    }
+    log->info("--resume: {} of {} runs kept from {}", n_kept, specs.size(),
+              (out / kRunsCsv).string());
+  }
+  // runs.csv as the study goes: the kept runs, then each run as it ends.
+  std::ofstream runs_csv((out / kRunsCsv).string(), std::ios::trunc);
+  if (!runs_csv) {
+    log->error("{}: cannot open for writing", (out / kRunsCsv).string());
+    return heli::kExitOutput;
+  }
+  runs_csv << heli::study::runs_csv_header();
+  for (const auto& r : kept) {
+    if (r) runs_csv << heli::study::runs_csv_line(plan, *r);
+  }
+  runs_csv.flush();
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   std::string command = "build/bin/heli-study";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   log->info("study '{}' ({}): {} controllers, {} cells, {} runs on {} threads", plan.name,
@@ -131,7 +188,10 @@ int main(int argc, char** argv) {
   std::size_t next_report = 0;
   try {
     records = heli::study::run_all(
-        plan, prepared, specs, o.jobs, examples, [&](std::size_t done, std::size_t total) {
+        plan, prepared, specs, o.jobs, examples,
+        [&](const heli::study::RunRecord& r, std::size_t done, std::size_t total) {
+          runs_csv << heli::study::runs_csv_line(plan, r);
+          runs_csv.flush();
           if (done * kProgressSteps >= next_report * total) {
             const double s =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -142,12 +202,41 @@ int main(int argc, char** argv) {
                       100.0 * static_cast<double>(done) / static_cast<double>(total), s, eta);
             next_report = done * kProgressSteps / total + 1;
           }
-        });
+        },
+        control);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return heli::kExitRuntime;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  runs_csv.close();
+  // Kept and flown, in spec order: the same runs.csv as one uninterrupted study writes.
+  {
+    std::vector<heli::study::RunRecord> all;
+    std::size_t f = 0;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      if (kept[i]) {
+        all.push_back(*kept[i]);
+      } else if (f < records.size() && records[f].spec.controller == specs[i].controller &&
+                 records[f].spec.cell == specs[i].cell && records[f].spec.run == specs[i].run) {
+        all.push_back(records[f++]);
+      }
+    }
+    records = std::move(all);
+  }
+  if (g_stop.load()) {
+    try {
+      heli::study::write_runs_csv((out / kRunsCsv).string(), plan, records);
+    } catch (const std::exception& e) {
+      log->error("{}", e.what());
+      return heli::kExitOutput;
+    }
+    log->warn(
+        "stopped after {} of {} runs ({:.1f} s): they are in {}; no report. Continue with the "
+        "same command and --resume",
+        records.size(), specs.size(), wall, (out / kRunsCsv).string());
+    return kExitInterrupted;
+  }
   std::size_t diverged = 0;
   for (const auto& r : records) diverged += r.completed ? 0 : 1;
   log->info("{} runs in {:.1f} s ({} diverged)", records.size(), wall, diverged);
@@ -160,7 +249,7 @@ int main(int argc, char** argv) {
   const heli::study::StudyStats stats = heli::study::aggregate(plan, records);
   try {
     // The raw runs first: whatever fails later, they are on disk.
-    heli::study::write_runs_csv((out / "runs.csv").string(), plan, records);
+    heli::study::write_runs_csv((out / kRunsCsv).string(), plan, records);
     heli::study::write_stats_json((out / "stats.json").string(), plan, stats, info);
     heli::study::write_series((out / "series").string(), plan, examples);
   } catch (const std::exception& e) {

@@ -291,8 +291,17 @@ std::vector<RunRecord> run_all(const StudyPlan& plan,
                                const std::vector<std::vector<run::RunInputs>>& prepared,
                                const std::vector<RunSpec>& specs, unsigned jobs,
                                std::vector<std::vector<std::vector<sim::Row>>>& examples,
-                               const std::function<void(std::size_t, std::size_t)>& on_done) {
+                               const RunDone& on_done, const RunControl& control) {
+  if (!control.skip.empty() && control.skip.size() != specs.size()) {
+    throw std::invalid_argument("run_all: skip has " + std::to_string(control.skip.size()) +
+                                " entries for " + std::to_string(specs.size()) + " runs");
+  }
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (control.skip.empty() || !control.skip[i]) todo.push_back(i);
+  }
   std::vector<RunRecord> records(specs.size());
+  std::vector<bool> flown(specs.size(), false);
   examples.assign(plan.controllers.size(), std::vector<std::vector<sim::Row>>(plan.cells.size()));
   const std::vector<bool> keep_cell = example_cells(plan);
   std::atomic<std::size_t> next{0};
@@ -301,8 +310,10 @@ std::vector<RunRecord> run_all(const StudyPlan& plan,
   std::string first_error;
   auto worker = [&]() {
     for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= specs.size()) return;
+      if (control.stop != nullptr && control.stop->load()) return;
+      const std::size_t n = next.fetch_add(1);
+      if (n >= todo.size()) return;
+      const std::size_t i = todo[n];
       const RunSpec& s = specs[i];
       try {
         const run::RunInputs in =
@@ -316,12 +327,13 @@ std::vector<RunRecord> run_all(const StudyPlan& plan,
           first_error = plan.controllers[s.controller].label + " x " + plan.cells[s.cell].name +
                         " run " + std::to_string(s.run) + ": " + e.what();
         }
-        next.store(specs.size());
+        next.store(todo.size());
         return;
       }
       const std::lock_guard<std::mutex> lock(mutex);
+      flown[i] = true;
       ++done;
-      if (on_done) on_done(done, specs.size());
+      if (on_done) on_done(records[i], done, todo.size());
     }
   };
   std::vector<std::thread> threads;
@@ -329,7 +341,12 @@ std::vector<RunRecord> run_all(const StudyPlan& plan,
   for (unsigned t = 0; t < n; ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   if (!first_error.empty()) throw std::runtime_error(first_error);
-  return records;
+  std::vector<RunRecord> out;
+  out.reserve(done);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (flown[i]) out.push_back(std::move(records[i]));
+  }
+  return out;
 }
 
 }  // namespace heli::study

@@ -4,10 +4,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "heli/report/report.hpp"
 
@@ -247,28 +252,130 @@ StudyStats aggregate(const StudyPlan& plan, const std::vector<RunRecord>& record
   return out;
 }
 
+std::string runs_csv_header() {
+  std::string h = "controller,cell,group,change,value,run,seed,completed,divergence_reason";
+  for (const char* ch : scenario::kChannelNames) {
+    for (const char* m : kMetricNames) h += std::string(",") + ch + "." + m;
+  }
+  return h + "\n";
+}
+
+std::string runs_csv_line(const StudyPlan& plan, const RunRecord& r) {
+  std::ostringstream f;
+  f.precision(17);
+  const Cell& cell = plan.cells[r.spec.cell];
+  std::string reason;
+  for (char c : r.divergence_reason) reason += c == '"' ? std::string("\"\"") : std::string(1, c);
+  f << plan.controllers[r.spec.controller].label << ',' << cell.name << ',' << cell.group << ','
+    << to_string(cell.change) << ',' << cell.value << ',' << r.spec.run << ',' << r.spec.seed << ','
+    << (r.completed ? 1 : 0) << ",\"" << reason << '"';
+  for (const auto& ch : r.channels) {
+    for (double v : ch) {
+      f << ',';
+      if (std::isfinite(v)) f << v;  // empty field: the metric does not exist for this run
+    }
+  }
+  f << '\n';
+  return f.str();
+}
+
 void write_runs_csv(const std::string& path, const StudyPlan& plan,
                     const std::vector<RunRecord>& records) {
   std::ofstream f = open_or_throw(path);
-  f << "controller,cell,group,change,value,run,seed,completed,divergence_reason";
-  for (const char* ch : scenario::kChannelNames) {
-    for (const char* m : kMetricNames) f << ',' << ch << '.' << m;
-  }
-  f << '\n';
-  for (const RunRecord& r : records) {
-    const Cell& cell = plan.cells[r.spec.cell];
-    f << plan.controllers[r.spec.controller].label << ',' << cell.name << ',' << cell.group << ','
-      << to_string(cell.change) << ',' << cell.value << ',' << r.spec.run << ',' << r.spec.seed
-      << ',' << (r.completed ? 1 : 0) << ",\"" << r.divergence_reason << '"';
-    for (const auto& ch : r.channels) {
-      for (double v : ch) {
-        f << ',';
-        if (std::isfinite(v)) f << v;  // empty field: the metric does not exist for this run
-      }
-    }
-    f << '\n';
-  }
+  f << runs_csv_header();
+  for (const RunRecord& r : records) f << runs_csv_line(plan, r);
   close_or_throw(f, path);
+}
+
+namespace {
+
+/// The fields of one CSV line: commas split, a double-quoted field may hold commas and "".
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        out.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::optional<RunRecord>> read_runs_csv(const std::string& path, const StudyPlan& plan,
+                                                    const std::vector<RunSpec>& specs) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error(path + ": cannot be read (--resume needs the runs.csv " +
+                             "of the stopped study in --out)");
+  std::string line;
+  const std::string header = runs_csv_header();
+  if (!std::getline(in, line) || line + "\n" != header) {
+    throw std::runtime_error(path + ": line 1: not the header of this study's runs.csv " +
+                             "(another heli-study version wrote it?)");
+  }
+  std::map<std::tuple<std::string, std::string, int, std::uint64_t>, std::size_t> index;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const RunSpec& s = specs[i];
+    index[{plan.controllers[s.controller].label, plan.cells[s.cell].name, s.run, s.seed}] = i;
+  }
+  constexpr std::size_t kFixed = 9;  // controller .. divergence_reason
+  const std::size_t columns = kFixed + scenario::kChannelCount * kMetricCount;
+  std::vector<std::optional<RunRecord>> out(specs.size());
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    const std::string where = path + ": line " + std::to_string(n) + ": ";
+    if (line.empty()) continue;
+    const std::vector<std::string> f = csv_fields(line);
+    if (f.size() != columns) {
+      throw std::runtime_error(where + std::to_string(f.size()) + " fields, expected " +
+                               std::to_string(columns));
+    }
+    RunRecord r;
+    try {
+      const int run = std::stoi(f[5]);
+      const std::uint64_t seed = std::stoull(f[6]);
+      const auto it = index.find({f[0], f[1], run, seed});
+      if (it == index.end()) {
+        throw std::runtime_error("controller '" + f[0] + "', cell '" + f[1] + "', run " + f[5] +
+                                 ", seed " + f[6] + " is no run of this study");
+      }
+      if (out[it->second]) throw std::runtime_error("the same run a second time");
+      r.spec = specs[it->second];
+      if (f[7] != "0" && f[7] != "1") {
+        throw std::runtime_error("completed: got '" + f[7] + "', accepted: 0, 1");
+      }
+      r.completed = f[7] == "1";
+      r.divergence_reason = f[8];
+      std::size_t k = kFixed;
+      for (auto& ch : r.channels) {
+        for (double& v : ch) {
+          v = f[k].empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(f[k]);
+          ++k;
+        }
+      }
+      out[it->second] = std::move(r);
+    } catch (const std::logic_error& e) {  // std::stoi & co: not a number
+      throw std::runtime_error(where + "a field is not a number (" + e.what() + ")");
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(where + e.what());
+    }
+  }
+  return out;
 }
 
 void write_stats_json(const std::string& path, const StudyPlan& plan, const StudyStats& stats,

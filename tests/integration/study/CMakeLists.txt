@@ -7,3 +7,12 @@ add_test(NAME integration.study.report
                  --out ${CMAKE_CURRENT_BINARY_DIR}/tiny)
 set_tests_properties(integration.study.report PROPERTIES TIMEOUT 600
                      LABELS integration.study.report)
+
+# integration.study.resume: Ctrl-C keeps the runs begun (exit 130), --resume completes the
+# study to the runs.csv of an uninterrupted one, byte for byte.
+add_test(NAME integration.study.resume
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.py
+                 $<TARGET_FILE:heli-study> ${CMAKE_CURRENT_SOURCE_DIR}/tiny.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/resume)
+set_tests_properties(integration.study.resume PROPERTIES TIMEOUT 600
+                     LABELS integration.study.resume)

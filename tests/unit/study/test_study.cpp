@@ -2,6 +2,7 @@
 // figures and the parallel runner's agreement with a serial run.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -278,6 +279,60 @@ TEST(RunAll, GivenARunThatCannotStart_WhenRun_ThenThrowsNamingPairAndRun) {
   }
 }
 
+TEST(RunAll, GivenStopRaisedAfterTheFirstRun_WhenRunOnOneThread_ThenOnlyThatRunIsReturned) {
+  // GIVEN the plan cut short and a stop flag the first finished run raises
+  StudyPlan plan = two_controller_plan();
+  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
+  for (auto& per_controller : prepared) {
+    for (auto& in : per_controller) in.scenario.duration_s = 0.5;
+  }
+  const std::vector<RunSpec> specs = expand(plan);
+  ASSERT_GT(specs.size(), 2U);
+  std::atomic<bool> stop{false};
+  RunControl control;
+  control.stop = &stop;
+  std::vector<std::vector<std::vector<sim::Row>>> examples;
+  // WHEN run on one thread
+  const std::vector<RunRecord> records = run_all(
+      plan, prepared, specs, 1, examples,
+      [&](const RunRecord&, std::size_t, std::size_t) { stop.store(true); }, control);
+  // THEN the run under way when the flag rose is kept, and no other began
+  ASSERT_EQ(records.size(), 1U);
+  EXPECT_EQ(records[0].spec.seed, specs[0].seed);
+}
+
+TEST(RunAll, GivenSkippedSpecs_WhenRun_ThenOnlyTheOthersFlownInSpecOrder) {
+  // GIVEN every other spec marked done already
+  StudyPlan plan = two_controller_plan();
+  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
+  for (auto& per_controller : prepared) {
+    for (auto& in : per_controller) in.scenario.duration_s = 0.5;
+  }
+  const std::vector<RunSpec> specs = expand(plan);
+  RunControl control;
+  control.skip.assign(specs.size(), false);
+  for (std::size_t i = 0; i < specs.size(); i += 2) control.skip[i] = true;
+  std::vector<std::vector<std::vector<sim::Row>>> examples;
+  std::size_t total_seen = 0;
+  // WHEN run on two threads
+  const std::vector<RunRecord> records = run_all(
+      plan, prepared, specs, 2, examples,
+      [&](const RunRecord&, std::size_t, std::size_t total) { total_seen = total; }, control);
+  // THEN the odd specs were flown, in their order, and progress counted only those
+  ASSERT_EQ(records.size(), specs.size() / 2);
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const RunSpec& s = specs[2 * k + 1];
+    EXPECT_EQ(records[k].spec.controller, s.controller);
+    EXPECT_EQ(records[k].spec.cell, s.cell);
+    EXPECT_EQ(records[k].spec.run, s.run);
+  }
+  EXPECT_EQ(total_seen, records.size());
+  // AND a skip list of the wrong length is refused
+  control.skip.pop_back();
+  EXPECT_THROW(run_all(plan, prepared, specs, 2, examples, nullptr, control),
+               std::invalid_argument);
+}
+
 TEST(RunAll, GivenTwoThreads_WhenRun_ThenEachRecordEqualsItsSerialRun) {
   // GIVEN the plan cut short (2.5 s runs)
   StudyPlan plan = two_controller_plan();
@@ -290,7 +345,8 @@ TEST(RunAll, GivenTwoThreads_WhenRun_ThenEachRecordEqualsItsSerialRun) {
   std::size_t calls = 0;
   // WHEN run on two threads
   const std::vector<RunRecord> records =
-      run_all(plan, prepared, specs, 2, examples, [&](std::size_t, std::size_t) { ++calls; });
+      run_all(plan, prepared, specs, 2, examples,
+              [&](const RunRecord&, std::size_t, std::size_t) { ++calls; });
   // THEN every record equals the serial run of its spec, progress came once per run, and only
   // run 0 of each flown pair of the figures' cells kept its recording
   ASSERT_EQ(records.size(), specs.size());

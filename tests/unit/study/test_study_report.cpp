@@ -5,8 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "heli/study/study_report.hpp"
 
@@ -116,6 +118,90 @@ TEST(StudyFiles, GivenHandRecords_WhenWritten_ThenRunsCsvAndReportHaveTheirParts
         "| pid | roll | 2/3 | 1/3 |"}) {
     EXPECT_NE(text.find(part), std::string::npos) << "missing: " << part << "\n" << text;
   }
+}
+
+/// The specs of plan_of_two(), in expand()'s order (controller-major, then run).
+std::vector<RunSpec> specs_of_two() {
+  std::vector<RunSpec> specs;
+  for (std::size_t c = 0; c < 2; ++c) {
+    for (int run = 0; run < 3; ++run) specs.push_back({c, 0, run, static_cast<std::uint64_t>(run)});
+  }
+  return specs;
+}
+
+std::string write_text(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(RunsCsv, GivenRecordsWritten_WhenReadBack_ThenEveryFigureExactlyAndItsSpec) {
+  // GIVEN four of the six runs written in another order, one with a quoted reason and figures
+  // with all 17 digits
+  const StudyPlan plan = plan_of_two();
+  const std::vector<RunRecord> all = hand_records();
+  std::vector<RunRecord> some = {all[4], all[0], all[5], all[2]};
+  some[0].channels[1][kRmsErrorDeg] = 0.1 + 0.2;  // 0.30000000000000004
+  some[2].divergence_reason = "roll \"95\" deg, beyond 90";
+  const std::string path = ::testing::TempDir() + "runs_roundtrip.csv";
+  write_runs_csv(path, plan, some);
+  // WHEN read back against the plan's six specs
+  const std::vector<std::optional<RunRecord>> back = read_runs_csv(path, plan, specs_of_two());
+  // THEN the four are at their specs' places, bit for bit, and the other two are missing
+  ASSERT_EQ(back.size(), 6U);
+  const std::size_t place[] = {4, 0, 5, 2};
+  for (std::size_t k = 0; k < some.size(); ++k) {
+    ASSERT_TRUE(back[place[k]].has_value()) << k;
+    const RunRecord& r = *back[place[k]];
+    EXPECT_EQ(r.spec.controller, some[k].spec.controller);
+    EXPECT_EQ(r.spec.run, some[k].spec.run);
+    EXPECT_EQ(r.completed, some[k].completed);
+    EXPECT_EQ(r.divergence_reason, some[k].divergence_reason);
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (std::size_t m = 0; m < kMetricCount; ++m) {
+        const double a = r.channels[c][m];
+        const double b = some[k].channels[c][m];
+        EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << k << " " << kMetricNames[m];
+      }
+    }
+  }
+  EXPECT_FALSE(back[1].has_value());
+  EXPECT_FALSE(back[3].has_value());
+}
+
+std::string error_reading(const std::string& path) {
+  try {
+    read_runs_csv(path, plan_of_two(), specs_of_two());
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(RunsCsv, GivenFilesOfAnotherStudyOrBroken_WhenRead_ThenTheFileAndLineAreNamed) {
+  // GIVEN a header of another study, a run no spec has, a run twice, a number that is not one
+  const StudyPlan plan = plan_of_two();
+  const std::string header = runs_csv_header();
+  const std::string good = runs_csv_line(plan, hand_records()[0]);
+  std::string unknown = good;
+  unknown.replace(0, 4, "ladrc");
+  std::string not_a_number = good;
+  not_a_number.replace(not_a_number.rfind(','), 1, ",x");
+  // WHEN read THEN each error names the file and the line
+  const std::string other = write_text("runs_other.csv", "a,b,c\n" + good);
+  EXPECT_NE(error_reading(other).find(other + ": line 1: not the header"), std::string::npos)
+      << error_reading(other);
+  const std::string stranger = write_text("runs_stranger.csv", header + good + unknown);
+  EXPECT_NE(error_reading(stranger).find(": line 3: controller 'ladrc'"), std::string::npos)
+      << error_reading(stranger);
+  const std::string twice = write_text("runs_twice.csv", header + good + good);
+  EXPECT_NE(error_reading(twice).find(": line 3: the same run a second time"), std::string::npos)
+      << error_reading(twice);
+  const std::string nan = write_text("runs_nan.csv", header + not_a_number);
+  EXPECT_NE(error_reading(nan).find(": line 2: a field is not a number"), std::string::npos)
+      << error_reading(nan);
+  EXPECT_NE(error_reading(::testing::TempDir() + "runs_none.csv").find("cannot be read"),
+            std::string::npos);
 }
 
 TEST(StudyFiles, GivenOracleCell_WhenReportWritten_ThenTorqueTableHasTheOracleColumn) {

@@ -4,6 +4,7 @@
 // different seeds (Monte Carlo), in parallel. Each run is an ordinary sim::ClosedLoop run, its
 // figures computed by sim::summarise from its own recording; nothing here types in a number.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -187,14 +188,26 @@ RunRecord run_one(const run::RunInputs& inputs, const RunSpec& spec,
 /// cells.
 std::vector<bool> example_cells(const StudyPlan& plan);
 
-/// Runs every spec on `jobs` threads. `prepared[controller][cell]` are the prepare() results.
-/// `on_done(done, total)` is called (from worker threads, serialised) after each run; run 0 of
-/// every (controller, cell) with example_cells(plan)[cell] keeps its recording in
+/// Called after each run (from the worker threads, serialised): its record, the runs done so
+/// far and the runs to fly.
+using RunDone = std::function<void(const RunRecord& record, std::size_t done, std::size_t total)>;
+
+/// What else run_all is told: a flag that stops it taking new runs (those under way finish: a
+/// study stopped by Ctrl-C keeps every run it began), and the specs not to fly (a resumed
+/// study's, already in its runs.csv).
+struct RunControl {
+  const std::atomic<bool>* stop{nullptr};
+  std::vector<bool> skip;  ///< per spec; empty: fly them all
+};
+
+/// Flies the specs on `jobs` threads. `prepared[controller][cell]` are the prepare() results.
+/// Run 0 of every (controller, cell) with example_cells(plan)[cell] keeps its recording in
 /// `examples[controller][cell]` (the others stay empty: a recording is ~0.4 MB per second).
+/// Returns the records of the runs flown, in spec order: all of them unless skipped or stopped.
 std::vector<RunRecord> run_all(const StudyPlan& plan,
                                const std::vector<std::vector<run::RunInputs>>& prepared,
                                const std::vector<RunSpec>& specs, unsigned jobs,
                                std::vector<std::vector<std::vector<sim::Row>>>& examples,
-                               const std::function<void(std::size_t, std::size_t)>& on_done);
+                               const RunDone& on_done, const RunControl& control = {});
 
 }  // namespace heli::study

@@ -8,6 +8,7 @@
 // Every number in report.md is computed here from the records (the tests recompute them from
 // runs.csv).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,19 @@ struct StudyInfo {
   std::size_t total_runs{0};
 };
 
+/// runs.csv's header line, newline included.
+std::string runs_csv_header();
+/// One run's runs.csv line, newline included: 17 significant digits, so that a resumed study
+/// reads back exactly the figures it wrote.
+std::string runs_csv_line(const StudyPlan& plan, const RunRecord& r);
 void write_runs_csv(const std::string& path, const StudyPlan& plan,
                     const std::vector<RunRecord>& records);
+/// An earlier runs.csv of the same plan (a study stopped part-way), its rows matched to
+/// `specs` by controller, cell, run and seed: per spec its record, or nullopt when the file has
+/// none. Throws std::runtime_error naming the file and line for a header of another study, a
+/// row no spec matches, a spec twice, or a malformed field.
+std::vector<std::optional<RunRecord>> read_runs_csv(const std::string& path, const StudyPlan& plan,
+                                                    const std::vector<RunSpec>& specs);
 void write_stats_json(const std::string& path, const StudyPlan& plan, const StudyStats& stats,
                       const StudyInfo& info);
 /// Writes series/CELL/CONTROLLER.csv for every example recording.
