@@ -14,28 +14,29 @@ add_test(NAME deploy.run
 set_tests_properties(deploy.run PROPERTIES TIMEOUT 600 LABELS "deploy.run")
 heli_dds_sanitizer_env(deploy.run)
 
-# heli_engine_test(<name> <script> <timeout [s]>): a deploy test that runs the services for real
-# (root: containers, network namespaces) with this build's binaries, in ${CMAKE_BINARY_DIR}/<name>.
-# Release suite only: a sanitizer build's binaries would need their runtime libraries in the
-# image, and these tests already run the same programs the release build runs. Serial: they run
-# realtime loops or take the CPU from the timing-sensitive realtime tests.
+# heli_engine_test(<name> <script> <timeout [s]> [RELEASE_ONLY]): a deploy test that runs the
+# services for real (root: containers, network namespaces) with this build's binaries, in
+# ${CMAKE_BINARY_DIR}/<name>. Serial: they run realtime loops or take the CPU from the
+# timing-sensitive realtime tests. RELEASE_ONLY: left out of a sanitizer build (its programs
+# would need the sanitizer's runtime libraries inside a container image).
 function(heli_engine_test name script timeout)
-  if(HELI_SANITIZER)
+  if(HELI_SANITIZER AND "RELEASE_ONLY" IN_LIST ARGN)
     return()
   endif()
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${CMAKE_SOURCE_DIR}
                                 ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} RUN_SERIAL TRUE LABELS "${name}")
+  heli_dds_sanitizer_env(${name})
 endfunction()
 
 # deploy.compose_run: the compose deployment run for real (podman + docker-compose): a base image
 # by debootstrap (cached in podman's store), deploy/Dockerfile's prebuilt stage with this build's
 # binaries, the paper scenario to completion in four containers, the report checked against a
 # local lockstep run, `down -v`. Cold (debootstrap) a few minutes, warm ~40 s.
-heli_engine_test(deploy.compose_run compose_run_test.sh 1500)
+heli_engine_test(deploy.compose_run compose_run_test.sh 1500 RELEASE_ONLY)
 
 # deploy.multihost: the four services in four network namespaces joined by a bridge (in a fifth),
 # DDS over UDP with the lan profile of deploy/dds/make_lan_profiles.sh: lockstep (identical to a
 # local run), the Discovery Server, realtime, realtime over a lossy controller link, no RTPS out
-# of any interface but lo. ~1 min.
+# of any interface but lo. ~1 min (~1.5 min under AddressSanitizer).
 heli_engine_test(deploy.multihost multihost_test.sh 900)

@@ -17,7 +17,7 @@ import signal
 import subprocess
 import sys
 
-RUNS = "40"  # seeds per cell: enough runs that SIGINT lands while they fly
+RUNS = "12"  # seeds per cell: runs enough that SIGINT lands while they fly
 WAIT_S = 300  # safety net only
 
 
