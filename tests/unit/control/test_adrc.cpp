@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -51,6 +53,18 @@ ControllerInput input(const Euler& ref, const Euler& meas) {
   in.measured = meas;
   in.dt_s = kH;
   return in;
+}
+
+TEST(ControllerInput, GivenNoRatesGiven_WhenConstructedOverGarbage_ThenRatesAreZero) {
+  // GIVEN memory full of garbage, as a stack slot may be
+  alignas(ControllerInput) unsigned char raw[sizeof(ControllerInput)];
+  std::memset(raw, 0x7f, sizeof raw);
+  // WHEN an input is made there without rates (Eigen's default constructor leaves a vector
+  // as it finds it)
+  auto* in = new (raw) ControllerInput{};
+  // THEN the rates are zero, not the garbage
+  EXPECT_TRUE(in->measured_rates_radps.isZero()) << in->measured_rates_radps.transpose();
+  in->~ControllerInput();
 }
 
 TEST(ThreeChannelAdrc, GivenKnownPlant_WhenSteppedOnAllAxes_ThenConverges) {

@@ -49,11 +49,12 @@ void require_trim_inside(const NominalModel& m, const InputLimits& l);
 Mat3 decoupling_matrix(const NominalModel& m, double roll_rad, double pitch_rad) noexcept;
 
 struct ControllerInput {
-  Euler reference{};            ///< wanted attitude [rad]
-  Euler measured{};             ///< measured attitude [rad]; yaw may wrap at +-pi
-  Vec3 measured_rates_radps{};  ///< body rates p, q, r [rad/s] (gyro); checked only by
-                                ///< controllers that use them
-  double dt_s{0.0};             ///< time since the previous update [s]
+  Euler reference{};  ///< wanted attitude [rad]
+  Euler measured{};   ///< measured attitude [rad]; yaw may wrap at +-pi
+  /// Body rates p, q, r [rad/s] (gyro); checked only by controllers that use them. Zero, not
+  /// Eigen's uninitialised default, when not given.
+  Vec3 measured_rates_radps{Vec3::Zero()};
+  double dt_s{0.0};  ///< time since the previous update [s]
   /// How old the measurements are [s]: the time from when each was taken to this update
   /// (sensor latency, transport, a held value's age). Read only by controllers that compensate
   /// the delay; they reject non-finite or negative ages.
