@@ -24,11 +24,14 @@ verdict, how the run ended and where its files are.
 Environment:
   HELI_RUN=sim        fly in one process (heli-sim) instead of four DDS processes
                       (launch, the default)
-  HELI_BUILD_DIR=DIR  build folder (default build/); an existing one keeps its settings
+  HELI_BUILD_DIR=DIR  build folder (default build/, kept a Release build); a folder given
+                      here keeps its own settings (build type, sanitizers)
+  HELI_BUILD_LOG=FILE where the build's whole output goes (default BUILD_DIR/build.log)
 
-The build's whole output is in BUILD_DIR/build.log. Exit code: the run's (0 completed and met
-every criterion, 1 bad input, 3 diverged, failed safe or missed a criterion, 4 results could not
-be written); 1 when the build fails.
+Exit code: the run's: 0 completed and met every criterion; 1 bad input (the message names the
+file, field and value); 2 a service could not start or DDS failed; 3 diverged, failed safe or
+missed a criterion; 4 results could not be written; 5 a service lost the supervisor; 128 + N a
+service killed by signal N. 1 when the build fails.
 EOF
 }
 
@@ -63,7 +66,11 @@ esac
 
 build="${HELI_BUILD_DIR:-$HELI_ROOT/build}"
 heli_ensure_packages
-heli_build "$build" heli_apps -DCMAKE_BUILD_TYPE=Release
+if [ -n "${HELI_BUILD_DIR:-}" ]; then
+  heli_build "$build" heli_apps
+else
+  heli_build "$build" heli_apps -DCMAKE_BUILD_TYPE=Release
+fi
 rc=0
 if [ "$HELI_RUN" = "sim" ] || [ ! -x "$build/bin/heli-launch" ]; then
   heli_log "flying $scenario in one process (heli-sim)"

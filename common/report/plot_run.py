@@ -57,25 +57,29 @@ def title(summary):
 
 def continuous_deg(angle_rad, ref_deg):
     """An angle [rad] wrapped to +-180 deg as one continuous line [deg] (a yaw that spins
-    keeps counting instead of jumping by 360), on the branch of the reference's first value."""
-    a = np.unwrap(angle_rad) * DEG
-    finite = np.isfinite(a)
-    if finite.any() and np.isfinite(ref_deg[0]):
-        first = a[finite][0]
-        a = a + 360.0 * np.round((ref_deg[0] - first) / 360.0)
+    keeps counting instead of jumping by 360), on the branch of the reference's first value.
+    Non-finite samples stay gaps and do not break the line after them."""
+    a = np.full(angle_rad.shape, np.nan)
+    finite = np.isfinite(angle_rad)
+    a[finite] = np.unwrap(angle_rad[finite]) * DEG
+    ref_finite = ref_deg[np.isfinite(ref_deg)]
+    if finite.any() and ref_finite.size:
+        a = a + 360.0 * np.round((ref_finite[0] - a[finite][0]) / 360.0)
     return a
 
 
 def moving_mean(x, n):
-    """Mean over the last n samples (the first n - 1 over what there is)."""
+    """Mean of the finite samples among the last n (NaN where there are none)."""
     if n <= 1 or x.size < 2:
         return x
-    c = np.cumsum(np.insert(x, 0, 0.0))
-    out = np.empty_like(x)
+    finite = np.isfinite(x)
+    sums = np.cumsum(np.insert(np.where(finite, x, 0.0), 0, 0.0))
+    counts = np.cumsum(np.insert(finite.astype(float), 0, 0.0))
     k = np.arange(1, x.size + 1)
     lo = np.maximum(k - n, 0)
-    out[:] = (c[k] - c[lo]) / (k - lo)
-    return out
+    got = counts[k] - counts[lo]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(got > 0, (sums[k] - sums[lo]) / got, np.nan)
 
 
 def check_panels(fig, name):

@@ -101,16 +101,37 @@ heli_build_failed() {
   exit 1
 }
 
-# heli_build BUILD_DIR TARGET [cmake args for the first configure...]: configures BUILD_DIR if it
-# is not yet (an existing one keeps its settings), then builds TARGET (all: everything). Quiet:
-# everything cmake, ninja, the compiler and fastddsgen print goes to BUILD_DIR/build.log.
+# heli_build BUILD_DIR TARGET [cmake args...]: configures BUILD_DIR with the args if it is not
+# yet; an existing folder keeps its settings, except that a -DCMAKE_BUILD_TYPE= among the args
+# that differs from its own is applied. Then builds TARGET (all: everything). Quiet: everything
+# cmake, ninja, the compiler and fastddsgen print goes to BUILD_DIR/build.log (or
+# $HELI_BUILD_LOG).
 heli_build() {
   local dir="$1" target="$2"
   shift 2
   mkdir -p "$dir"
-  local log="$dir/build.log"
+  local log="${HELI_BUILD_LOG:-$dir/build.log}"
   : >"$log"
-  if [ ! -f "$dir/CMakeCache.txt" ] || [ ! -f "$dir/build.ninja" ]; then
+  local cache="$dir/CMakeCache.txt" reconfigure=0 arg want have
+  if [ -f "$cache" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$cache"; then
+    echo "$dir was configured with another CMake generator than Ninja: remove it, or give" \
+      "another folder (HELI_BUILD_DIR)" >&2
+    exit 1
+  fi
+  if [ ! -f "$cache" ] || [ ! -f "$dir/build.ninja" ]; then
+    reconfigure=1
+  else
+    for arg in "$@"; do
+      case "$arg" in
+        -DCMAKE_BUILD_TYPE=*)
+          want="${arg#-DCMAKE_BUILD_TYPE=}"
+          have="$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$cache")"
+          [ "$want" = "$have" ] || reconfigure=1
+          ;;
+      esac
+    done
+  fi
+  if [ "$reconfigure" -eq 1 ]; then
     heli_log "configuring $dir"
     if ! cmake -S "$HELI_ROOT" -B "$dir" -G Ninja "$@" >>"$log" 2>&1; then
       heli_build_failed "$log" "configuring $dir"

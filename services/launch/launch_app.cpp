@@ -333,8 +333,8 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
   LiveLine live(out, duration_s,
                 runtime::parse_log_level(o.common.log_level) <= spdlog::level::info);
   while (true) {
-    if (supervisor.running) live.update(log);
-    if (!supervisor.running || child_exited(children)) live.clear();
+    if (supervisor.running && !forwarded) live.update(log);
+    if (!supervisor.running || forwarded || child_exited(children)) live.clear();
     if (Clock::now() - shm_noted > std::chrono::duration<double>(kShmNotePeriodS)) {
       for (Child& c : children) {
         if (c.running) note_shm_files(c.pid, c.shm_files);

@@ -24,6 +24,14 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+/// The whole field as a finite number; false for an empty field, trailing text or NaN.
+bool number(const std::string& field, double& out) {
+  if (field.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(field.c_str(), &end);
+  return end == field.c_str() + field.size() && std::isfinite(out);
+}
+
 std::string fixed(double v, int decimals) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
@@ -63,20 +71,18 @@ RunProgress::Service& RunProgress::service(const std::string& name) {
 void RunProgress::take(const std::string& line) {
   const std::vector<std::string> f = split(line);
   if (f.size() != kColumns || f[kService] == "service") return;  // the header, or not ours
-  char* end = nullptr;
-  const double t_s = std::strtod(f[kTime].c_str(), &end);
-  const long state = std::strtol(f[kState].c_str(), &end, 10);
-  const double sim_s = std::strtod(f[kSimTime].c_str(), &end);
-  const unsigned long long missed = std::strtoull(f[kDeadline].c_str(), &end, 10);
-  if (!std::isfinite(t_s) || !std::isfinite(sim_s) || state < 0 ||
-      state > static_cast<long>(dds::kServiceStateMax)) {
+  double t_s = 0.0, sim_s = 0.0, state = 0.0, missed = 0.0;
+  if (!number(f[kTime], t_s) || !number(f[kSimTime], sim_s) || !number(f[kState], state) ||
+      !number(f[kDeadline], missed) || state < 0.0 ||
+      state > static_cast<double>(dds::kServiceStateMax) || state != std::floor(state) ||
+      missed < 0.0) {
     return;
   }
   Service& s = service(f[kService]);
   const std::string name = runtime::to_string(static_cast<dds::ServiceState>(state));
   if (name == "holding" && s.state != "holding") ++holds_;
   s.state = name;
-  s.deadline_missed = missed;
+  s.deadline_missed = static_cast<std::uint64_t>(missed);
   if (f[kService] != "plant") return;
   sim_time_s_ = sim_s;
   if (name == "running" && std::isnan(t0_s_)) {

@@ -33,8 +33,9 @@ constexpr int kExitInterrupted = 130;
 
 /// Set by SIGINT / SIGTERM: no new run starts, the ones under way finish and are kept.
 std::atomic<bool> g_stop{false};
-void on_stop_signal(int) {
+void on_stop_signal(int sig) {
   g_stop.store(true);
+  std::signal(sig, SIG_DFL);  // a second Ctrl-C ends a study that does not stop
 }
 
 struct StudyOptions {
@@ -164,6 +165,10 @@ int main(int argc, char** argv) {
     log->info("--resume: {} of {} runs kept from {}", n_kept, specs.size(),
               (out / kRunsCsv).string());
   }
+  // From here a stop keeps what was flown (while runs.csv is rewritten below, the kept runs
+  // are only in memory).
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   // runs.csv as the study goes: the kept runs, then each run as it ends.
   std::ofstream runs_csv((out / kRunsCsv).string(), std::ios::trunc);
   if (!runs_csv) {
@@ -175,10 +180,15 @@ int main(int argc, char** argv) {
     if (r) runs_csv << heli::study::runs_csv_line(plan, *r);
   }
   runs_csv.flush();
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  if (!runs_csv) {
+    log->error("{}: write error", (out / kRunsCsv).string());
+    return heli::kExitOutput;
+  }
+  // The command that regenerates the report: a resumed study's is the uninterrupted one's.
   std::string command = "build/bin/heli-study";
-  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) != "--resume") command += std::string(" ") + argv[i];
+  }
   log->info("study '{}' ({}): {} controllers, {} cells, {} runs on {} threads", plan.name,
             plan.source_file, plan.controllers.size(), plan.cells.size(), specs.size(), o.jobs);
 
@@ -186,12 +196,18 @@ int main(int argc, char** argv) {
   std::vector<heli::study::RunRecord> records;
   std::vector<std::vector<std::vector<heli::sim::Row>>> examples;
   std::size_t next_report = 0;
+  bool csv_failed = false;
   try {
     records = heli::study::run_all(
         plan, prepared, specs, o.jobs, examples,
         [&](const heli::study::RunRecord& r, std::size_t done, std::size_t total) {
           runs_csv << heli::study::runs_csv_line(plan, r);
           runs_csv.flush();
+          if (!runs_csv && !csv_failed) {
+            csv_failed = true;
+            log->error("{}: write error; the study stops", (out / kRunsCsv).string());
+            g_stop.store(true);
+          }
           if (done * kProgressSteps >= next_report * total) {
             const double s =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -231,6 +247,7 @@ int main(int argc, char** argv) {
       log->error("{}", e.what());
       return heli::kExitOutput;
     }
+    if (csv_failed) return heli::kExitOutput;
     log->warn(
         "stopped after {} of {} runs ({:.1f} s): they are in {}; no report. Continue with the "
         "same command and --resume",

@@ -311,6 +311,8 @@ class PlotBench(unittest.TestCase):
         for box in (a, b, fig._suptitle.get_window_extent(renderer)):
             self.assertGreaterEqual(box.x0, page.x0 - 1, box)
             self.assertLessEqual(box.x1, page.x1 + 1, box)
+            self.assertGreaterEqual(box.y0, page.y0 - 1, box)
+            self.assertLessEqual(box.y1, page.y1 + 1, box)
         close(fig)
 
     def test_usage(self):

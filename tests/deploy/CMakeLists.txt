@@ -11,7 +11,8 @@ set_tests_properties(deploy.compose_config PROPERTIES TIMEOUT 120 LABELS "deploy
 add_test(NAME deploy.run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_table_test.sh ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/deploy.run)
-set_tests_properties(deploy.run PROPERTIES TIMEOUT 600 LABELS "deploy.run")
+set_tests_properties(deploy.run PROPERTIES TIMEOUT 600 LABELS "deploy.run"
+                                           RESOURCE_LOCK heli_dev_shm)
 heli_dds_sanitizer_env(deploy.run)
 
 # heli_engine_test(<name> <script> <timeout [s]> [RELEASE_ONLY]): a deploy test that runs the

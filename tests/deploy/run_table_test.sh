@@ -10,6 +10,8 @@ set -euo pipefail
 root="$1"
 export HELI_BUILD_DIR="$2"
 work="$3"
+# The build's output to this test's folder: the suite's build.log stays as tests/run.sh wrote it.
+export HELI_BUILD_LOG="$work/build.log"
 domain=166 # this test's own DDS domain
 rm -rf "$work"
 mkdir -p "$work"
@@ -41,7 +43,7 @@ grep -q "FAIL" "$work/failing.txt" || { echo "the paper preset's run shows no FA
 
 # --help: exit 0, the arguments and the environment it reads
 help=$(./deploy/run.sh --help)
-for word in SCENARIO.yaml OUT_DIR HELI_RUN HELI_BUILD_DIR build.log "Exit code"; do
+for word in SCENARIO.yaml OUT_DIR HELI_RUN HELI_BUILD_DIR HELI_BUILD_LOG build.log "Exit code"; do
   grep -qF -- "$word" <<<"$help" || { echo "--help does not mention $word" >&2; exit 1; }
 done
 

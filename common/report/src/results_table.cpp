@@ -76,8 +76,9 @@ std::string limit(double v) {
   return buf;
 }
 
+/// `s` padded to `width`, and always at least one space after it: cells never run together.
 std::string pad(std::string s, std::size_t width) {
-  if (s.size() < width) s.append(width - s.size(), ' ');
+  s.append(s.size() < width ? width - s.size() : 1, ' ');
   return s;
 }
 

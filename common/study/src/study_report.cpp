@@ -1,7 +1,9 @@
 #include "heli/study/study_report.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -317,45 +319,84 @@ std::vector<std::string> csv_fields(const std::string& line) {
 
 }  // namespace
 
+namespace {
+
+/// The whole field as a number, else std::runtime_error naming the column, the value and what
+/// is accepted. `empty_is_nan`: an empty field (a metric that does not exist) reads NaN.
+double field_number(const std::string& field, const std::string& column, bool empty_is_nan) {
+  if (field.empty() && empty_is_nan) return std::numeric_limits<double>::quiet_NaN();
+  char* end = nullptr;
+  const double v = std::strtod(field.c_str(), &end);
+  if (field.empty() || end != field.c_str() + field.size() || std::isnan(v)) {
+    throw std::runtime_error(column + ": got '" + field + "', accepted: a number" +
+                             (empty_is_nan ? " or nothing" : ""));
+  }
+  return v;
+}
+
+/// A whole non-negative integer field, else std::runtime_error as field_number().
+std::uint64_t field_count(const std::string& field, const std::string& column) {
+  const bool digits = !field.empty() && field.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) throw std::runtime_error(column + ": got '" + field + "', accepted: 0, 1, 2, ...");
+  return std::stoull(field);
+}
+
+}  // namespace
+
 std::vector<std::optional<RunRecord>> read_runs_csv(const std::string& path, const StudyPlan& plan,
                                                     const std::vector<RunSpec>& specs) {
   std::ifstream in(path);
-  if (!in)
-    throw std::runtime_error(path + ": cannot be read (--resume needs the runs.csv " +
-                             "of the stopped study in --out)");
+  if (!in) {
+    throw std::runtime_error(path + ": cannot be read (--resume needs the runs.csv of the " +
+                             "stopped study in --out)");
+  }
   std::string line;
   const std::string header = runs_csv_header();
   if (!std::getline(in, line) || line + "\n" != header) {
-    throw std::runtime_error(path + ": line 1: not the header of this study's runs.csv " +
-                             "(another heli-study version wrote it?)");
+    throw std::runtime_error(path + ": line 1: not the header runs.csv has (its columns differ: " +
+                             "written by another heli-study version?)");
   }
-  std::map<std::tuple<std::string, std::string, int, std::uint64_t>, std::size_t> index;
+  std::map<std::tuple<std::string, std::string, std::uint64_t, std::uint64_t>, std::size_t> index;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const RunSpec& s = specs[i];
-    index[{plan.controllers[s.controller].label, plan.cells[s.cell].name, s.run, s.seed}] = i;
+    index[{plan.controllers[s.controller].label, plan.cells[s.cell].name,
+           static_cast<std::uint64_t>(s.run), s.seed}] = i;
   }
   constexpr std::size_t kFixed = 9;  // controller .. divergence_reason
   const std::size_t columns = kFixed + scenario::kChannelCount * kMetricCount;
+  const std::vector<std::string> names = csv_fields(header.substr(0, header.size() - 1));
   std::vector<std::optional<RunRecord>> out(specs.size());
   for (std::size_t n = 2; std::getline(in, line); ++n) {
-    const std::string where = path + ": line " + std::to_string(n) + ": ";
     if (line.empty()) continue;
-    const std::vector<std::string> f = csv_fields(line);
-    if (f.size() != columns) {
-      throw std::runtime_error(where + std::to_string(f.size()) + " fields, expected " +
-                               std::to_string(columns));
-    }
-    RunRecord r;
     try {
-      const int run = std::stoi(f[5]);
-      const std::uint64_t seed = std::stoull(f[6]);
+      const std::vector<std::string> f = csv_fields(line);
+      if (f.size() != columns) {
+        throw std::runtime_error(std::to_string(f.size()) + " fields, expected " +
+                                 std::to_string(columns));
+      }
+      const std::uint64_t run = field_count(f[5], "run");
+      const std::uint64_t seed = field_count(f[6], "seed");
       const auto it = index.find({f[0], f[1], run, seed});
       if (it == index.end()) {
         throw std::runtime_error("controller '" + f[0] + "', cell '" + f[1] + "', run " + f[5] +
                                  ", seed " + f[6] + " is no run of this study");
       }
       if (out[it->second]) throw std::runtime_error("the same run a second time");
+      RunRecord r;
       r.spec = specs[it->second];
+      // The cell as this study file defines it: a changed file must not keep old figures.
+      const Cell& cell = plan.cells[r.spec.cell];
+      std::ostringstream value;
+      value.precision(17);
+      value << cell.value;
+      const std::string want[] = {cell.group, to_string(cell.change), value.str()};
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (f[2 + k] != want[k]) {
+          throw std::runtime_error(names[2 + k] + ": got '" + f[2 + k] + "', this study's cell '" +
+                                   cell.name + "' has '" + want[k] +
+                                   "' (the study file changed: start the study afresh)");
+        }
+      }
       if (f[7] != "0" && f[7] != "1") {
         throw std::runtime_error("completed: got '" + f[7] + "', accepted: 0, 1");
       }
@@ -364,15 +405,13 @@ std::vector<std::optional<RunRecord>> read_runs_csv(const std::string& path, con
       std::size_t k = kFixed;
       for (auto& ch : r.channels) {
         for (double& v : ch) {
-          v = f[k].empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(f[k]);
+          v = field_number(f[k], names[k], true);
           ++k;
         }
       }
       out[it->second] = std::move(r);
-    } catch (const std::logic_error& e) {  // std::stoi & co: not a number
-      throw std::runtime_error(where + "a field is not a number (" + e.what() + ")");
     } catch (const std::runtime_error& e) {
-      throw std::runtime_error(where + e.what());
+      throw std::runtime_error(path + ": line " + std::to_string(n) + ": " + e.what());
     }
   }
   return out;

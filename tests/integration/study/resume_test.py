@@ -5,12 +5,14 @@ uninterrupted study writes.
 GIVEN the tiny study flown once through (the reference runs.csv)
 WHEN the same study is stopped by SIGINT once its first progress line is logged
 THEN it exits 130 with the runs it began in runs.csv (more than none, fewer than all) and no
-report; AND --resume exits 0 and its runs.csv equals the reference byte for byte; AND a runs.csv
+report; AND --resume exits 0, its runs.csv equals the reference byte for byte and its
+stats.json the reference's (wall time aside), its command without --resume; AND a runs.csv
 cut to its first rows by hand resumes to the same file; AND --resume without a runs.csv exits 1
 naming it.
 
 Usage: resume_test.py HELI_STUDY STUDY_YAML WORK_DIR
 """
+import json
 import pathlib
 import shutil
 import signal
@@ -26,9 +28,21 @@ def fail(msg):
     sys.exit(1)
 
 
+JOBS = "2"  # fixed: with one run under way per core, SIGINT must land before the last begins
+
+
 def study(exe, plan, out, *extra):
-    return subprocess.run([exe, "--study", plan, "--out", str(out), "--runs", RUNS, "--no-plots",
-                           *extra], capture_output=True, text=True, timeout=WAIT_S)
+    return subprocess.run([exe, "--study", plan, "--out", str(out), "--runs", RUNS, "--jobs",
+                           JOBS, "--no-plots", *extra], capture_output=True, text=True,
+                          timeout=WAIT_S)
+
+
+def stats_of(folder):
+    """stats.json less what differs between two runs of a study: the wall time, and the
+    command (its --out differs here)."""
+    s = json.loads((folder / "stats.json").read_text())
+    s.pop("wall_time_s", None)
+    return s, s.pop("command", "")
 
 
 def main():
@@ -44,7 +58,8 @@ def main():
 
     # Stopped by SIGINT once its first progress line is on its terminal (stderr).
     out = work / "stopped"
-    p = subprocess.Popen([exe, "--study", plan, "--out", str(out), "--runs", RUNS, "--no-plots"],
+    p = subprocess.Popen([exe, "--study", plan, "--out", str(out), "--runs", RUNS, "--jobs", JOBS,
+                          "--no-plots"],
                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     err = ""
     for line in p.stderr:
@@ -68,8 +83,11 @@ def main():
         fail(f"--resume exit {r.returncode}: {r.stderr}")
     if (out / "runs.csv").read_bytes() != reference:
         fail("runs.csv after --resume differs from the uninterrupted study's")
-    if not (out / "report.md").exists():
-        fail("no report after --resume")
+    (resumed, command), (reference_stats, _) = stats_of(out), stats_of(ref)
+    if resumed != reference_stats:
+        fail("stats.json after --resume differs from the uninterrupted study's (wall time aside)")
+    if "--resume" in command:
+        fail(f"the resumed report gives '{command}' as the command that regenerates it")
 
     # A runs.csv cut by hand to its header and first rows.
     cut = work / "cut"

@@ -88,11 +88,14 @@ TEST_F(RunProgressTest, GivenAHoldEnteredTwice_WhenRead_ThenTwoFailsafeHoldsCoun
 }
 
 TEST_F(RunProgressTest, GivenMalformedLines_WhenRead_ThenIgnored) {
-  // GIVEN a line with too few columns, an unknown state and a non-number time
+  // GIVEN a line with too few columns, an unknown state, a NaN time, a state that is no
+  // number and a time with trailing text
   append(kHeader);
   append("1.0,plant,1,2\n");
   append(row(1.0, "plant", 99, 1.0, 0));
   append("nan,plant,1,2,5.0,10,0,0,0,1,2,3,4\n");
+  append("1.0,plant,1,x,5.0,10,0,0,0,1,2,3,4\n");
+  append("1.0s,plant,1,2,5.0,10,0,0,0,1,2,3,4\n");
   RunProgress p(path_.string(), 20.0);
   // WHEN read  THEN nothing is shown
   p.read_new();

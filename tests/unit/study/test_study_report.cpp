@@ -191,6 +191,15 @@ TEST(RunsCsv, GivenFilesOfAnotherStudyOrBroken_WhenRead_ThenTheFileAndLineAreNam
   const std::string other = write_text("runs_other.csv", "a,b,c\n" + good);
   EXPECT_NE(error_reading(other).find(other + ": line 1: not the header"), std::string::npos)
       << error_reading(other);
+  std::string changed = good;
+  changed.replace(changed.find(",1.3,"), 5, ",1.2,");
+  const std::string moved = write_text("runs_moved.csv", header + changed);
+  EXPECT_NE(error_reading(moved).find(": line 2: value: got '1.2', this study's cell "
+                                      "'inertia_1.3' has '1.3'"),
+            std::string::npos)
+      << error_reading(moved);
+  std::string junk = good;
+  junk.replace(junk.find(",5,"), 3, ",5x,");
   const std::string stranger = write_text("runs_stranger.csv", header + good + unknown);
   EXPECT_NE(error_reading(stranger).find(": line 3: controller 'ladrc'"), std::string::npos)
       << error_reading(stranger);
@@ -198,8 +207,14 @@ TEST(RunsCsv, GivenFilesOfAnotherStudyOrBroken_WhenRead_ThenTheFileAndLineAreNam
   EXPECT_NE(error_reading(twice).find(": line 3: the same run a second time"), std::string::npos)
       << error_reading(twice);
   const std::string nan = write_text("runs_nan.csv", header + not_a_number);
-  EXPECT_NE(error_reading(nan).find(": line 2: a field is not a number"), std::string::npos)
+  EXPECT_NE(error_reading(nan).find(": line 2: yaw.final_error_deg: got 'x"), std::string::npos)
       << error_reading(nan);
+  const std::string trailing = write_text("runs_trailing.csv", header + junk);
+  EXPECT_NE(error_reading(trailing).find(": line 2: roll."), std::string::npos)
+      << error_reading(trailing);
+  EXPECT_NE(error_reading(trailing).find("got '5x', accepted: a number or nothing"),
+            std::string::npos)
+      << error_reading(trailing);
   EXPECT_NE(error_reading(::testing::TempDir() + "runs_none.csv").find("cannot be read"),
             std::string::npos);
 }

@@ -54,8 +54,9 @@ void write_runs_csv(const std::string& path, const StudyPlan& plan,
                     const std::vector<RunRecord>& records);
 /// An earlier runs.csv of the same plan (a study stopped part-way), its rows matched to
 /// `specs` by controller, cell, run and seed: per spec its record, or nullopt when the file has
-/// none. Throws std::runtime_error naming the file and line for a header of another study, a
-/// row no spec matches, a spec twice, or a malformed field.
+/// none. Throws std::runtime_error naming the file and line for a header of another version, a
+/// row no spec matches, a spec twice, a cell whose group, change or value the plan no longer
+/// has, or a malformed field (named, with its value and what is accepted).
 std::vector<std::optional<RunRecord>> read_runs_csv(const std::string& path, const StudyPlan& plan,
                                                     const std::vector<RunSpec>& specs);
 void write_stats_json(const std::string& path, const StudyPlan& plan, const StudyStats& stats,
