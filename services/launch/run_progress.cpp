@@ -1,9 +1,11 @@
 #include "run_progress.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <utility>
 
@@ -64,8 +66,15 @@ RunProgress::Service& RunProgress::service(const std::string& name) {
   for (Service& s : services_) {
     if (s.name == name) return s;
   }
-  services_.push_back(Service{name, "", 0});
-  return services_.back();
+  // Kept in the loop's order (then any other service, as it first reports), as line() shows them.
+  const auto rank = [](const std::string& n) {
+    const char* order[] = {"plant", "sensors", "controller"};
+    return static_cast<std::size_t>(std::find(std::begin(order), std::end(order), n) -
+                                    std::begin(order));
+  };
+  const auto at = std::find_if(services_.begin(), services_.end(),
+                               [&](const Service& s) { return rank(s.name) > rank(name); });
+  return *services_.insert(at, Service{name, "", 0});
 }
 
 void RunProgress::take(const std::string& line) {
@@ -106,19 +115,9 @@ std::string RunProgress::line() const {
   }
   std::string states;
   std::uint64_t missed = 0;
-  // The loop's order, then any other service that reports.
-  std::vector<const Service*> ordered;
-  for (const char* name : {"plant", "sensors", "controller"}) {
-    for (const Service& s : services_) {
-      if (s.name == name) ordered.push_back(&s);
-    }
-  }
   for (const Service& s : services_) {
-    if (s.name != "plant" && s.name != "sensors" && s.name != "controller") ordered.push_back(&s);
-  }
-  for (const Service* s : ordered) {
-    states += (states.empty() ? "" : ", ") + s->name + " " + s->state;
-    missed += s->deadline_missed;
+    states += (states.empty() ? "" : ", ") + s.name + " " + s.state;
+    missed += s.deadline_missed;
   }
   out += " | " + states + " | deadline misses " + std::to_string(missed);
   if (holds_ > 0) out += " | failsafe holds " + std::to_string(holds_);

@@ -15,35 +15,41 @@ namespace {
 
 using nlohmann::json;
 
-/// The rows a table always has: what the paper's section 4 and the tuning targets judge.
-constexpr std::array<const char*, 4> kAlwaysShown = {"overshoot_pct", "settling_time_s",
-                                                     "steady_state_error_deg", "eso_rms_error_deg"};
+/// When a row is in the table.
+enum class Shown {
+  kAlways,           ///< what the paper's section 4 and the tuning targets judge
+  kWithCriterion,    ///< when a criterion names the metric
+  kWithDisturbance,  ///< also whenever a channel has a disturbance: what a torque did
+};
 
-struct MetricLabel {
+struct RowSpec {
   const char* metric;
   const char* label;
+  Shown shown;
+  /// summary.json's per-disturbance field the row shows the worst of, when no criterion does.
+  const char* disturbance_field;
 };
-/// Row labels, in the order rows appear (those not always shown appear only with a criterion).
-constexpr std::array<MetricLabel, 11> kLabels = {{
-    {"overshoot_pct", "overshoot [%]"},
-    {"settling_time_s", "settling, 2 % [s]"},
-    {"steady_state_error_deg", "steady-state error [deg]"},
-    {"eso_rms_error_deg", "ESO rms error [deg]"},
-    {"rise_time_s", "rise 10-90 % [s]"},
-    {"coupling_pct", "coupling [%]"},
-    {"rms_error_deg", "rms error [deg]"},
-    {"max_error_deg", "max error [deg]"},
-    {"disturbance_peak_deg", "disturbance peak [deg]"},
-    {"disturbance_recovery_s", "disturbance recovery [s]"},
-    {"disturbance_iae_deg_s", "disturbance IAE [deg s]"},
+/// The rows, in the order they appear.
+constexpr std::array<RowSpec, 11> kRows = {{
+    {"overshoot_pct", "overshoot [%]", Shown::kAlways, nullptr},
+    {"settling_time_s", "settling, 2 % [s]", Shown::kAlways, nullptr},
+    {"steady_state_error_deg", "steady-state error [deg]", Shown::kAlways, nullptr},
+    {"eso_rms_error_deg", "ESO rms error [deg]", Shown::kAlways, nullptr},
+    {"rise_time_s", "rise 10-90 % [s]", Shown::kWithCriterion, nullptr},
+    {"coupling_pct", "coupling [%]", Shown::kWithCriterion, nullptr},
+    {"rms_error_deg", "rms error [deg]", Shown::kWithCriterion, nullptr},
+    {"max_error_deg", "max error [deg]", Shown::kWithCriterion, nullptr},
+    {"disturbance_peak_deg", "disturbance peak [deg]", Shown::kWithDisturbance,
+     "peak_deviation_deg"},
+    {"disturbance_recovery_s", "disturbance recovery [s]", Shown::kWithCriterion, nullptr},
+    {"disturbance_iae_deg_s", "disturbance IAE [deg s]", Shown::kWithDisturbance, "iae_deg_s"},
 }};
-/// Shown whenever a channel has a disturbance: what a torque did, criterion or not.
-constexpr std::array<const char*, 2> kDisturbanceShown = {"disturbance_peak_deg",
-                                                          "disturbance_iae_deg_s"};
-/// summary.json's per-disturbance field each of those is the worst of.
-const char* disturbance_field(const std::string& metric) {
-  if (metric == "disturbance_peak_deg") return "peak_deviation_deg";
-  if (metric == "disturbance_iae_deg_s") return "iae_deg_s";
+
+/// The row of a metric, or nullptr (a metric this table does not know: shown by its name).
+const RowSpec* row_of(const std::string& metric) {
+  for (const RowSpec& r : kRows) {
+    if (metric == r.metric) return &r;
+  }
   return nullptr;
 }
 
@@ -57,10 +63,8 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 std::string label_of(const std::string& metric) {
-  for (const MetricLabel& l : kLabels) {
-    if (metric == l.metric) return l.label;
-  }
-  return metric;
+  const RowSpec* r = row_of(metric);
+  return r != nullptr ? r->label : metric;
 }
 
 std::string number(double v, int decimals) {
@@ -150,7 +154,8 @@ std::string cell(const json& summary, const std::string& channel, const std::str
   }
   const json* ch = member(summary, channel.c_str());
   if (ch == nullptr) return "-";
-  if (const char* field = disturbance_field(metric)) {
+  const RowSpec* row = row_of(metric);
+  if (const char* field = row != nullptr ? row->disturbance_field : nullptr) {
     // The worst of the channel's disturbances, as channel_metric() takes it for a criterion.
     const json* list = member(*ch, "disturbances");
     bool any = false;
@@ -178,29 +183,27 @@ bool any_disturbance(const json& summary) {
   return false;
 }
 
-/// The metrics shown: the four always, then each other one a criterion names and the
-/// disturbance figures where there are disturbances, in label order
-/// (unknown names last, in the order the criteria give them).
+/// The metrics shown: kRows' rows that apply, then any other metric a criterion names, in
+/// the order the criteria give them.
 std::vector<std::string> rows_of(const json& summary) {
-  const json& criteria = criteria_of(summary);
   std::vector<std::string> named;
-  for (const json& c : criteria) {
+  for (const json& c : criteria_of(summary)) {
     const std::string m = text(c, "metric", "");
     if (!m.empty() && std::find(named.begin(), named.end(), m) == named.end()) {
       named.push_back(m);
     }
   }
-  if (any_disturbance(summary))
-    named.insert(named.end(), kDisturbanceShown.begin(), kDisturbanceShown.end());
-  std::vector<std::string> rows(kAlwaysShown.begin(), kAlwaysShown.end());
-  for (const MetricLabel& l : kLabels) {
-    const bool wanted = std::find(named.begin(), named.end(), l.metric) != named.end();
-    if (wanted && std::find(rows.begin(), rows.end(), l.metric) == rows.end()) {
-      rows.emplace_back(l.metric);
+  const bool disturbed = any_disturbance(summary);
+  std::vector<std::string> rows;
+  for (const RowSpec& r : kRows) {
+    const bool is_named = std::find(named.begin(), named.end(), r.metric) != named.end();
+    if (r.shown == Shown::kAlways || is_named ||
+        (r.shown == Shown::kWithDisturbance && disturbed)) {
+      rows.emplace_back(r.metric);
     }
   }
   for (const std::string& m : named) {
-    if (std::find(rows.begin(), rows.end(), m) == rows.end()) rows.push_back(m);
+    if (row_of(m) == nullptr) rows.push_back(m);
   }
   return rows;
 }

@@ -384,16 +384,15 @@ std::vector<std::optional<RunRecord>> read_runs_csv(const std::string& path, con
       if (out[it->second]) throw std::runtime_error("the same run a second time");
       RunRecord r;
       r.spec = specs[it->second];
-      // The cell as this study file defines it: a changed file must not keep old figures.
-      const Cell& cell = plan.cells[r.spec.cell];
-      std::ostringstream value;
-      value.precision(17);
-      value << cell.value;
-      const std::string want[] = {cell.group, to_string(cell.change), value.str()};
-      for (std::size_t k = 0; k < 3; ++k) {
-        if (f[2 + k] != want[k]) {
-          throw std::runtime_error(names[2 + k] + ": got '" + f[2 + k] + "', this study's cell '" +
-                                   cell.name + "' has '" + want[k] +
+      // The cell as this study file defines it (group, change, value, as runs_csv_line writes
+      // them): a changed file must not keep old figures.
+      std::string mine = runs_csv_line(plan, r);
+      mine.pop_back();
+      const std::vector<std::string> want = csv_fields(mine);
+      for (std::size_t k = 2; k <= 4; ++k) {
+        if (f[k] != want[k]) {
+          throw std::runtime_error(names[k] + ": got '" + f[k] + "', this study's cell '" +
+                                   plan.cells[r.spec.cell].name + "' has '" + want[k] +
                                    "' (the study file changed: start the study afresh)");
         }
       }

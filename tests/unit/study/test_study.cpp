@@ -261,13 +261,19 @@ TEST(PrepareAll, GivenCellWithoutHoverTrim_WhenPrepared_ThenRefusedNamingTheCell
   }
 }
 
+/// prepare_all(plan) with every run cut to `duration_s` [s]: the runner's tests need no more.
+std::vector<std::vector<run::RunInputs>> prepared_cut_to(StudyPlan& plan, double duration_s) {
+  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
+  for (auto& per_controller : prepared) {
+    for (auto& in : per_controller) in.scenario.duration_s = duration_s;
+  }
+  return prepared;
+}
+
 TEST(RunAll, GivenARunThatCannotStart_WhenRun_ThenThrowsNamingPairAndRun) {
   // GIVEN prepared inputs of which one pair has a controller preset for another rate
   StudyPlan plan = two_controller_plan();
-  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
-  for (auto& per_controller : prepared) {
-    for (auto& in : per_controller) in.scenario.duration_s = 0.5;
-  }
+  std::vector<std::vector<run::RunInputs>> prepared = prepared_cut_to(plan, 0.5);
   prepared[1][1].scenario.controller_rate_hz = 500.0;
   std::vector<std::vector<std::vector<sim::Row>>> examples;
   // WHEN run THEN run_all stops and names controller, cell and run
@@ -282,10 +288,7 @@ TEST(RunAll, GivenARunThatCannotStart_WhenRun_ThenThrowsNamingPairAndRun) {
 TEST(RunAll, GivenStopRaisedAfterTheFirstRun_WhenRunOnOneThread_ThenOnlyThatRunIsReturned) {
   // GIVEN the plan cut short and a stop flag the first finished run raises
   StudyPlan plan = two_controller_plan();
-  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
-  for (auto& per_controller : prepared) {
-    for (auto& in : per_controller) in.scenario.duration_s = 0.5;
-  }
+  std::vector<std::vector<run::RunInputs>> prepared = prepared_cut_to(plan, 0.5);
   const std::vector<RunSpec> specs = expand(plan);
   ASSERT_GT(specs.size(), 2U);
   std::atomic<bool> stop{false};
@@ -304,10 +307,7 @@ TEST(RunAll, GivenStopRaisedAfterTheFirstRun_WhenRunOnOneThread_ThenOnlyThatRunI
 TEST(RunAll, GivenSkippedSpecs_WhenRun_ThenOnlyTheOthersFlownInSpecOrder) {
   // GIVEN every other spec marked done already
   StudyPlan plan = two_controller_plan();
-  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
-  for (auto& per_controller : prepared) {
-    for (auto& in : per_controller) in.scenario.duration_s = 0.5;
-  }
+  std::vector<std::vector<run::RunInputs>> prepared = prepared_cut_to(plan, 0.5);
   const std::vector<RunSpec> specs = expand(plan);
   RunControl control;
   control.skip.assign(specs.size(), false);
@@ -336,10 +336,7 @@ TEST(RunAll, GivenSkippedSpecs_WhenRun_ThenOnlyTheOthersFlownInSpecOrder) {
 TEST(RunAll, GivenTwoThreads_WhenRun_ThenEachRecordEqualsItsSerialRun) {
   // GIVEN the plan cut short (2.5 s runs)
   StudyPlan plan = two_controller_plan();
-  std::vector<std::vector<run::RunInputs>> prepared = prepare_all(plan);
-  for (auto& per_controller : prepared) {
-    for (auto& in : per_controller) in.scenario.duration_s = 2.5;
-  }
+  std::vector<std::vector<run::RunInputs>> prepared = prepared_cut_to(plan, 2.5);
   const std::vector<RunSpec> specs = expand(plan);
   std::vector<std::vector<std::vector<sim::Row>>> examples;
   std::size_t calls = 0;
