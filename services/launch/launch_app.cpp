@@ -18,6 +18,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -205,22 +206,31 @@ std::string plant_executable(const std::string& plant, const std::string& bin_di
 namespace {
 
 /// True when the supervisor gave up before mode = run (exit 2: a service never armed or a
-/// topic never matched; not a second writer, which a new start would meet again), no service
-/// failed safe, and nobody asked the run to stop: nothing has flown yet.
-bool failed_before_flying(const std::vector<Child>& children, const std::filesystem::path& out) {
+/// topic never matched) and nobody asked the run to stop: nothing has flown yet.
+bool never_flew(const std::vector<Child>& children, const std::filesystem::path& out) {
   const Child& supervisor = children.back();
   if (g_stop_signal != 0 || supervisor.pid < 0 || supervisor.exit_code != runtime::kExitRuntime) {
     return false;
   }
-  // A service that stopped on a failsafe of its own (a second writer of its input) would meet
-  // the same cause again.
+  std::ifstream in(out / "supervisor.log");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("mode -> run") == std::string::npos;
+}
+
+/// True when a run that never flew may start with fresh participants: no service refused its
+/// input or failed safe on its own, and the supervisor saw no second writer. Those causes would
+/// be met again; a lost handshake would not.
+bool worth_another_start(const std::vector<Child>& children, const std::filesystem::path& out) {
+  if (!never_flew(children, out)) return false;
   for (const Child& c : children) {
-    if (&c != &supervisor && c.exit_code == runtime::kExitFailsafe) return false;
+    if (&c != &children.back() &&
+        (c.exit_code == runtime::kExitConfig || c.exit_code == runtime::kExitFailsafe)) {
+      return false;
+    }
   }
   std::ifstream in(out / "supervisor.log");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text.find("mode -> run") == std::string::npos &&
-         text.find("second writer") == std::string::npos;
+  return text.find("second writer") == std::string::npos;
 }
 
 /// True if a running child has exited and is waiting to be reaped (not reaped here).
@@ -293,6 +303,10 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
                             const std::string& plant_exe, const std::string& bin, double duration_s,
                             spdlog::logger& log) {
   const std::filesystem::path out(o.common.out_dir);
+  // The live line reads heartbeats.csv from its start: one left by an earlier attempt (or an
+  // earlier run into this folder) would show that run's states until the supervisor rewrites it.
+  std::error_code stale;
+  std::filesystem::remove(out / "heartbeats.csv", stale);
   std::vector<Child> children;
   for (const char* s : kServices) children.push_back(Child{s, -1, false, 0, ""});
   for (Child& c : children) {
@@ -322,8 +336,9 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
     }
     c.running = true;
     log.info("started {} (pid {}, {}), log {}", c.name, c.pid, exe, c.log_file);
-    // One participant joins at a time: the others authenticate it before the next appears, so
-    // no participant handles two handshakes at once (the Fast DDS 2.9.1 race, see run_launch).
+    // One participant joins at a time: those already up authenticate it before the next
+    // appears, so none of them meets two newcomers at once (the Fast DDS 2.9.1 race, see
+    // run_launch); the newcomer's own handshakes with them all are left to the retry.
     if (&c != &children.back()) std::this_thread::sleep_for(runtime::kStartStagger);
   }
   Child& supervisor = children.back();
@@ -354,7 +369,7 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
       linger_start = Clock::now();
       // A run that never started: a service that missed the stop (its pair with the
       // supervisor never formed) need not linger before the next attempt.
-      if (failed_before_flying(children, out)) {
+      if (never_flew(children, out)) {
         signal_all(children, SIGTERM);
         term_sent = linger_start;
       }
@@ -430,10 +445,10 @@ int run_launch(const LaunchOptions& o) {
   }
   runtime::ServiceOptions attempt = o.common;
   std::vector<Child> children;
-  for (int n = 1; n <= runtime::kStartAttempts; ++n) {
+  for (int n = 1; n <= o.start_attempts; ++n) {
     children = fly_once(o, runtime::common_args(attempt), plant_exe, bin, duration_s, *log);
     if (children.back().pid < 0) return runtime::kExitRuntime;
-    if (n == runtime::kStartAttempts || !failed_before_flying(children, out)) break;
+    if (n == o.start_attempts || !worth_another_start(children, out)) break;
     // Fast DDS 2.9.1 can lose one participant pair's security handshake or discovery when
     // several participants authenticate at once (a data race in its SecurityManager, fixed in
     // 2.9.2: "Replaced SecurityManager temporary ProxyDatas with ProxyPools"); the supervisor
@@ -442,7 +457,7 @@ int run_launch(const LaunchOptions& o) {
     log->warn(
         "the run did not start (supervisor exit 2, before mode = run: see supervisor.log); "
         "starting all four services again (attempt {} of {}, run id {})",
-        n + 1, runtime::kStartAttempts, attempt.run_id);
+        n + 1, o.start_attempts, attempt.run_id);
   }
   int code = children.back().exit_code;  // the supervisor's: the run's verdict
   for (const Child& c : children) {
@@ -451,9 +466,8 @@ int run_launch(const LaunchOptions& o) {
   // Only what is there: a run that failed before recording has no summary.json to point to.
   // A run that never reached mode = run has only the empty files the supervisor opened at start.
   const std::string results =
-      failed_before_flying(children, out)
-          ? std::string()
-          : report::existing_files(out.string(), report::run_result_files());
+      never_flew(children, out) ? std::string()
+                                : report::existing_files(out.string(), report::run_result_files());
   if (results.empty()) {
     log->warn(
         "no results in {}/ (no summary.json, no timeseries.csv); the services' logs are "

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "heli/runtime/options.hpp"
+#include "heli/runtime/process.hpp"
 
 namespace heli::launch {
 
@@ -13,9 +14,12 @@ struct LaunchOptions {
   runtime::ServiceOptions common;  ///< the shared command line (resolved)
   std::string bin_dir;             ///< folder of the heli-* binaries; "" = this binary's folder
   /// [s] passed to heli-supervisor --startup-timeout. Shorter than the supervisor's own 30 s: a
-  /// start that failed is tried again (runtime::kStartAttempts), and every service is up within a
-  /// few seconds even on a loaded 2-core machine.
+  /// start that failed is tried again (start_attempts), and every service is up within a few
+  /// seconds even on a loaded 2-core machine.
   double startup_timeout_s{10.0};
+  /// Starts of the four services, with fresh participants each time, before a run that never
+  /// reached mode = run is given up (1..10).
+  int start_attempts{runtime::kStartAttempts};
   bool no_plots{false};  ///< passed to heli-supervisor
   /// The plant process: a program name in bin_dir (heli-plant, heli-plant-linear) or a path to
   /// any program that serves the plant contract (docs/hil-contract.md), e.g. a hardware bridge.

@@ -2,10 +2,18 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 #include "cli_parse.hpp"
+#include "heli/runtime/process.hpp"
 #include "heli/runtime/security_material.hpp"
 #include "launch_app.hpp"
+
+namespace {
+/// More starts than this would hide a run that cannot start behind minutes of retries.
+constexpr int kMaxStartAttempts = 10;
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,7 +26,13 @@ int main(int argc, char** argv) {
   app.add_option(
       "--startup-timeout", o.startup_timeout_s,
       "[s] the supervisor's wait for the services' heartbeats (default 10; a run that did not "
-      "start is started once more)");
+      "start is started again, see --start-attempts)");
+  app.add_option("--start-attempts", o.start_attempts,
+                 "starts of the four services before a run that never reached mode = run is given "
+                 "up (default " +
+                     std::to_string(heli::runtime::kStartAttempts) +
+                     ", 1..10; 1: no retry): the remedy for the Fast DDS 2.9.1 security "
+                     "handshake race (README, Security)");
   app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
   app.add_option("--plant", o.plant,
                  "the plant process: heli-plant (default), heli-plant-linear (independent linear\n"
@@ -32,6 +46,10 @@ int main(int argc, char** argv) {
   try {
     heli::runtime::resolve(o.common);
     if (!o.common.run_id_given) o.common.run_id = heli::runtime::random_run_id();
+    if (o.start_attempts < 1 || o.start_attempts > kMaxStartAttempts) {
+      throw std::invalid_argument("--start-attempts: got " + std::to_string(o.start_attempts) +
+                                  ", accepted: 1 to " + std::to_string(kMaxStartAttempts));
+    }
     if (!(o.startup_timeout_s > 0.0)) {
       throw std::invalid_argument("--startup-timeout: got " + std::to_string(o.startup_timeout_s) +
                                   ", accepted: > 0 [s]");

@@ -218,8 +218,10 @@ TEST(ToolOutputs, GivenPlantThatFailsOnItsOwnInput_WhenLaunched_ThenItsErrorLine
   // WHEN heli-launch runs it (the supervisor gives up on the missing heartbeat after 2 s)
   const Result r = sh(with_out("heli-launch", scenario(d, "short.yaml"), out.string()) +
                       " --plant " + plant.string() + " --startup-timeout 2");
-  // THEN the plant's error line is on heli-launch's output, and no results are claimed
+  // THEN the plant's error line is on heli-launch's output, the start is not tried again (the
+  // plant would refuse its input again), and no results are claimed
   EXPECT_EQ(r.code, 2) << r.output;  // the supervisor's: a service did not start
+  EXPECT_FALSE(contains(r.output, "attempt 2")) << r.output;
   EXPECT_TRUE(contains(r.output,
                        "plant exited with code 1: [00:00:00.000] [bridge] [error] "
                        "/etc/bridge.yaml: port: got ttyX9"))
@@ -227,6 +229,23 @@ TEST(ToolOutputs, GivenPlantThatFailsOnItsOwnInput_WhenLaunched_ThenItsErrorLine
   EXPECT_TRUE(contains(r.output, "no results in")) << r.output;
   EXPECT_FALSE(contains(r.output, "[info] results in")) << r.output;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST(ToolOutputs, GivenStartAttemptsOutOfRange_WhenLaunched_ThenRefusedWithTheRange) {
+  // GIVEN --start-attempts 0 and 11 (accepted: 1 to 10)
+  const fs::path d = fresh_dir("launch_attempts");
+  const std::string sc = scenario(d, "short.yaml");
+  for (const char* n : {"0", "11"}) {
+    // WHEN heli-launch is asked for them
+    const Result r =
+        sh(with_out("heli-launch", sc, (d / "out").string()) + " --start-attempts " + n);
+    // THEN exit 1, naming the option, the value and what is accepted; nothing started
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_TRUE(
+        contains(r.output, std::string("--start-attempts: got ") + n + ", accepted: 1 to 10"))
+        << r.output;
+    EXPECT_FALSE(contains(r.output, "started")) << r.output;
+  }
 }
 
 }  // namespace

@@ -43,10 +43,27 @@ struct Rogue {
   pid_t pid{-1};
 };
 
+/// Starts of the services in an attacked run. Each participant that joins authenticates with
+/// every one already there, intruders included, and Fast DDS 2.9.1 can lose one such handshake
+/// for good (README, Security): on a loaded 2-core VM 3 of 19 attacked starts needed another,
+/// and two failed in a row twice, so heli-launch's default of 3 is too few here.
+constexpr const char* kAttackedStartAttempts = "6";
+
 std::vector<std::string> launch_args(const fs::path& out, const std::string& domain,
                                      const std::string& security) {
-  return {"--scenario", kScenario, "--mode",     "lockstep", "--out",     out.string(),
-          "--domain",   domain,    "--security", security,   "--no-plots"};
+  return {"--scenario",
+          kScenario,
+          "--mode",
+          "lockstep",
+          "--out",
+          out.string(),
+          "--domain",
+          domain,
+          "--security",
+          security,
+          "--no-plots",
+          "--start-attempts",
+          kAttackedStartAttempts};
 }
 
 void start(Rogue& r, const std::string& domain, const fs::path& dir) {

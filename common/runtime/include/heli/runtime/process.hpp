@@ -15,12 +15,13 @@ namespace heli::runtime {
 constexpr int kParentDeathSignal = 15;  // SIGTERM
 
 /// How a launcher starts the participants of one run under Fast DDS 2.9.1, which can lose for
-/// good the security handshake of a pair that discover each other at the same moment (README,
-/// Security): services kStartStagger apart, longer than a handshake on one host (35-100 ms
-/// measured, notes on Fast DDS 2.9.1), so that they authenticate one at a time; and a run that
-/// never started is started again with fresh participants, kStartAttempts in all.
+/// good the security handshake of a pair when a participant discovers two others at the same
+/// moment (README, Security): services kStartStagger apart, longer than a handshake on one host
+/// (35-100 ms measured, notes on Fast DDS 2.9.1), so that those already up meet one newcomer at
+/// a time (the newcomer still meets all of them at once); and a run that never started is
+/// started again with fresh participants, kStartAttempts in all by default.
 constexpr std::chrono::milliseconds kStartStagger{250};
-constexpr int kStartAttempts = 2;
+constexpr int kStartAttempts = 3;
 
 /// Starts argv[0] (a path) with argv, stdout and stderr appended to nothing but `log_file`
 /// (created or truncated). The child gets kParentDeathSignal as soon as the launcher dies
