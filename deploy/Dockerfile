@@ -21,7 +21,7 @@ ENV DEBIAN_FRONTEND=noninteractive
 # fastdds-tools for a Discovery Server container (`fastdds discovery`).
 RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libfmt9 \
+      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libfmt9 libzstd1 \
       python3 python3-matplotlib python3-numpy fastdds-tools \
  && rm -rf /var/lib/apt/lists/*
 # HELI_IN_CONTAINER=1: the compose_ DDS profiles are accepted only in this image.
@@ -39,7 +39,7 @@ RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends \
       cmake ninja-build g++ pkg-config \
       libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev \
-      libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless \
+      libzstd-dev libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /opt/heli
 COPY CMakeLists.txt ./

@@ -17,7 +17,8 @@ verdict, how the run ended and where its files are.
 
   SCENARIO.yaml  default deploy/scenarios/paper.yaml (the paper's steps, one channel at a
                  time); others in deploy/scenarios/ (disturbance, coupled, doublets, sweep, ...)
-  OUT_DIR        default build/runs/<scenario name>/: summary.json, timeseries.csv, plots, logs
+  OUT_DIR        default build/runs/<scenario name>/: summary.json, timeseries.csv,
+                 recording.mcap (open it in Foxglove Studio or PlotJuggler), plots, logs
   -- ARGS        passed on, e.g. -- --preset paper, -- --mode realtime, -- --sensor-seed 7
                  (build/bin/heli-launch --help, build/bin/heli-sim --help)
 
@@ -74,7 +75,7 @@ fi
 rc=0
 if [ "$HELI_RUN" = "sim" ] || [ ! -x "$build/bin/heli-launch" ]; then
   heli_log "flying $scenario in one process (heli-sim)"
-  "$build/bin/heli-sim" --scenario "$scenario" --out "$out" "$@" || rc=$?
+  "$build/bin/heli-sim" --scenario "$scenario" --out "$out" --mcap "$@" || rc=$?
 else
   heli_log "flying $scenario as four processes, lockstep (heli-launch)"
   "$build/bin/heli-launch" --scenario "$scenario" --out "$out" --mode lockstep "$@" || rc=$?

@@ -45,6 +45,7 @@ fi
 
 HELI_PACKAGES+=("${HELI_TEST_PACKAGES[@]}")
 heli_ensure_packages
+heli_node_modules
 heli_build "$dir" all "${cmake_args[@]}"
 heli_log "running tests in $dir"
 cd "$dir"

@@ -8,6 +8,8 @@ HELI_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang-format git
+  # recording.mcap's chunks (zstd)
+  libzstd-dev
   # Fast DDS 2.9.1 (services); fastddsgen is a Java program whose package depends on no JRE.
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   # deploy/security/make_pki.sh: the DDS-Security certificates and signed documents
@@ -19,7 +21,10 @@ HELI_PACKAGES=(
 # Only the tests need these: deploy.compose_run runs the compose files for real with podman (runc:
 # crun fails on these machines' hybrid cgroups) on a base image made by debootstrap.
 # deploy.multihost: network namespaces, tc, an iptables packet counter, fuser (psmisc).
-HELI_TEST_PACKAGES=(podman runc debootstrap iproute2 iptables psmisc)
+# integration.tools.mcap_read: node runs the MCAP project's own reader (npm: @mcap/core).
+HELI_TEST_PACKAGES=(podman runc debootstrap iproute2 iptables psmisc nodejs)
+# npm comes with nodejs from some sources (NodeSource's); Debian ships it apart.
+command -v npm >/dev/null 2>&1 || HELI_TEST_PACKAGES+=(npm)
 
 heli_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 
@@ -145,5 +150,24 @@ heli_build() {
   } || true
   if [ "$rc" -ne 0 ]; then
     heli_build_failed "$log" "building $target"
+  fi
+}
+
+# heli_node_modules: the npm packages the tests' JavaScript clients use, at the exact versions of
+# tests/integration/mcap/package-lock.json, into build/node/ (npm ci; again only when the lock
+# file changed). Its output goes to build/node/npm.log, printed when it fails.
+heli_node_modules() {
+  local src="$HELI_ROOT/tests/integration/mcap" dest="$HELI_ROOT/build/node"
+  if [ -d "$dest/node_modules" ] && cmp -s "$src/package-lock.json" "$dest/package-lock.json"; then
+    return 0
+  fi
+  mkdir -p "$dest"
+  cp "$src/package.json" "$src/package-lock.json" "$dest/"
+  heli_log "installing the tests' npm packages into $dest (npm ci)"
+  if ! (cd "$dest" && npm ci --no-audit --no-fund) >"$dest/npm.log" 2>&1; then
+    tail -n 20 "$dest/npm.log" >&2
+    echo "tests/run.sh: npm ci failed in $dest (whole output: $dest/npm.log)" >&2
+    rm -f "$dest/package-lock.json"
+    exit 1
   fi
 }

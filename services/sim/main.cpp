@@ -60,6 +60,7 @@ struct SimOptions {
   bool no_plots{false};
   std::optional<std::uint64_t> sensor_seed;
   bool quiet{false};
+  bool mcap{false};
 };
 
 /// The command line; a return code when the process is to end here.
@@ -68,7 +69,8 @@ std::optional<int> parse(int argc, char** argv, SimOptions& o) {
       "heli-sim: closed-loop attitude simulation of a small unmanned helicopter with the\n"
       "three-channel ADRC (plant + sensors + controller in one process, deterministic).\n"
       "Writes OUT/timeseries.csv (SI units in every column name), OUT/summary.json\n"
-      "(per-channel tracking metrics in degrees and seconds), OUT/*.png and OUT/heli-sim.log."};
+      "(per-channel tracking metrics in degrees and seconds), OUT/*.png and OUT/heli-sim.log;\n"
+      "with --mcap also OUT/recording.mcap (Foxglove Studio, PlotJuggler)."};
   long long sensor_seed = 0;  // signed: CLI11 would wrap "-1" into 2^64 - 1 for an unsigned
   app.add_option("--scenario", o.scenario_file, "scenario YAML, e.g. deploy/scenarios/paper.yaml")
       ->required()
@@ -80,6 +82,9 @@ std::optional<int> parse(int argc, char** argv, SimOptions& o) {
                  "replace the sensor file's RNG seed (same seed: bit-identical run)");
   app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
   app.add_flag("-q,--quiet", o.quiet, "only warnings and errors on the terminal");
+  app.add_flag("--mcap", o.mcap,
+               "also write OUT/recording.mcap, the same rows as one JSON message per topic "
+               "(formatting them halves the simulation's speed)");
   app.footer(
       "Exit codes: 0 run completed and met the scenario's criteria; 1 bad input (the message\n"
       "names file, field, value and what is accepted); 3 diverged or missed a criterion;\n"
@@ -179,7 +184,16 @@ int main(int argc, char** argv) {
   heli::report::StreamWriter writer;
   std::unique_ptr<heli::report::TimeseriesSink> rows;
   try {
-    rows = std::make_unique<heli::report::TimeseriesSink>(out.string(), kRingRows);
+    std::optional<heli::report::McapOutput> mcap;
+    if (o.mcap) {
+      mcap = heli::report::McapOutput{
+          {{"tool", "heli-sim"},
+           {"scenario_file", o.scenario_file},
+           {"controller_preset", o.preset.empty() ? "(the scenario's)" : o.preset},
+           {"sensor_seed", o.sensor_seed ? std::to_string(*o.sensor_seed) : "(the sensor file's)"},
+           {"time", "log and publish time: simulation time since the run's start"}}};
+    }
+    rows = std::make_unique<heli::report::TimeseriesSink>(out.string(), kRingRows, mcap);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return heli::kExitOutput;
@@ -191,6 +205,7 @@ int main(int argc, char** argv) {
     // Nothing flew: the recording's file (opened before, so the loop holds no rows) goes too.
     std::error_code ec;
     std::filesystem::remove(out / "timeseries.csv", ec);
+    std::filesystem::remove(out / "recording.mcap", ec);
     return heli::kExitConfig;
   }
   const double wall = fly(loop, writer, o.quiet);

@@ -48,7 +48,15 @@ void Supervisor::setup() {
   // The recording is streamed to OUT while the run flies: the files exist before anything
   // flies (a folder that cannot take them stops the run before it starts, exit 4).
   try {
-    timeseries_ = std::make_unique<report::TimeseriesSink>(out.string(), kRowRing);
+    report::McapOutput mcap;
+    mcap.run_info = {{"tool", "heli-supervisor"},
+                     {"scenario", sc.name},
+                     {"scenario_file", o_.common.scenario_file},
+                     {"controller_preset", inputs_.controller.preset_name()},
+                     {"clock", runtime::to_string(o_.common.clock)},
+                     {"run_id", std::to_string(o_.common.run_id)},
+                     {"time", "log and publish time: simulation time since the run's start"}};
+    timeseries_ = std::make_unique<report::TimeseriesSink>(out.string(), kRowRing, mcap);
     heartbeat_log_ =
         std::make_unique<HeartbeatLog>((out / "heartbeats.csv").string(), kHeartbeatRing);
   } catch (const std::exception& e) {

@@ -15,6 +15,16 @@ add_test(NAME integration.tools.plot_run
 set_tests_properties(integration.tools.plot_run PROPERTIES TIMEOUT 300
                                                            LABELS "integration.tools.plot_run")
 add_dependencies(test_integration_sim_cli heli-sim)
+# integration.tools.mcap_read: recording.mcap of heli-sim --mcap and of a heli-launch run, read by
+# @mcap/core (npm, installed into build/node by tests/run.sh) and compared with timeseries.csv.
+add_test(NAME integration.tools.mcap_read
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mcap/mcap_read_test.sh ${CMAKE_BINARY_DIR}/bin
+                 ${HELI_DEPLOY_DIR} ${CMAKE_BINARY_DIR}/integration.tools.mcap_read
+                 ${CMAKE_SOURCE_DIR}/build/node)
+set_tests_properties(integration.tools.mcap_read PROPERTIES TIMEOUT 300
+                     LABELS "integration.tools.mcap_read" RESOURCE_LOCK heli_dev_shm)
+heli_dds_sanitizer_env(integration.tools.mcap_read)
+
 heli_add_test(integration.sim.ablation SOURCES test_ablation.cpp LIBS heli_config heli_sim)
 if(HELI_BUILD_SERVICES)
   # integration.tools.outputs: every tool's bad option (exit 1), unwritable --out (exit 4),

@@ -64,9 +64,9 @@ void prepare_out_dir(const std::string& dir, const std::vector<std::string>& own
 }
 
 const std::vector<std::string>& run_result_files() {
-  static const std::vector<std::string> kFiles{"timeseries.csv", "summary.json",  "heartbeats.csv",
-                                               "tracking.png",   "actuators.png", "eso_roll.png",
-                                               "eso_pitch.png",  "eso_yaw.png"};
+  static const std::vector<std::string> kFiles{"timeseries.csv", "recording.mcap", "summary.json",
+                                               "heartbeats.csv", "tracking.png",   "actuators.png",
+                                               "eso_roll.png",   "eso_pitch.png",  "eso_yaw.png"};
   return kFiles;
 }
 

@@ -305,8 +305,12 @@ std::string files_lines(const std::string& out_dir) {
     for (const std::string& n : v) s += (s.empty() ? "" : " ") + n;
     return s.empty() ? std::string("(none)") : s;
   };
-  return "results: " + out_dir + "/ (summary.json, timeseries.csv)\n" +
-         "plots:   " + joined(plots) + "\n" + "logs:    " + joined(logs) + "\n";
+  std::string results = "summary.json, timeseries.csv";
+  if (fs::is_regular_file(fs::path(out_dir) / "recording.mcap", ec)) {
+    results += ", recording.mcap (Foxglove Studio, PlotJuggler)";
+  }
+  return "results: " + out_dir + "/ (" + results + ")\n" + "plots:   " + joined(plots) + "\n" +
+         "logs:    " + joined(logs) + "\n";
 }
 
 }  // namespace

@@ -110,7 +110,16 @@ std::string StreamWriter::finish() {
     cv_.notify_one();
     thread_.join();
   }
-  serve_once();  // what came after the thread's last pass
+  // What came after the thread's last pass, then what completes the files.
+  if (serve_once()) {
+    try {
+      for (StreamSink* s : sinks_) s->close();
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = e.what();
+      failed_.store(true, std::memory_order_release);
+    }
+  }
   return error();
 }
 
@@ -119,9 +128,13 @@ std::string StreamWriter::error() const {
   return error_;
 }
 
-TimeseriesSink::TimeseriesSink(const std::string& out_dir, std::size_t capacity)
+TimeseriesSink::TimeseriesSink(const std::string& out_dir, std::size_t capacity,
+                               const std::optional<McapOutput>& mcap)
     : ring_(capacity),
       csv_((std::filesystem::path(out_dir) / "timeseries.csv").string()),
+      mcap_(mcap ? std::make_unique<McapRecording>(
+                       (std::filesystem::path(out_dir) / "recording.mcap").string(), mcap->run_info)
+                 : nullptr),
       spill_(out_dir) {
   csv_.append(csv_header_line());
   csv_.flush();
@@ -134,13 +147,19 @@ void TimeseriesSink::drain() {
     const std::size_t n = format_csv_row(r, line, sizeof line);
     if (n == 0) throw std::runtime_error(csv_.path() + ": a row does not fit kCsvRowMax");
     csv_.append(line, n);
+    if (mcap_) mcap_->append(r);
     spill_.append(r);
   }
 }
 
 void TimeseriesSink::flush() {
   csv_.flush();
+  if (mcap_) mcap_->flush();
   spill_.flush();
+}
+
+void TimeseriesSink::close() {
+  if (mcap_) mcap_->finish();
 }
 
 }  // namespace heli::report

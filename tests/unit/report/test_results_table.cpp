@@ -203,6 +203,11 @@ TEST(ResultsTable, GivenOutDir_WhenTabled_ThenPlotsAndLogsThereAreListed) {
   EXPECT_EQ(line_of(t, "plots:"), "plots:   eso_roll.png tracking.png") << t;
   EXPECT_EQ(line_of(t, "logs:"), "logs:    heli-sim.log") << t;
   EXPECT_TRUE(contains(line_of(t, "results:"), d.string() + "/")) << t;
+  EXPECT_FALSE(contains(line_of(t, "results:"), "recording.mcap")) << t;
+  // AND once the folder holds a recording.mcap, the results line names it
+  std::ofstream(d / "recording.mcap") << "x";
+  const std::string with_mcap = results_table(stepped_summary(), d.string());
+  EXPECT_TRUE(contains(line_of(with_mcap, "results:"), "recording.mcap")) << with_mcap;
 }
 
 TEST(ResultsTable, GivenMissingOrBrokenFile_WhenRead_ThenOneLineNamingIt) {

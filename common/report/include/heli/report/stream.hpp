@@ -11,10 +11,12 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "heli/report/mcap_recording.hpp"
 #include "heli/sim/closed_loop.hpp"
 #include "heli/sim/series_spill.hpp"
 
@@ -87,6 +89,9 @@ class StreamSink {
   virtual ~StreamSink() = default;
   virtual void drain() = 0;
   virtual void flush() = 0;
+  /// Once, after the last drain() and flush() of a run that wrote without error: whatever
+  /// completes the files (an index).
+  virtual void close() {}
 };
 
 /// The writer thread.
@@ -124,18 +129,27 @@ class StreamWriter {
   std::string error_;
 };
 
-/// timeseries.csv (every row as report::write_csv writes it) plus the summary's SeriesSpill.
+/// What goes into recording.mcap besides the rows.
+struct McapOutput {
+  McapMap run_info;  ///< the "run" metadata record (scenario, preset, seed, ...)
+};
+
+/// timeseries.csv (every row as report::write_csv writes it), optionally the same rows as
+/// recording.mcap (report::McapRecording), plus the summary's SeriesSpill.
 class TimeseriesSink : public StreamSink {
  public:
-  /// Creates OUT/timeseries.csv with its header, and the spill in `out_dir`; `capacity` rows
-  /// can wait in the ring. Throws std::runtime_error naming the file.
-  TimeseriesSink(const std::string& out_dir, std::size_t capacity);
+  /// Creates OUT/timeseries.csv with its header, OUT/recording.mcap when `mcap` is given, and
+  /// the spill in `out_dir`; `capacity` rows can wait in the ring. Throws std::runtime_error
+  /// naming the file.
+  TimeseriesSink(const std::string& out_dir, std::size_t capacity,
+                 const std::optional<McapOutput>& mcap = std::nullopt);
 
   /// Loop thread: queues a row; false when the ring is full.
   bool push(const sim::Row& r) noexcept { return ring_.push(r); }
   bool empty() const noexcept { return ring_.empty(); }
   void drain() override;
   void flush() override;
+  void close() override;
   /// After StreamWriter::finish(): the rows written, for sim::summarise().
   sim::SeriesView series() { return spill_.view(); }
   std::size_t rows_written() const noexcept { return spill_.size(); }
@@ -143,6 +157,7 @@ class TimeseriesSink : public StreamSink {
  private:
   SpscRing<sim::Row> ring_;
   LineFile csv_;
+  std::unique_ptr<McapRecording> mcap_;  ///< null: no recording.mcap
   sim::SeriesSpill spill_;
 };
 
