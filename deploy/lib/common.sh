@@ -21,10 +21,9 @@ HELI_PACKAGES=(
 # Only the tests need these: deploy.compose_run runs the compose files for real with podman (runc:
 # crun fails on these machines' hybrid cgroups) on a base image made by debootstrap.
 # deploy.multihost: network namespaces, tc, an iptables packet counter, fuser (psmisc).
-# integration.tools.mcap_read: node runs the MCAP project's own reader (npm: @mcap/core).
+# integration.tools.mcap_read: node runs the MCAP project's own reader (npm: @mcap/core); npm is
+# asked for only once nodejs is there (heli_node_modules), since some nodejs packages bring it.
 HELI_TEST_PACKAGES=(podman runc debootstrap iproute2 iptables psmisc nodejs)
-# npm comes with nodejs from some sources (NodeSource's); Debian ships it apart.
-command -v npm >/dev/null 2>&1 || HELI_TEST_PACKAGES+=(npm)
 
 heli_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 
@@ -154,20 +153,29 @@ heli_build() {
 }
 
 # heli_node_modules: the npm packages the tests' JavaScript clients use, at the exact versions of
-# tests/integration/mcap/package-lock.json, into build/node/ (npm ci; again only when the lock
-# file changed). Its output goes to build/node/npm.log, printed when it fails.
+# tests/integration/mcap/package-lock.json, into build/node/ (npm ci, no install scripts; again
+# only when the lock file changed). Its output goes to build/node/npm.log. Without the registry
+# it warns and goes on: the tests that need the packages then fail by name, the others run.
 heli_node_modules() {
   local src="$HELI_ROOT/tests/integration/mcap" dest="$HELI_ROOT/build/node"
-  if [ -d "$dest/node_modules" ] && cmp -s "$src/package-lock.json" "$dest/package-lock.json"; then
+  if [ -f "$dest/installed.lock" ] && cmp -s "$src/package-lock.json" "$dest/installed.lock"; then
     return 0
   fi
+  if ! command -v npm >/dev/null 2>&1; then
+    local saved=("${HELI_PACKAGES[@]}")
+    HELI_PACKAGES=(npm) # Debian's, beside Debian's nodejs
+    heli_ensure_packages
+    HELI_PACKAGES=("${saved[@]}")
+  fi
   mkdir -p "$dest"
+  rm -f "$dest/installed.lock"
   cp "$src/package.json" "$src/package-lock.json" "$dest/"
   heli_log "installing the tests' npm packages into $dest (npm ci)"
-  if ! (cd "$dest" && npm ci --no-audit --no-fund) >"$dest/npm.log" 2>&1; then
+  if (cd "$dest" && npm ci --no-audit --no-fund --ignore-scripts) >"$dest/npm.log" 2>&1; then
+    cp "$src/package-lock.json" "$dest/installed.lock"
+  else
     tail -n 20 "$dest/npm.log" >&2
-    echo "tests/run.sh: npm ci failed in $dest (whole output: $dest/npm.log)" >&2
-    rm -f "$dest/package-lock.json"
-    exit 1
+    heli_log "WARNING: npm ci failed in $dest (whole output: $dest/npm.log); the tests that" \
+      "read recordings with npm packages will fail"
   fi
 }

@@ -205,32 +205,50 @@ std::string plant_executable(const std::string& plant, const std::string& bin_di
 
 namespace {
 
-/// True when the supervisor gave up before mode = run (exit 2: a service never armed or a
-/// topic never matched) and nobody asked the run to stop: nothing has flown yet.
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// True when the supervisor gave up before mode = run (exit 2) and nobody asked the run to
+/// stop: nothing has flown yet.
 bool never_flew(const std::vector<Child>& children, const std::filesystem::path& out) {
   const Child& supervisor = children.back();
   if (g_stop_signal != 0 || supervisor.pid < 0 || supervisor.exit_code != runtime::kExitRuntime) {
     return false;
   }
-  std::ifstream in(out / "supervisor.log");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text.find("mode -> run") == std::string::npos;
+  return slurp(out / "supervisor.log").find("mode -> run") == std::string::npos;
 }
 
-/// True when a run that never flew may start with fresh participants: no service refused its
-/// input or failed safe on its own, and the supervisor saw no second writer. Those causes would
-/// be met again; a lost handshake would not.
+/// True when a run that never flew shows the lost pair of the Fast DDS 2.9.1 race and nothing
+/// else: the supervisor waited in vain for a heartbeat, an arm acknowledgement or a match (its
+/// three start-up timeouts), saw no second writer, and every other service ended as one told
+/// to stop does (0, lost supervisor, or our SIGTERM / SIGKILL). A service that refused its input,
+/// failed safe, crashed or could not create its participant would meet the same cause again.
 bool worth_another_start(const std::vector<Child>& children, const std::filesystem::path& out) {
   if (!never_flew(children, out)) return false;
   for (const Child& c : children) {
-    if (&c != &children.back() &&
-        (c.exit_code == runtime::kExitConfig || c.exit_code == runtime::kExitFailsafe)) {
-      return false;
-    }
+    if (&c == &children.back()) continue;
+    const bool stopped = c.exit_code == 0 || c.exit_code == runtime::kExitSupervisorLost ||
+                         c.exit_code == 128 + SIGTERM || c.exit_code == 128 + SIGKILL;
+    if (!stopped) return false;
   }
-  std::ifstream in(out / "supervisor.log");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text.find("second writer") == std::string::npos;
+  const std::string log = slurp(out / "supervisor.log");
+  const bool timed_out = log.find("start-up timeout after") != std::string::npos ||
+                         log.find("not acknowledged after") != std::string::npos ||
+                         log.find("not matched after") != std::string::npos;
+  return timed_out && log.find("second writer") == std::string::npos;
+}
+
+/// Keeps what a start that never flew wrote (`names` in `out`: the services' logs and probes,
+/// the supervisor's files) as attempt-N.<name>, so that the next start does not overwrite a
+/// report in them.
+void keep_attempt(const std::filesystem::path& out, int n, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(out / name, ec)) continue;
+    std::filesystem::rename(out / name, out / ("attempt-" + std::to_string(n) + "." + name), ec);
+  }
 }
 
 /// True if a running child has exited and is waiting to be reaped (not reaped here).
@@ -397,14 +415,18 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
 int run_launch(const LaunchOptions& o) {
   const std::filesystem::path out(o.common.out_dir);
   std::shared_ptr<spdlog::logger> log;
+  std::vector<std::string> attempt_files;  ///< what one start writes, kept if it never flew
   try {
     // Everything a run of ours writes here; an earlier run's copies go before this one starts.
-    std::vector<std::string> owned = report::run_result_files();
-    owned.insert(owned.end(), {"launch.log", "supervisor.log", "supervisor.console.log"});
+    attempt_files = report::run_result_files();
+    attempt_files.insert(attempt_files.end(), {"supervisor.log", "supervisor.console.log"});
     for (const char* s : kServices) {
       const std::string stats = std::string(s) + ".stats.json";
-      owned.insert(owned.end(), {std::string(s) + ".log", stats, probe::samples_csv_path(stats)});
+      attempt_files.insert(attempt_files.end(),
+                           {std::string(s) + ".log", stats, probe::samples_csv_path(stats)});
     }
+    std::vector<std::string> owned = attempt_files;
+    owned.insert(owned.end(), {"launch.log", "attempt-*"});
     report::prepare_out_dir(out.string(), owned);
     log = runtime::make_logger("heli-launch", o.common.log_level, (out / "launch.log").string());
   } catch (const std::exception& e) {  // OutputError, or spdlog's when launch.log cannot open
@@ -454,10 +476,12 @@ int run_launch(const LaunchOptions& o) {
     // 2.9.2: "Replaced SecurityManager temporary ProxyDatas with ProxyPools"); the supervisor
     // then names the service that never armed. Fresh participants do not inherit the loss.
     if (!o.common.run_id_given) attempt.run_id = runtime::random_run_id();
+    keep_attempt(out, n, attempt_files);
     log->warn(
-        "the run did not start (supervisor exit 2, before mode = run: see supervisor.log); "
-        "starting all four services again (attempt {} of {}, run id {})",
-        n + 1, o.start_attempts, attempt.run_id);
+        "the run did not start (supervisor exit 2, before mode = run: see "
+        "attempt-{}.supervisor.log); starting all four services again (attempt {} of {}, run id "
+        "{})",
+        n, n + 1, o.start_attempts, attempt.run_id);
   }
   int code = children.back().exit_code;  // the supervisor's: the run's verdict
   for (const Child& c : children) {

@@ -18,7 +18,7 @@ struct LaunchOptions {
   /// seconds even on a loaded 2-core machine.
   double startup_timeout_s{10.0};
   /// Starts of the four services, with fresh participants each time, before a run that never
-  /// reached mode = run is given up (1..10).
+  /// reached mode = run is given up (>= 1; heli-launch accepts up to 10).
   int start_attempts{runtime::kStartAttempts};
   bool no_plots{false};  ///< passed to heli-supervisor
   /// The plant process: a program name in bin_dir (heli-plant, heli-plant-linear) or a path to

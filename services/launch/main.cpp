@@ -30,8 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("--start-attempts", o.start_attempts,
                  "starts of the four services before a run that never reached mode = run is given "
                  "up (default " +
-                     std::to_string(heli::runtime::kStartAttempts) +
-                     ", 1..10; 1: no retry): the remedy for the Fast DDS 2.9.1 security "
+                     std::to_string(heli::runtime::kStartAttempts) + ", 1.." +
+                     std::to_string(kMaxStartAttempts) +
+                     "; 1: no retry): the remedy for the Fast DDS 2.9.1 security "
                      "handshake race (README, Security)");
   app.add_flag("--no-plots", o.no_plots, "skip the PNG plots");
   app.add_option("--plant", o.plant,

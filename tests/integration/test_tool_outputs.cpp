@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ Result sh(const std::string& command) {
 
 std::string bin(const std::string& tool) {
   return std::string(HELI_BIN_DIR) + "/" + tool;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -229,6 +235,28 @@ TEST(ToolOutputs, GivenPlantThatFailsOnItsOwnInput_WhenLaunched_ThenItsErrorLine
   EXPECT_TRUE(contains(r.output, "no results in")) << r.output;
   EXPECT_FALSE(contains(r.output, "[info] results in")) << r.output;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST(ToolOutputs, GivenAPlantThatNeverReports_WhenLaunched_ThenStartedAgainKeepingTheFirst) {
+  // GIVEN a plant program that never sends a heartbeat and ends as told (SIGTERM): the picture
+  // of a lost DDS pair
+  const fs::path d = fresh_dir("launch_silent");
+  const fs::path plant = d / "silent-plant";
+  std::ofstream(plant) << "#!/bin/sh\necho 'silent plant up'\nexec sleep 60\n";
+  fs::permissions(plant, fs::perms::owner_all);
+  const fs::path out = d / "out";
+  // WHEN heli-launch runs it with two starts (the supervisor gives up after 2 s each)
+  const Result r = sh(with_out("heli-launch", scenario(d, "short.yaml"), out.string()) +
+                      " --plant " + plant.string() + " --startup-timeout 2 --start-attempts 2");
+  // THEN it started twice and gave up with the supervisor's exit 2
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "attempt 2 of 2")) << r.output;
+  EXPECT_FALSE(contains(r.output, "attempt 3")) << r.output;
+  // AND the first start's files are kept beside the second's, which are whole
+  EXPECT_TRUE(contains(slurp(out / "attempt-1.supervisor.log"), "no heartbeat from plant"));
+  EXPECT_TRUE(contains(slurp(out / "attempt-1.plant.log"), "silent plant up"));
+  EXPECT_TRUE(contains(slurp(out / "supervisor.log"), "no heartbeat from plant"));
+  EXPECT_FALSE(fs::exists(out / "attempt-2.supervisor.log"));
 }
 
 TEST(ToolOutputs, GivenStartAttemptsOutOfRange_WhenLaunched_ThenRefusedWithTheRange) {

@@ -163,8 +163,8 @@ McapRecording::McapRecording(const std::string& path, const McapMap& run_info)
 }
 
 void McapRecording::append(const sim::Row& r) {
-  // Time since the run's start [ns]: a row's t_s is never negative; a non-finite one (a row of
-  // a diverged plant) keeps its place at 0 rather than wrapping.
+  // Time since the run's start [ns]. A row's t_s is the plant's step time, finite and >= 0;
+  // anything else is stamped 0 rather than wrapped into a time far in the future.
   const double ns = std::round(r.t_s * 1e9);
   const std::uint64_t t = std::isfinite(ns) && ns > 0.0 ? static_cast<std::uint64_t>(ns) : 0U;
   for (std::size_t i = 0; i < kRecordedTopics; ++i) {

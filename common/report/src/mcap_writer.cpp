@@ -35,6 +35,8 @@ constexpr char kMagic[8] = {'\x89', 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 constexpr const char* kLibrary = "heli-adrc heli::report::McapWriter";
 /// zstd level 1: the JSON rows compress about 10x, at a few hundred MB/s of one core.
 constexpr int kZstdLevel = 1;
+/// Schema and channel ids are 16-bit.
+constexpr std::size_t kMaxIds = 65535;
 /// A message record's fixed part: opcode, length, channel, sequence, log and publish time.
 constexpr std::size_t kMessageHead = 1 + 8 + 2 + 4 + 8 + 8;
 
@@ -126,18 +128,34 @@ McapWriter::McapWriter(std::string path, const Options& options)
       throw std::runtime_error(path_ + ": cannot create a zstd context");
     }
   }
-  chunk_.reserve(options_.chunk_bytes + options_.chunk_bytes / 4);
-  emit(std::string(kMagic, sizeof kMagic));
-  std::string header;
-  str(header, options_.profile);
-  str(header, kLibrary);
-  emit(record(kHeader, header));
-  write_out();
+  try {
+    chunk_.reserve(options_.chunk_bytes + options_.chunk_bytes / 4);
+    emit(std::string(kMagic, sizeof kMagic));
+    std::string header;
+    str(header, options_.profile);
+    str(header, kLibrary);
+    emit(record(kHeader, header));
+    write_out();
+  } catch (...) {
+    release();  // no destructor runs for a constructor that throws
+    throw;
+  }
 }
 
 McapWriter::~McapWriter() {
+  release();
+}
+
+void McapWriter::release() noexcept {
   if (zstd_ != nullptr) ZSTD_freeCCtx(static_cast<ZSTD_CCtx*>(zstd_));
+  zstd_ = nullptr;
   if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+void McapWriter::check_usable() const {
+  if (failed_) throw std::runtime_error(path_ + ": not written after an earlier write error");
+  if (finished_) throw std::logic_error(path_ + ": written after finish()");
 }
 
 void McapWriter::emit(const std::string& bytes) {
@@ -148,6 +166,8 @@ void McapWriter::emit(const std::string& bytes) {
 
 std::uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding,
                                      const std::string& data) {
+  check_usable();
+  if (schemas_.size() >= kMaxIds) throw std::length_error(path_ + ": more than 65535 schemas");
   close_chunk();  // a streaming reader meets the schema before the messages that follow it
   const auto id = static_cast<std::uint16_t>(schemas_.size() + 1U);
   std::string c;
@@ -163,10 +183,12 @@ std::uint16_t McapWriter::add_schema(const std::string& name, const std::string&
 std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string& topic,
                                       const std::string& message_encoding,
                                       const McapMap& metadata) {
+  check_usable();
   if (schema_id > schemas_.size()) {
     throw std::invalid_argument(path_ + ": channel '" + topic + "': schema " +
                                 std::to_string(schema_id) + " does not exist");
   }
+  if (channels_.size() >= kMaxIds) throw std::length_error(path_ + ": more than 65535 channels");
   close_chunk();
   const auto id = static_cast<std::uint16_t>(channels_.size());
   std::string c;
@@ -181,6 +203,7 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
 }
 
 void McapWriter::add_metadata(const std::string& name, const McapMap& values) {
+  check_usable();
   close_chunk();
   std::string c;
   str(c, name);
@@ -193,7 +216,7 @@ void McapWriter::add_metadata(const std::string& name, const McapMap& values) {
 
 void McapWriter::write(std::uint16_t channel, std::uint64_t log_time_ns,
                        std::uint64_t publish_time_ns, const char* data, std::size_t size) {
-  if (finished_) throw std::logic_error(path_ + ": write after finish");
+  check_usable();
   if (channel >= channels_.size()) {
     throw std::invalid_argument(path_ + ": message on channel " + std::to_string(channel) +
                                 ", which does not exist");
@@ -289,6 +312,7 @@ void McapWriter::write_out() {
         // The error already reported is the one that matters.
       }
       out_.clear();
+      failed_ = true;  // offsets and CRCs count what was cut: nothing more may follow
       throw std::runtime_error(path_ + ": write failed: " + why);
     }
     done += static_cast<std::size_t>(n);
@@ -297,15 +321,19 @@ void McapWriter::write_out() {
 }
 
 void McapWriter::flush() {
+  if (failed_) throw std::runtime_error(path_ + ": not written after an earlier write error");
   close_chunk();
   write_out();
 }
 
 void McapWriter::finish() {
   if (finished_) return;
+  if (failed_) throw std::runtime_error(path_ + ": not written after an earlier write error");
   close_chunk();
   std::string data_end;
-  u32(data_end, 0);  // data section CRC: 0, "not available" (readers differ on its start)
+  // The data section's CRC is optional (0: not available), as the spec's C++ writer leaves it;
+  // readers check the chunks' and the summary's, which are written.
+  u32(data_end, 0);
   emit(record(kDataEnd, data_end));
 
   const std::uint64_t summary_start = position_;

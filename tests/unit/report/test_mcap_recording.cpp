@@ -58,11 +58,12 @@ TEST(McapRecording, GivenARow_WhenFormatted_ThenEveryTopicCarriesItsValuesByName
 }
 
 TEST(McapRecording, GivenAnyTopic_WhenFormatted_ThenItsFieldsAreItsSchemasAndValuesDistinct) {
+  // GIVEN a row of distinct values
   const sim::Row r = numbered_row();
   std::set<double> values;
   std::size_t count = 0;
   for (std::size_t i = 0; i < kRecordedTopics; ++i) {
-    // GIVEN a topic's schema and its message of the numbered row
+    // WHEN each topic's schema and message are made
     const json schema = json::parse(json_schema(topic_at(i)));
     std::string s;
     format_message(topic_at(i), r, s);
@@ -102,7 +103,8 @@ TEST(McapRecording, GivenNonFiniteValues_WhenFormatted_ThenNullsInValidJson) {
   EXPECT_EQ(m["angle_rad"]["yaw"].get<double>(), r.angle[2]);
 }
 
-TEST(McapRecording, GivenTheTopics_ThenEachIsNamedAsItsDdsTopicAndUnique) {
+TEST(McapRecording, GivenTheTopics_WhenNamed_ThenEachIsItsDdsTopicAndUnique) {
+  // GIVEN the recorded topics WHEN named THEN as the DDS topics, no two alike
   std::set<std::string> names;
   for (std::size_t i = 0; i < kRecordedTopics; ++i) names.insert(topic_name(topic_at(i)));
   EXPECT_EQ(names.size(), kRecordedTopics);

@@ -63,7 +63,7 @@ McapWriter::Options uncompressed(std::size_t chunk_bytes) {
   return o;
 }
 
-TEST(McapWriter, Crc32IsTheZlibOne) {
+TEST(McapWriter, GivenTheCheckInput_WhenSummed_ThenTheZlibCheckValue) {
   // GIVEN the standard check input WHEN summed THEN the ISO-HDLC check value, in one call or two
   const char* s = "123456789";
   EXPECT_EQ(crc32(s, 9), 0xCBF43926U);
@@ -193,18 +193,84 @@ TEST(McapWriter, GivenZstd_WhenFinished_ThenChunksAreSmallerAndSaySo) {
   EXPECT_LT(packed.size(), plain.size() / 2) << packed.size() << " vs " << plain.size();
 }
 
+TEST(McapWriter, GivenMessagesOutOfOrderInOneChunk_WhenFinished_ThenTheIndexesFindEach) {
+  // GIVEN 6 messages on 2 channels in one chunk, log times not in order
+  const fs::path p = temp("index");
+  const std::uint64_t times[] = {500, 100, 400, 300, 200, 600};
+  {
+    McapWriter w(p.string(), uncompressed(1U << 20U));
+    const std::uint16_t a = w.add_channel(0, "heli/a", "json");
+    const std::uint16_t b = w.add_channel(0, "heli/b", "json");
+    for (std::size_t i = 0; i < 6; ++i) {
+      const std::string m = std::to_string(times[i]);
+      w.write(i % 2 == 0 ? a : b, times[i], times[i], m.data(), m.size());
+    }
+    // WHEN finished
+    w.finish();
+  }
+  const std::string f = slurp(p);
+  const std::uint64_t summary_start = le(f, f.size() - 8 - 29 + 9, 8);
+  const std::vector<Record> data = records(f, 8, summary_start);
+  const Record* chunk = nullptr;
+  std::vector<const Record*> indexes;
+  for (const Record& r : data) {
+    if (r.op == 0x06) chunk = &r;
+    if (r.op == 0x07) indexes.push_back(&r);
+  }
+  ASSERT_NE(chunk, nullptr);
+  // THEN the chunk spans the earliest to the latest log time
+  EXPECT_EQ(le(chunk->content, 0, 8), 100U);
+  EXPECT_EQ(le(chunk->content, 8, 8), 600U);
+  const std::string inner = chunk->content.substr(40, le(chunk->content, 16, 8));
+  // AND each channel's index lists its 3 messages in time order, each offset at a message
+  // record of that channel and that time
+  ASSERT_EQ(indexes.size(), 2U);
+  for (const Record* ix : indexes) {
+    const std::uint64_t channel = le(ix->content, 0, 2);
+    ASSERT_EQ(le(ix->content, 2, 4), 3U * 16U);
+    std::uint64_t last = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint64_t t = le(ix->content, 6 + 16 * k, 8);
+      const std::uint64_t at = le(ix->content, 14 + 16 * k, 8);
+      EXPECT_GE(t, last);
+      last = t;
+      ASSERT_LT(at, inner.size());
+      EXPECT_EQ(static_cast<std::uint8_t>(inner[at]), 0x05);
+      EXPECT_EQ(le(inner, at + 9, 2), channel);
+      EXPECT_EQ(le(inner, at + 15, 8), t);
+      EXPECT_EQ(inner.substr(at + 31, std::to_string(t).size()), std::to_string(t));
+    }
+  }
+  // AND the statistics count 3 messages per channel
+  const std::uint64_t offsets_start = le(f, f.size() - 8 - 29 + 17, 8);
+  const std::vector<Record> summary = records(f, summary_start, offsets_start);
+  const std::string& stats = summary.back().content;
+  ASSERT_EQ(summary.back().op, 0x0B);
+  ASSERT_EQ(le(stats, 42, 4), 2U * 10U);
+  EXPECT_EQ(le(stats, 46, 2), 0U);
+  EXPECT_EQ(le(stats, 48, 8), 3U);
+  EXPECT_EQ(le(stats, 56, 2), 1U);
+  EXPECT_EQ(le(stats, 58, 8), 3U);
+}
+
 TEST(McapWriter, GivenBadUse_WhenWritten_ThenRefusedByName) {
   const fs::path p = temp("bad");
   McapWriter w(p.string(), uncompressed(1024));
+  const std::uint16_t c = w.add_channel(0, "heli/a", "json");
   // GIVEN no channel 3 THEN a message on it is refused; a schema that does not exist too
   EXPECT_THROW(w.write(3, 0, 0, "x", 1), std::invalid_argument);
   EXPECT_THROW(w.add_channel(7, "heli/a", "json"), std::invalid_argument);
-  // AND nothing may follow finish()
+  // AND nothing may follow finish(), on a channel that exists either
   w.finish();
-  EXPECT_THROW(w.write(0, 0, 0, "x", 1), std::logic_error);
+  try {
+    w.write(c, 0, 0, "x", 1);
+    FAIL() << "a write after finish() was taken";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("after finish()"), std::string::npos) << e.what();
+  }
 }
 
-TEST(McapWriter, GivenAFullDisk_WhenFlushed_ThenTheErrorNamesTheFile) {
+TEST(McapWriter, GivenAFullDisk_WhenCreated_ThenTheErrorNamesTheFile) {
   // GIVEN /dev/full as the file (every write fails with ENOSPC)
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   try {

@@ -4,7 +4,7 @@
 // seekable file: the header, schemas and channels in the data section, messages in chunks
 // (zstd-compressed or not), a message index per channel after each chunk, then the data end, a
 // summary (schemas, channels, chunk indexes, metadata indexes, statistics), the summary offsets
-// and the footer, with every CRC the spec defines (data section, chunk, summary).
+// and the footer, with the chunk and summary CRCs (the data section's optional one is left 0).
 //
 // Data reaches the file in whole chunks: flush() closes the open chunk and writes it, so a
 // process killed between two flushes leaves a file whose chunks up to the last flush a
@@ -51,8 +51,10 @@ class McapWriter {
   void add_metadata(const std::string& name, const McapMap& values);
 
   /// Appends one message to the open chunk (log and publish time [ns]); closes the chunk once it
-  /// reaches chunk_bytes. Throws std::invalid_argument for an unknown channel, and
-  /// std::runtime_error on a write error.
+  /// reaches chunk_bytes. Throws std::invalid_argument for an unknown channel,
+  /// std::logic_error after finish(), and std::runtime_error on a write error (this one or an
+  /// earlier: after a failed write the file is cut back to its last whole record and nothing
+  /// more is written).
   void write(std::uint16_t channel, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
              const char* data, std::size_t size);
 
@@ -80,6 +82,8 @@ class McapWriter {
   };
 
   void emit(const std::string& bytes);
+  void check_usable() const;
+  void release() noexcept;
   void close_chunk();
   void write_out();
 
@@ -87,6 +91,7 @@ class McapWriter {
   Options options_;
   int fd_{-1};
   bool finished_{false};
+  bool failed_{false};         ///< a write failed: the counts below no longer match the file
   std::uint64_t position_{0};  ///< bytes emitted so far (the file offset of the next record)
   std::uint32_t crc_{0};       ///< running CRC-32 of the bytes emitted since the last reset
   std::string out_;            ///< emitted bytes not yet written
