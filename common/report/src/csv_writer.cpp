@@ -1,4 +1,5 @@
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -16,14 +17,22 @@ void add3(std::vector<std::string>& cols, const std::string& prefix, const std::
   for (const char* a : kAxes) cols.push_back(prefix + "_" + a + "_" + unit);
 }
 
-// Appends printf output to buf[at..n); returns the new length (n on overflow: truncated).
-template <typename... Args>
-std::size_t put(char* buf, std::size_t n, std::size_t at, const char* fmt, Args... args) {
+// Appends `sep` then v as printf's "%.{precision}{g|f}" would print it, to buf[at..n); returns
+// the new length (n on overflow: truncated). std::to_chars with a precision is specified as
+// printf's conversion in the "C" locale, so the text is byte for byte printf's, at a fraction of
+// its cost (glibc's printf was a third of heli-sim's writer thread).
+std::size_t put(char* buf, std::size_t n, std::size_t at, char sep, double v,
+                std::chars_format format, int precision) noexcept {
   if (at >= n) return n;
-  const int w = std::snprintf(buf + at, n - at, fmt, args...);
-  if (w < 0) return n;
-  return at + static_cast<std::size_t>(w) >= n ? n : at + static_cast<std::size_t>(w);
+  if (sep != '\0') buf[at++] = sep;
+  const auto r = std::to_chars(buf + at, buf + n, v, format, precision);
+  if (r.ec != std::errc()) return n;
+  return static_cast<std::size_t>(r.ptr - buf);
 }
+
+/// The columns' precision: 9 significant digits (doubles to ~1e-9 relative); time in us.
+constexpr int kDigits = 9;
+constexpr int kTimeDecimals = 6;
 
 }  // namespace
 
@@ -55,17 +64,19 @@ std::string csv_header_line() {
 }
 
 std::size_t format_csv_row(const sim::Row& r, char* buf, std::size_t n) noexcept {
-  std::size_t at = put(buf, n, 0, "%.6f", r.t_s);
+  constexpr auto kG = std::chars_format::general;
+  std::size_t at = put(buf, n, 0, '\0', r.t_s, std::chars_format::fixed, kTimeDecimals);
   for (const sim::Vec3a* v : {&r.reference, &r.ref_shaped, &r.ref_shaped_rate, &r.angle,
                               &r.euler_rate, &r.body_rate, &r.measured, &r.angle_est, &r.rate_est,
                               &r.disturbance_est, &r.u0, &r.u, &r.disturbance_torque}) {
     if (v == &r.disturbance_torque) {
-      for (double x : r.command) at = put(buf, n, at, ",%.9g", x);
-      for (double x : r.servo) at = put(buf, n, at, ",%.9g", x);
+      for (double x : r.command) at = put(buf, n, at, ',', x, kG, kDigits);
+      for (double x : r.servo) at = put(buf, n, at, ',', x, kG, kDigits);
     }
-    at = put(buf, n, at, ",%.9g,%.9g,%.9g", (*v)[0], (*v)[1], (*v)[2]);
+    for (double x : *v) at = put(buf, n, at, ',', x, kG, kDigits);
   }
-  at = put(buf, n, at, "\n");
+  if (at >= n) return 0;
+  buf[at++] = '\n';
   return at >= n ? 0 : at;
 }
 

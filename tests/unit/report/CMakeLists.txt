@@ -6,3 +6,5 @@ heli_add_test(unit.report.results_table SOURCES test_results_table.cpp LIBS heli
 heli_add_test(unit.report.mcap_writer SOURCES test_mcap_writer.cpp LIBS heli_report)
 # unit.report.mcap_recording: a row's JSON messages and their schemas.
 heli_add_test(unit.report.mcap_recording SOURCES test_mcap_recording.cpp LIBS heli_report)
+# unit.report.csv_writer: timeseries.csv's rows byte for byte as printf prints them.
+heli_add_test(unit.report.csv_writer SOURCES test_csv_writer.cpp LIBS heli_report)
