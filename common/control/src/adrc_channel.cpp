@@ -57,6 +57,7 @@ void AdrcChannel::reset(double y0) noexcept {
   eso_step_ = 0;
   z1_now_ = y0;
   z2_now_ = 0.0;
+  z3_now_ = 0.0;
   telemetry_ = ChannelTelemetry{y0, 0.0, y0, 0.0, 0.0, 0.0, 0.0};
 }
 
@@ -71,6 +72,10 @@ double AdrcChannel::lag_coefficient(double h_s) noexcept {
 }
 
 double AdrcChannel::acceleration_estimate() const noexcept {
+  // z3 of the measurement's time, not moved over its delay as the law's z3_now_ is: the caller's
+  // lead extrapolates the measured body rate, which is as old. Measured (control study, +20 ms
+  // of sensor delay, 50 seeds): z3_now_ here raised the roll torque IAE from 0.128 to 0.22
+  // deg·s and the pitch one at +10 ms from 0.469 to 0.505.
   const double u_now = params_.input_lag_s > 0.0 ? lagged_u_ : pending_u_;
   return eso_.z3() + params_.eso.b0 * u_now;
 }
@@ -145,7 +150,7 @@ double AdrcChannel::update(double reference, double measured, double h_s, double
   const double u_raw = (u0 - z3_now_) / params_.eso.b0;
   const double u = std::clamp(u_raw, -params_.u_limit, params_.u_limit);
 
-  telemetry_ = ChannelTelemetry{td_.v1(), td_.v2(), z1_now_, z2_now_, eso_.z3(), u0, u};
+  telemetry_ = ChannelTelemetry{td_.v1(), td_.v2(), z1_now_, z2_now_, z3_now_, u0, u};
   reference_rate_ = lagged ? model_v_ : td_.v2();
   reference_acceleration_ = lagged ? model_a_ : td_acc;
 

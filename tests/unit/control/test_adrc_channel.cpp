@@ -412,6 +412,39 @@ TEST(AdrcChannel,
   EXPECT_LT(err_now, 1e-4);
 }
 
+TEST(AdrcChannel, GivenDelayCompensationAndLowB0_WhenStepped_ThenTelemetryReportsTheZ3OfTheLaw) {
+  // GIVEN the compensating channel with b0 half the plant's gain (z3 then carries half of the
+  //       input's effect, which the prediction moves over the 10-step delay)
+  ChannelParams p = fast_current_channel();
+  p.delay_compensation = true;
+  p.eso.b0 = 0.5;
+  AdrcChannel ch;
+  ch.configure(p, kH);
+  ch.reset(0.0);
+  testing::DoubleIntegrator plant = make_plant();
+  std::deque<double> line(kDelaySteps, 0.0);
+  double moved = 0.0;  // largest |z3 now - z3 at the measurement's time| seen [rad/s^2]
+  for (int k = 0; k < 1500; ++k) {
+    line.push_back(plant.y);
+    const double measured = line.front();
+    line.pop_front();
+    // WHEN it steps to 0.2 rad, told each measurement's age
+    const double u = ch.update(0.2, measured, kH, 0.0, kDelaySteps);
+    const ChannelTelemetry t = ch.telemetry();
+    // THEN the z3 it reports is the one its command was computed from,
+    ASSERT_NEAR(u, std::clamp((t.u0 - t.disturbance_est) / p.eso.b0, -p.u_limit, p.u_limit), 1e-9)
+        << "step " << k;
+    // AND its acceleration estimate (the rate lead's) stays at the measurement's time, as old
+    // as the measured rate it extrapolates
+    ASSERT_NEAR(ch.acceleration_estimate(), ch.eso().z3() + p.eso.b0 * u, 1e-9) << "step " << k;
+    moved = std::max(moved, std::fabs(t.disturbance_est - ch.eso().z3()));
+    plant.step(u);
+    ch.observe_applied(u);
+  }
+  // AND the case is one where the two z3 differ (else the checks above prove nothing)
+  EXPECT_GT(moved, 0.1);
+}
+
 TEST(AdrcChannel, GivenTheSameDelayUncompensated_WhenStepped_ThenDoesNotSettle) {
   // GIVEN the same fast channel without compensation, on the same 10-step-late measurement
   const ChannelParams p = fast_current_channel();

@@ -78,8 +78,8 @@ class AdrcChannel {
   void observe_applied(double u_applied) noexcept { pending_u_ = u_applied; }
 
   ChannelTelemetry telemetry() const noexcept { return telemetry_; }
-  /// The ESO's estimate of the channel's present acceleration [rad/s^2]: z3 plus the input it
-  /// believes acts now (the lagged U when input_lag_s > 0).
+  /// The ESO's estimate of the channel's acceleration [rad/s^2]: z3 at the measurement's time
+  /// plus the input it believes acts now (the lagged U when input_lag_s > 0).
   double acceleration_estimate() const noexcept;
   /// The rate [rad/s] and acceleration [rad/s^2] the channel steered towards at its last
   /// update (those of the NLSEF's error): the reference model's when input_lag_s > 0, else the
@@ -126,7 +126,7 @@ class AdrcChannel {
   std::int64_t eso_step_{0};               // controller step the ESO's z refers to [-]
   double z1_now_{0.0};                     // z1 predicted to the present [rad]
   double z2_now_{0.0};                     // [rad/s]
-  double z3_now_{0.0};
+  double z3_now_{0.0};                     // z3 moved over the delay by the input [rad/s^2]
 };
 
 }  // namespace heli::control
