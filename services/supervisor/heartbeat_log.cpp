@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "heli/runtime/heartbeat.hpp"
+
 namespace heli::supervisor {
 namespace {
 constexpr std::size_t kLineMax = 512;  // one heartbeat line [bytes]
@@ -42,6 +44,24 @@ void HeartbeatLog::drain() {
       throw std::runtime_error(file_.path() + ": a heartbeat line does not fit");
     }
     file_.append(line, static_cast<std::size_t>(n));
+    if (mcap_ != nullptr) {
+      report::HeartbeatRecord m;
+      m.service = r.service;
+      m.state = h.state();
+      m.state_name = runtime::to_string(static_cast<dds::ServiceState>(h.state()));
+      m.seq = h.seq();
+      m.sim_time_s = h.sim_time_s();
+      m.taken_s = static_cast<double>(r.taken_ns - t0_ns_) * 1e-9;
+      m.loop_count = h.loop_count();
+      m.deadline_missed = h.deadline_missed();
+      m.rejected_inputs = h.rejected_inputs();
+      m.seq_gaps = h.seq_gaps();
+      m.period_p50_us = h.period_p50_us();
+      m.period_p99_us = h.period_p99_us();
+      m.period_max_us = h.period_max_us();
+      m.latency_us = static_cast<double>(r.taken_ns - h.stamp_ns()) * 1e-3;
+      mcap_->append(m);
+    }
   }
 }
 

@@ -26,6 +26,9 @@ class HeartbeatLog : public report::StreamSink {
   /// heartbeat's fields, and latency_us (taken - published, both steady clock of this host).
   void drain() override;
   void flush() override { file_.flush(); }
+  /// Before the writer starts: each heartbeat also goes to `mcap` (its heartbeat channel), which
+  /// the same writer thread serves.
+  void record_to(report::McapRecording* mcap) noexcept { mcap_ = mcap; }
 
   std::uint64_t dropped() const noexcept { return dropped_; }
 
@@ -37,6 +40,7 @@ class HeartbeatLog : public report::StreamSink {
   };
   report::SpscRing<Row> ring_;
   report::LineFile file_;
+  report::McapRecording* mcap_{nullptr};
   std::int64_t t0_ns_{-1};
   std::uint64_t dropped_{0};
 };

@@ -55,13 +55,17 @@ void Supervisor::setup() {
                      {"controller_preset", inputs_.controller.preset_name()},
                      {"clock", runtime::to_string(o_.common.clock)},
                      {"run_id", std::to_string(o_.common.run_id)},
-                     {"time", "log and publish time: simulation time since the run's start"}};
+                     {"time",
+                      "log time: simulation time since the run's start; publish "
+                      "time: the same for rows, when taken for heartbeats"}};
+    mcap.heartbeats = true;
     timeseries_ = std::make_unique<report::TimeseriesSink>(out.string(), kRowRing, mcap);
     heartbeat_log_ =
         std::make_unique<HeartbeatLog>((out / "heartbeats.csv").string(), kHeartbeatRing);
   } catch (const std::exception& e) {
     throw OutputError(e.what());
   }
+  heartbeat_log_->record_to(timeseries_->mcap());
   ring_rows_.sink = timeseries_.get();
   writer_.add(*timeseries_);
   writer_.add(*heartbeat_log_);

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <initializer_list>
+#include <stdexcept>
+#include <utility>
 
 namespace heli::report {
 namespace {
@@ -150,7 +152,104 @@ void format_message(RecordedTopic t, const sim::Row& r, std::string& out) {
   out += '}';
 }
 
-McapRecording::McapRecording(const std::string& path, const McapMap& run_info)
+namespace {
+
+/// kHeartbeatTopic's fields: name, JSON type, description.
+struct HeartbeatField {
+  const char* name;
+  const char* type;
+  const char* description;
+};
+const HeartbeatField kHeartbeatFields[] = {
+    {"service", "string", "who sent it: plant, sensors, controller or supervisor"},
+    {"state", "integer", "heli::dds::ServiceState (idl/heartbeat.idl)"},
+    {"state_name", "string", "the state's name"},
+    {"seq", "integer", "the sender's heartbeat counter"},
+    {"sim_time_s", "number", "the sender's simulation time [s]"},
+    {"taken_s", "number", "when the supervisor took it, since its first heartbeat [s]"},
+    {"loop_count", "integer", "loop iterations of the sender"},
+    {"deadline_missed", "integer", "deadline misses the sender counted"},
+    {"rejected_inputs", "integer", "inputs the sender rejected (NaN, Inf, out of range, stale)"},
+    {"seq_gaps", "integer", "sequence gaps on the sender's inputs"},
+    {"period_p50_us", "number", "loop period median [us]"},
+    {"period_p99_us", "number", "loop period 99th percentile [us]"},
+    {"period_max_us", "number", "loop period maximum [us]"},
+    {"latency_us", "number", "taken - published, steady clock of one host [us]"},
+};
+
+/// [s] -> [ns] since the run's start. Times here are finite and >= 0 (a step's time, a steady
+/// clock's difference); anything else is stamped 0 rather than wrapped far into the future.
+std::uint64_t to_ns(double s) {
+  const double v = std::round(s * 1e9);
+  return std::isfinite(v) && v > 0.0 ? static_cast<std::uint64_t>(v) : std::uint64_t{0};
+}
+
+void integer(std::string& out, std::uint64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string heartbeat_schema() {
+  std::string s =
+      "{\"$schema\":\"https://json-schema.org/draft/2020-12/schema\",\"title\":\"heli.Heartbeat\","
+      "\"description\":\"A service's heartbeat as the supervisor took it (heartbeats.csv).\","
+      "\"type\":\"object\",\"properties\":{";
+  bool first = true;
+  for (const HeartbeatField& f : kHeartbeatFields) {
+    s += (first ? "" : ",") + quoted(f.name) + ":{\"type\":" +
+         (std::string(f.type) == "number" ? std::string("[\"number\",\"null\"]") : quoted(f.type)) +
+         ",\"description\":" + quoted(f.description) + "}";
+    first = false;
+  }
+  return s + "}}";
+}
+
+void format_heartbeat(const HeartbeatRecord& h, std::string& out) {
+  out.clear();
+  // Service and state names are the program's own identifiers: nothing to escape.
+  out += "{\"service\":\"";
+  out += h.service;
+  out += "\",\"state\":";
+  integer(out, h.state);
+  out += ",\"state_name\":\"";
+  out += h.state_name;
+  out += "\",\"seq\":";
+  integer(out, h.seq);
+  const std::pair<const char*, double> reals[] = {{"sim_time_s", h.sim_time_s},
+                                                  {"taken_s", h.taken_s}};
+  for (const auto& [name, v] : reals) {
+    out += ",\"";
+    out += name;
+    out += "\":";
+    number(out, v);
+  }
+  const std::pair<const char*, std::uint64_t> counts[] = {{"loop_count", h.loop_count},
+                                                          {"deadline_missed", h.deadline_missed},
+                                                          {"rejected_inputs", h.rejected_inputs},
+                                                          {"seq_gaps", h.seq_gaps}};
+  for (const auto& [name, v] : counts) {
+    out += ",\"";
+    out += name;
+    out += "\":";
+    integer(out, v);
+  }
+  const std::pair<const char*, double> periods[] = {{"period_p50_us", h.period_p50_us},
+                                                    {"period_p99_us", h.period_p99_us},
+                                                    {"period_max_us", h.period_max_us},
+                                                    {"latency_us", h.latency_us}};
+  for (const auto& [name, v] : periods) {
+    out += ",\"";
+    out += name;
+    out += "\":";
+    number(out, v);
+  }
+  out += '}';
+}
+
+McapRecording::McapRecording(const std::string& path, const McapMap& run_info, bool heartbeats)
     : writer_(path, McapWriter::Options{}) {
   for (std::size_t i = 0; i < kRecordedTopics; ++i) {
     const auto t = static_cast<RecordedTopic>(i);
@@ -158,15 +257,24 @@ McapRecording::McapRecording(const std::string& path, const McapMap& run_info)
         writer_.add_schema(topic(t).schema_name, "jsonschema", json_schema(t));
     channels_[i] = writer_.add_channel(schema, topic(t).name, "json");
   }
+  if (heartbeats) {
+    heartbeat_channel_ =
+        writer_.add_channel(writer_.add_schema("heli.Heartbeat", "jsonschema", heartbeat_schema()),
+                            kHeartbeatTopic, "json");
+  }
   if (!run_info.empty()) writer_.add_metadata("run", run_info);
   json_.reserve(2048);
 }
 
+void McapRecording::append(const HeartbeatRecord& h) {
+  if (heartbeat_channel_ < 0) throw std::logic_error(path() + ": no heartbeat channel");
+  format_heartbeat(h, json_);
+  writer_.write(static_cast<std::uint16_t>(heartbeat_channel_), to_ns(h.sim_time_s),
+                to_ns(h.taken_s), json_.data(), json_.size());
+}
+
 void McapRecording::append(const sim::Row& r) {
-  // Time since the run's start [ns]. A row's t_s is the plant's step time, finite and >= 0;
-  // anything else is stamped 0 rather than wrapped into a time far in the future.
-  const double ns = std::round(r.t_s * 1e9);
-  const std::uint64_t t = std::isfinite(ns) && ns > 0.0 ? static_cast<std::uint64_t>(ns) : 0U;
+  const std::uint64_t t = to_ns(r.t_s);
   for (std::size_t i = 0; i < kRecordedTopics; ++i) {
     format_message(static_cast<RecordedTopic>(i), r, json_);
     writer_.write(channels_[i], t, t, json_.data(), json_.size());

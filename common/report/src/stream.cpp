@@ -133,7 +133,8 @@ TimeseriesSink::TimeseriesSink(const std::string& out_dir, std::size_t capacity,
     : ring_(capacity),
       csv_((std::filesystem::path(out_dir) / "timeseries.csv").string()),
       mcap_(mcap ? std::make_unique<McapRecording>(
-                       (std::filesystem::path(out_dir) / "recording.mcap").string(), mcap->run_info)
+                       (std::filesystem::path(out_dir) / "recording.mcap").string(), mcap->run_info,
+                       mcap->heartbeats)
                  : nullptr),
       spill_(out_dir) {
   csv_.append(csv_header_line());

@@ -2,7 +2,8 @@
 # integration.tools.mcap_read: recording.mcap, as heli-sim --mcap and the supervisor (under
 # heli-launch) write it, read back by the MCAP project's own reader (read_recording.mjs, on
 # @mcap/core from npm): CRCs valid, indexed, every message equal to the same run's
-# timeseries.csv. Each flies a 3 s copy of a shipped scenario.
+# timeseries.csv (and, for the supervisor's, heartbeats.csv). Each flies a 3 s copy of a shipped
+# scenario.
 # Usage: mcap_read_test.sh BIN_DIR DEPLOY_DIR WORK_DIR NODE_DIR
 set -euo pipefail
 bin="$1" deploy="$2" work="$3" node_dir="$4"
@@ -37,8 +38,10 @@ rc=0
 "$bin/heli-launch" --scenario "$(short paper)" --mode lockstep --domain "$domain" \
   --out "$work/launch" --no-plots >"$work/launch.txt" 2>&1 || rc=$?
 [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "$work/launch.txt" >&2; exit 1; }
-# WHEN @mcap/core reads it THEN every message equals the CSV, and heli-launch lists the file
-node "$node_dir/read_recording.mjs" "$work/launch/recording.mcap" "$work/launch/timeseries.csv"
+# WHEN @mcap/core reads it THEN every message equals the CSVs (rows and heartbeats), and
+# heli-launch lists the file
+node "$node_dir/read_recording.mjs" "$work/launch/recording.mcap" "$work/launch/timeseries.csv" \
+  "$work/launch/heartbeats.csv"
 grep -q "recording.mcap" "$work/launch.txt" || { cat "$work/launch.txt" >&2; exit 1; }
 
 # GIVEN heli-sim without --mcap THEN no recording.mcap

@@ -2,7 +2,7 @@
 // project's own TypeScript reader (@mcap/core, not written here) and compares every message with
 // the same run's timeseries.csv.
 //
-//   node read_recording.mjs RECORDING.mcap TIMESERIES.csv
+//   node read_recording.mjs RECORDING.mcap TIMESERIES.csv [HEARTBEATS.csv]
 //
 // Checks, each a failure with a message naming what differs:
 //   - the stream reader walks every record with CRC validation on (chunk and summary CRCs);
@@ -10,12 +10,15 @@
 //     with the messages read, a "run" metadata record;
 //   - each channel holds one message per CSV row, in row order, log time = t_s in ns;
 //   - every field of every message equals its CSV column (CSV prints 9 significant digits, t_s
-//     6 decimals; JSON null where the CSV has nan/inf), and no field is missing or extra.
+//     6 decimals; JSON null where the CSV has nan/inf), and no field is missing or extra;
+//   - with HEARTBEATS.csv: a heli/heartbeat channel holding each of its lines once (matched by
+//     service and seq), every field equal, log time = the heartbeat's sim_time_s; without it, no
+//     such channel.
 import { readFileSync } from "node:fs";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { decompress } from "fzstd";
 
-const [file, csvFile] = process.argv.slice(2);
+const [file, csvFile, heartbeatsFile] = process.argv.slice(2);
 if (!file || !csvFile) {
   console.error("usage: node read_recording.mjs RECORDING.mcap TIMESERIES.csv");
   process.exit(2);
@@ -90,12 +93,15 @@ try {
 } catch (e) {
   fail(`indexed reader: ${e.message}`);
 }
+const HEARTBEAT = "heli/heartbeat";
 const topics = [...reader.channelsById.values()].map((c) => c.topic).sort();
 const want = Object.keys(EXPECTED).sort();
-if (JSON.stringify(topics) !== JSON.stringify(want)) {
-  fail(`channels ${JSON.stringify(topics)}, expected ${JSON.stringify(want)}`);
+const wantAll = (heartbeatsFile ? [...want, HEARTBEAT] : want).sort();
+if (JSON.stringify(topics) !== JSON.stringify(wantAll)) {
+  fail(`channels ${JSON.stringify(topics)}, expected ${JSON.stringify(wantAll)}`);
 }
 for (const c of reader.channelsById.values()) {
+  if (c.topic === HEARTBEAT) continue;
   const s = reader.schemasById.get(c.schemaId);
   if (!s || s.encoding !== "jsonschema" || c.messageEncoding !== "json") {
     fail(`${c.topic}: schema ${s?.encoding}, message encoding ${c.messageEncoding}`);
@@ -124,11 +130,58 @@ const close = (json, csv, relative, absolute) =>
     ? json === csv
     : Math.abs(json - csv) <= relative * Math.max(Math.abs(json), Math.abs(csv)) + absolute;
 
+// The heartbeats, keyed by service and seq (the channel is in log-time order, the CSV in the
+// order the supervisor took them).
+const HB_COUNTS = ["seq", "state", "loop_count", "deadline_missed", "rejected_inputs", "seq_gaps"];
+const HB_REALS = { sim_time_s: 5e-7, period_p50_us: 5e-4, period_p99_us: 5e-4,
+  period_max_us: 5e-4, latency_us: 5e-4 };
+const heartbeats = new Map();
+if (heartbeatsFile) {
+  const hl = readFileSync(heartbeatsFile, "utf8").trimEnd().split("\n");
+  const hc = new Map(hl[0].split(",").map((h, i) => [h, i]));
+  for (const line of hl.slice(1)) {
+    const f = line.split(",");
+    heartbeats.set(`${f[hc.get("service")]}/${f[hc.get("seq")]}`, { f, hc });
+  }
+  if (heartbeats.size === 0) fail(`${heartbeatsFile} has no heartbeats`);
+}
+const STATES = ["starting", "ready", "running", "holding", "stopping", "armed"];
+let heartbeatsSeen = 0;
+const checkHeartbeat = (msg) => {
+  const m = JSON.parse(new TextDecoder().decode(msg.data));
+  const key = `${m.service}/${m.seq}`;
+  const row = heartbeats.get(key);
+  if (!row) fail(`heartbeat ${key}: not in ${heartbeatsFile} (or twice in the recording)`);
+  heartbeats.delete(key);
+  ++heartbeatsSeen;
+  const { f, hc } = row;
+  for (const k of HB_COUNTS) {
+    if (m[k] !== Number(f[hc.get(k)])) fail(`heartbeat ${key}: ${k} ${m[k]}, CSV ${f[hc.get(k)]}`);
+  }
+  for (const [k, tol] of Object.entries(HB_REALS)) {
+    if (!close(m[k], Number(f[hc.get(k)]), 0, tol)) {
+      fail(`heartbeat ${key}: ${k} ${m[k]}, CSV ${f[hc.get(k)]}`);
+    }
+  }
+  if (!close(m.taken_s, Number(f[hc.get("t_s")]), 0, 5e-7)) {
+    fail(`heartbeat ${key}: taken_s ${m.taken_s}, CSV t_s ${f[hc.get("t_s")]}`);
+  }
+  if (m.state_name !== STATES[m.state]) fail(`heartbeat ${key}: state ${m.state} named ${m.state_name}`);
+  if (msg.logTime !== BigInt(Math.round(m.sim_time_s * 1e9))) {
+    fail(`heartbeat ${key}: log time ${msg.logTime} ns for sim_time_s ${m.sim_time_s}`);
+  }
+};
+
 // 4. Every message against its row.
 const seen = new Map(want.map((t) => [t, 0]));
 let total = 0;
 for await (const msg of reader.readMessages()) {
   const topic = reader.channelsById.get(msg.channelId).topic;
+  if (topic === HEARTBEAT) {
+    checkHeartbeat(msg);
+    ++total;
+    continue;
+  }
   const i = seen.get(topic);
   seen.set(topic, i + 1);
   ++total;
@@ -163,12 +216,17 @@ for await (const msg of reader.readMessages()) {
 for (const [topic, n] of seen) {
   if (n !== rows.length) fail(`${topic}: ${n} messages, the CSV has ${rows.length} rows`);
 }
+if (heartbeats.size !== 0) {
+  fail(`${heartbeats.size} heartbeats of ${heartbeatsFile} not in the recording, e.g. ` +
+    [...heartbeats.keys()][0]);
+}
 const stats = reader.statistics;
-if (!stats || stats.messageCount !== BigInt(total) || stats.channelCount !== want.length) {
+if (!stats || stats.messageCount !== BigInt(total) || stats.channelCount !== wantAll.length) {
   fail(`statistics ${stats?.messageCount} messages / ${stats?.channelCount} channels, read ${total}`);
 }
 if (counts.Message !== total) fail(`stream reader saw ${counts.Message} messages, indexed ${total}`);
 console.log(
-  `mcap_read: ${total} messages on ${want.length} channels in ${reader.chunkIndexes.length} ` +
-    `zstd chunks (CRCs valid) equal the CSV's ${rows.length} rows`,
+  `mcap_read: ${total} messages on ${wantAll.length} channels in ${reader.chunkIndexes.length} ` +
+    `zstd chunks (CRCs valid) equal the CSV's ${rows.length} rows` +
+    (heartbeatsFile ? ` and ${heartbeatsSeen} heartbeats` : ""),
 );

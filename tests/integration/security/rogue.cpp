@@ -91,8 +91,9 @@ int main(int argc, char** argv) {
       commands_tried = true;
       try_writer(commands, p, hdds::kTopicActuatorCommand, hdds::kQosLoopStream, refused);
     }
-    // Created only once the run id is known and stop is sent at once: an idle second writer on
-    // the mode topic would give the intruder away to the services' single-writer guard.
+    // Created only once the run is under way (its run id known, or the plant flying) and stop
+    // is sent at once: an idle second writer on the mode topic would give the intruder away to
+    // the services' single-writer guard.
     std::optional<ModeWriter> mode_writer;
     bool mode_tried = false;
 
@@ -130,7 +131,10 @@ int main(int argc, char** argv) {
         clock = m.clock();
       }
       while (statuses.take_next(r)) ++n_status;
-      if (stop_attack && run_id && !mode_tried) {
+      // Also once the plant is seen flying without any mode command read: this intruder's pair
+      // with the supervisor was lost (the Fast DDS 2.9.1 handshake race, README), and the writer
+      // is still tried, so that a refusal by access control is seen whatever the pairs did.
+      if (stop_attack && (run_id || n_states > 0) && !mode_tried) {
         mode_tried = true;
         try_writer(mode_writer, p, hdds::kTopicModeCommand, hdds::kQosLatched, refused);
       }

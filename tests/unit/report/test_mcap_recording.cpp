@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 #include "heli/report/mcap_recording.hpp"
@@ -101,6 +103,56 @@ TEST(McapRecording, GivenNonFiniteValues_WhenFormatted_ThenNullsInValidJson) {
   EXPECT_TRUE(m["angle_rad"]["roll"].is_null());
   EXPECT_TRUE(m["angle_rad"]["pitch"].is_null());
   EXPECT_EQ(m["angle_rad"]["yaw"].get<double>(), r.angle[2]);
+}
+
+TEST(McapRecording, GivenAHeartbeat_WhenFormatted_ThenItsSchemasFieldsWithItsValues) {
+  // GIVEN a heartbeat of the controller
+  HeartbeatRecord h;
+  h.service = "controller";
+  h.state_name = "running";
+  h.state = 2;
+  h.seq = 41;
+  h.sim_time_s = 1.5;
+  h.taken_s = 0.25;
+  h.loop_count = 1500;
+  h.deadline_missed = 3;
+  h.rejected_inputs = 7;
+  h.seq_gaps = 1;
+  h.period_p50_us = 1000.5;
+  h.period_p99_us = 1200.25;
+  h.period_max_us = std::numeric_limits<double>::quiet_NaN();
+  h.latency_us = 42.125;
+  // WHEN formatted
+  std::string s;
+  format_heartbeat(h, s);
+  const json m = json::parse(s);
+  const json schema = json::parse(heartbeat_schema());
+  // THEN its fields are the schema's, each with the heartbeat's value (NaN as null)
+  ASSERT_EQ(m.size(), schema["properties"].size()) << s;
+  for (const auto& [name, value] : m.items()) {
+    EXPECT_TRUE(schema["properties"].contains(name)) << name;
+  }
+  EXPECT_EQ(m["service"], "controller");
+  EXPECT_EQ(m["state_name"], "running");
+  EXPECT_EQ(m["state"].get<unsigned>(), 2U);
+  EXPECT_EQ(m["seq"].get<std::uint64_t>(), 41U);
+  EXPECT_EQ(m["sim_time_s"].get<double>(), 1.5);
+  EXPECT_EQ(m["taken_s"].get<double>(), 0.25);
+  EXPECT_EQ(m["loop_count"].get<std::uint64_t>(), 1500U);
+  EXPECT_EQ(m["deadline_missed"].get<std::uint64_t>(), 3U);
+  EXPECT_EQ(m["rejected_inputs"].get<std::uint64_t>(), 7U);
+  EXPECT_EQ(m["seq_gaps"].get<std::uint64_t>(), 1U);
+  EXPECT_EQ(m["period_p50_us"].get<double>(), 1000.5);
+  EXPECT_EQ(m["period_p99_us"].get<double>(), 1200.25);
+  EXPECT_TRUE(m["period_max_us"].is_null());
+  EXPECT_EQ(m["latency_us"].get<double>(), 42.125);
+}
+
+TEST(McapRecording, GivenNoHeartbeatChannel_WhenAHeartbeatIsAppended_ThenRefused) {
+  // GIVEN a recording made without the heartbeat channel
+  McapRecording rec(testing::TempDir() + "/mcap_recording_no_hb.mcap");
+  // WHEN a heartbeat is appended THEN refused
+  EXPECT_THROW(rec.append(HeartbeatRecord{}), std::logic_error);
 }
 
 TEST(McapRecording, GivenTheTopics_WhenNamed_ThenEachIsItsDdsTopicAndUnique) {

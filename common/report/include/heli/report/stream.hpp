@@ -131,7 +131,8 @@ class StreamWriter {
 
 /// What goes into recording.mcap besides the rows.
 struct McapOutput {
-  McapMap run_info;  ///< the "run" metadata record (scenario, preset, seed, ...)
+  McapMap run_info;        ///< the "run" metadata record (scenario, preset, seed, ...)
+  bool heartbeats{false};  ///< a heli/heartbeat channel too (McapRecording::append)
 };
 
 /// timeseries.csv (every row as report::write_csv writes it), optionally the same rows as
@@ -152,6 +153,8 @@ class TimeseriesSink : public StreamSink {
   void close() override;
   /// After StreamWriter::finish(): the rows written, for sim::summarise().
   sim::SeriesView series() { return spill_.view(); }
+  /// recording.mcap, for another sink of the same writer thread; null without one.
+  McapRecording* mcap() noexcept { return mcap_.get(); }
   std::size_t rows_written() const noexcept { return spill_.size(); }
 
  private:
