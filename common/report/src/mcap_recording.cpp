@@ -208,42 +208,40 @@ std::string heartbeat_schema() {
 }
 
 void format_heartbeat(const HeartbeatRecord& h, std::string& out) {
+  const auto key = [&out](const char* name) {
+    out += ",\"";
+    out += name;
+    out += "\":";
+  };
   out.clear();
   // Service and state names are the program's own identifiers: nothing to escape.
   out += "{\"service\":\"";
   out += h.service;
-  out += "\",\"state\":";
+  out += '"';
+  key("state");
   integer(out, h.state);
-  out += ",\"state_name\":\"";
+  key("state_name");
+  out += '"';
   out += h.state_name;
-  out += "\",\"seq\":";
+  out += '"';
+  key("seq");
   integer(out, h.seq);
-  const std::pair<const char*, double> reals[] = {{"sim_time_s", h.sim_time_s},
-                                                  {"taken_s", h.taken_s}};
-  for (const auto& [name, v] : reals) {
-    out += ",\"";
-    out += name;
-    out += "\":";
-    number(out, v);
-  }
-  const std::pair<const char*, std::uint64_t> counts[] = {{"loop_count", h.loop_count},
-                                                          {"deadline_missed", h.deadline_missed},
-                                                          {"rejected_inputs", h.rejected_inputs},
-                                                          {"seq_gaps", h.seq_gaps}};
-  for (const auto& [name, v] : counts) {
-    out += ",\"";
-    out += name;
-    out += "\":";
+  key("sim_time_s");
+  number(out, h.sim_time_s);
+  key("taken_s");
+  number(out, h.taken_s);
+  for (const auto& [name, v] : {std::pair<const char*, std::uint64_t>{"loop_count", h.loop_count},
+                                {"deadline_missed", h.deadline_missed},
+                                {"rejected_inputs", h.rejected_inputs},
+                                {"seq_gaps", h.seq_gaps}}) {
+    key(name);
     integer(out, v);
   }
-  const std::pair<const char*, double> periods[] = {{"period_p50_us", h.period_p50_us},
-                                                    {"period_p99_us", h.period_p99_us},
-                                                    {"period_max_us", h.period_max_us},
-                                                    {"latency_us", h.latency_us}};
-  for (const auto& [name, v] : periods) {
-    out += ",\"";
-    out += name;
-    out += "\":";
+  for (const auto& [name, v] : {std::pair<const char*, double>{"period_p50_us", h.period_p50_us},
+                                {"period_p99_us", h.period_p99_us},
+                                {"period_max_us", h.period_max_us},
+                                {"latency_us", h.latency_us}}) {
+    key(name);
     number(out, v);
   }
   out += '}';
