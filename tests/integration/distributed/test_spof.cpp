@@ -233,6 +233,16 @@ class SinglePointFaults : public ::testing::Test {
 
   std::string logs() const { return fault_logs(dir_); }
 
+  /// `service`'s longest loop period [s] as its log states it at the end ("... max X us");
+  /// -1 if none.
+  double loop_period_max_s(const std::string& service) const {
+    const std::string log = slurp(out_ / (service + ".log"));
+    const std::string key = " us max ";
+    const auto at = log.rfind(key);
+    if (at == std::string::npos) return -1.0;
+    return std::stod(log.substr(at + key.size())) * 1e-6;  // logged in [us]
+  }
+
   /// The plant's largest pacer lateness [s] as its log states it at the end; -1 if none.
   double plant_max_lateness_s() const {
     const std::string log = slurp(out_ / "plant.log");
@@ -396,10 +406,20 @@ TEST_F(SinglePointFaults, GivenSupervisorStopped_WhenResumed_ThenServicesStopped
   std::this_thread::sleep_for(kFrozen);
   kill_service(pids_.at("supervisor"), "supervisor", SIGCONT);
   const double gone_s = seconds_until_all_gone();
-  // THEN the services stopped on their own (supervisor lost, exit 5) while it was frozen, and
-  // the supervisor, resumed, found them gone: failsafe, an aborted summary, the recording kept
+  // THEN the services stopped on their own (supervisor lost, exit 5) while it was frozen (or,
+  // held by Fast DDS for longer than the lease, on its stop once resumed), and the supervisor,
+  // resumed, found them gone: failsafe, an aborted summary, the recording kept
   EXPECT_GE(gone_s, 0.0) << logs();
   for (const char* s : {"plant", "sensors", "controller"}) {
+    // A service whose own loop Fast DDS held longer than the lease while the supervisor was
+    // frozen (a write into the frozen reader's port; seen under ASan: the sensors' loop held
+    // 1.0 s of the 1.5) could not see the loss in time: it must then have stopped on the
+    // resumed supervisor's mode = stop, not flown on.
+    if (service_code(s) == 0 && loop_period_max_s(s) > kHeartbeatLeaseS) {
+      EXPECT_TRUE(contains(slurp(out_ / (std::string(s) + ".log")), "mode stop")) << s << "\n"
+                                                                                  << logs();
+      continue;
+    }
     expect_stopped_on_its_own(s);
   }
   EXPECT_EQ(service_code("supervisor"), kExitFailsafe) << logs();
