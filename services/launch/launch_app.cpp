@@ -211,13 +211,13 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 /// True when the supervisor gave up before mode = run (exit 2) and nobody asked the run to
-/// stop: nothing has flown yet.
-bool never_flew(const std::vector<Child>& children, const std::filesystem::path& out) {
+/// stop: nothing has flown yet. `supervisor_log` is the text of its supervisor.log.
+bool never_flew(const std::vector<Child>& children, const std::string& supervisor_log) {
   const Child& supervisor = children.back();
   if (g_stop_signal != 0 || supervisor.pid < 0 || supervisor.exit_code != runtime::kExitRuntime) {
     return false;
   }
-  return slurp(out / "supervisor.log").find("mode -> run") == std::string::npos;
+  return supervisor_log.find("mode -> run") == std::string::npos;
 }
 
 /// True when a run that never flew shows the lost pair of the Fast DDS 2.9.1 race and nothing
@@ -225,15 +225,16 @@ bool never_flew(const std::vector<Child>& children, const std::filesystem::path&
 /// three start-up timeouts), saw no second writer, and every other service ended as one told
 /// to stop does (0, lost supervisor, or our SIGTERM / SIGKILL). A service that refused its input,
 /// failed safe, crashed or could not create its participant would meet the same cause again.
-bool worth_another_start(const std::vector<Child>& children, const std::filesystem::path& out) {
-  if (!never_flew(children, out)) return false;
+bool worth_another_start(const std::vector<Child>& children, const std::string& supervisor_log) {
+  if (!never_flew(children, supervisor_log)) return false;
   for (const Child& c : children) {
     if (&c == &children.back()) continue;
     const bool stopped = c.exit_code == 0 || c.exit_code == runtime::kExitSupervisorLost ||
-                         c.exit_code == 128 + SIGTERM || c.exit_code == 128 + SIGKILL;
+                         c.exit_code == kSignalExitBase + SIGTERM ||
+                         c.exit_code == kSignalExitBase + SIGKILL;
     if (!stopped) return false;
   }
-  const std::string log = slurp(out / "supervisor.log");
+  const std::string& log = supervisor_log;
   const bool timed_out = log.find("start-up timeout after") != std::string::npos ||
                          log.find("not acknowledged after") != std::string::npos ||
                          log.find("not matched after") != std::string::npos;
@@ -387,7 +388,7 @@ std::vector<Child> fly_once(const LaunchOptions& o, const std::vector<std::strin
       linger_start = Clock::now();
       // A run that never started: a service that missed the stop (its pair with the
       // supervisor never formed) need not linger before the next attempt.
-      if (never_flew(children, out)) {
+      if (never_flew(children, slurp(out / "supervisor.log"))) {
         signal_all(children, SIGTERM);
         term_sent = linger_start;
       }
@@ -470,7 +471,9 @@ int run_launch(const LaunchOptions& o) {
   for (int n = 1; n <= o.start_attempts; ++n) {
     children = fly_once(o, runtime::common_args(attempt), plant_exe, bin, duration_s, *log);
     if (children.back().pid < 0) return runtime::kExitRuntime;
-    if (n == o.start_attempts || !worth_another_start(children, out)) break;
+    if (n == o.start_attempts || !worth_another_start(children, slurp(out / "supervisor.log"))) {
+      break;
+    }
     // Fast DDS 2.9.1 can lose one participant pair's security handshake or discovery when
     // several participants authenticate at once (a data race in its SecurityManager, fixed in
     // 2.9.2: "Replaced SecurityManager temporary ProxyDatas with ProxyPools"); the supervisor
@@ -490,8 +493,9 @@ int run_launch(const LaunchOptions& o) {
   // Only what is there: a run that failed before recording has no summary.json to point to.
   // A run that never reached mode = run has only the empty files the supervisor opened at start.
   const std::string results =
-      never_flew(children, out) ? std::string()
-                                : report::existing_files(out.string(), report::run_result_files());
+      never_flew(children, slurp(out / "supervisor.log"))
+          ? std::string()
+          : report::existing_files(out.string(), report::run_result_files());
   if (results.empty()) {
     log->warn(
         "no results in {}/ (no summary.json, no timeseries.csv); the services' logs are "
